@@ -1,0 +1,198 @@
+"""Python reference simulator for any :class:`~gaitlab.core.hybrid.HybridModel`.
+
+The flow is integrated by scipy's DOP853 at tight tolerances; events are located
+by scipy's Brent root finder on the dense output (to a few ulps of time), then
+the event's reset is applied and integration restarts.  This is the reference
+the FMUs are cross-checked against.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping, Sequence
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from .hybrid import HybridModel
+from .numeric import NumericModel
+
+#: simulation outcomes
+OK = "ok"  # reached t_end
+MAX_EVENTS = "max_events"  # stopped after the requested number of events
+TERMINAL = "terminal"  # a terminal event (a fall) fired
+NO_EVENT = "no_event"  # no event within max_interval of the last one
+INVALID_RESET = "invalid_reset"  # a reset left an active indicator <= 0
+
+
+@dataclass
+class EventRecord:
+    """One event: its time, which event, and the states just before and after."""
+
+    t: float
+    index: int
+    name: str
+    mode_before: int
+    mode_after: int
+    x_minus: np.ndarray
+    x_plus: np.ndarray
+    d_minus: np.ndarray
+    d_plus: np.ndarray
+
+
+@dataclass
+class Trajectory:
+    t: np.ndarray
+    x: np.ndarray  # shape (len(t), n_states)
+    mode: np.ndarray
+    events: list[EventRecord]
+    status: str
+    x_final: np.ndarray
+    d_final: np.ndarray
+    mode_final: int
+    t_final: float
+    n_rhs: int = 0
+    message: str = ""
+    d: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))  # d along t
+
+    def event_times(self, name: str | None = None) -> np.ndarray:
+        return np.array([e.t for e in self.events if name is None or e.name == name])
+
+
+class Simulator:
+    """Reusable simulator: lambdifies the model once."""
+
+    def __init__(self, model: HybridModel, numeric: NumericModel | None = None):
+        self.model = model
+        self.num = numeric or NumericModel(model)
+
+    def simulate(
+        self,
+        x0: Sequence[float],
+        p: Sequence[float] | Mapping[str, float] | None = None,
+        d0: Sequence[float] | None = None,
+        mode0: int | None = None,
+        t0: float = 0.0,
+        t_end: float = np.inf,
+        max_events: int | None = None,
+        max_interval: float | None = None,
+        rtol: float = 1e-11,
+        atol: float = 1e-12,
+        dt_out: float | None = None,
+        count_guarded: bool = False,
+    ) -> Trajectory:
+        """Simulate from ``x0`` until ``t_end``, ``max_events`` events, or a stop.
+
+        ``max_interval`` bounds the time between events (a walker that never
+        lands again has fallen): past it the status is :data:`NO_EVENT`.
+        ``dt_out`` samples the trajectory on a uniform grid per segment (else
+        the integrator's own steps are recorded).
+        """
+        model, num = self.model, self.num
+        if p is None or isinstance(p, Mapping):
+            p = model.parameter_vector(p)
+        p = np.asarray(p, dtype=float)
+        x = np.asarray(x0, dtype=float).copy()
+        d = np.asarray([v.start for v in model.discretes] if d0 is None else d0, dtype=float).copy()
+        mode = model.start_mode if mode0 is None else int(mode0)
+        if not np.isfinite(t_end) and max_events is None and max_interval is None:
+            raise ValueError("simulate needs a finite t_end, max_events or max_interval")
+        ts, xs, ms, ds = [np.array([t0])], [x[None, :]], [np.array([mode])], [d[None, :]]
+        events: list[EventRecord] = []
+        tt = t0
+        status, message = OK, ""
+        n_rhs = 0
+        t_last_event = t0
+        while True:
+            seg_end = t_end if max_interval is None else min(t_end, t_last_event + max_interval)
+            if tt >= seg_end:
+                status = OK if tt >= t_end else NO_EVENT
+                break
+            active = [i for i, ev in enumerate(model.events) if ev.active_in(mode)]
+            funcs = []
+            for i in active:
+                f = (lambda tq, xq, i=i, dd=d: num.indicator(i, tq, xq, dd, p))
+                f.terminal = True
+                f.direction = -1.0
+                funcs.append(f)
+            sol = solve_ivp(
+                lambda tq, xq, dd=d, m=mode: num.rhs(m, tq, xq, dd, p),
+                (tt, seg_end), x, method="DOP853", rtol=rtol, atol=atol,
+                events=funcs or None, dense_output=dt_out is not None,
+            )
+            n_rhs += sol.nfev
+            if sol.status == -1:
+                status, message = "solver_failed", sol.message
+                break
+            hit = None
+            if sol.status == 1:
+                # earliest event (several can fire in one step)
+                cands = [(sol.t_events[k][0], k) for k in range(len(active)) if len(sol.t_events[k])]
+                t_hit, k = min(cands)
+                hit = (t_hit, active[k], sol.y_events[k][0])
+            t_stop = sol.t[-1] if hit is None else hit[0]
+            self._record(sol, tt, t_stop, dt_out, ts, xs, ms, ds, mode, d)
+            if hit is None:
+                tt, x = sol.t[-1], sol.y[:, -1].copy()
+                status = OK if tt >= t_end else NO_EVENT
+                break
+            tt, index, x_minus = hit
+            ev = model.events[index]
+            if not num.guard(index, tt, x_minus, d, p):
+                if count_guarded:
+                    events.append(EventRecord(tt, index, ev.name + ":guarded", mode, mode, x_minus, x_minus, d, d))
+                # the crossing is not an event: step past it and go on
+                x = x_minus.copy()
+                x, tt = self._step_past(index, tt, x, d, p, mode, seg_end, rtol, atol)
+                continue
+            x_plus, d_plus = num.reset(index, tt, x_minus, d, p)
+            mode_after = mode if ev.next_mode is None else ev.next_mode
+            events.append(EventRecord(tt, index, ev.name, mode, mode_after, x_minus.copy(), x_plus, d.copy(), d_plus))
+            x, d, mode = x_plus, d_plus, mode_after
+            t_last_event = tt
+            ts.append(np.array([tt])); xs.append(x[None, :]); ms.append(np.array([mode])); ds.append(d[None, :])
+            if ev.terminal:
+                status = TERMINAL
+                break
+            bad = [model.events[i].name for i, e in enumerate(model.events)
+                   if e.active_in(mode) and num.indicator(i, tt, x, d, p) <= 0.0]
+            if bad:
+                status, message = INVALID_RESET, f"after {ev.name} at t={tt!r} the indicators {bad} are <= 0"
+                break
+            if max_events is not None and len(events) >= max_events:
+                status = MAX_EVENTS
+                break
+        return Trajectory(
+            t=np.concatenate(ts), x=np.concatenate(xs), mode=np.concatenate(ms), events=events,
+            status=status, x_final=x, d_final=d, mode_final=mode, t_final=tt, n_rhs=n_rhs,
+            message=message, d=np.concatenate(ds),
+        )
+
+    def _step_past(self, index, tt, x, d, p, mode, seg_end, rtol, atol):
+        """Integrate a short while without events, past a guarded crossing."""
+        h = min(1e-6, max(seg_end - tt, 0.0))
+        sol = solve_ivp(lambda tq, xq: self.num.rhs(mode, tq, xq, d, p), (tt, tt + h), x,
+                        method="DOP853", rtol=rtol, atol=atol)
+        return sol.y[:, -1].copy(), sol.t[-1]
+
+    @staticmethod
+    def _record(sol, t_start, t_stop, dt_out, ts, xs, ms, ds, mode, d):
+        if dt_out is not None and sol.sol is not None:
+            grid = np.arange(np.ceil(t_start / dt_out) * dt_out, t_stop, dt_out)
+            grid = grid[grid > t_start]
+            grid = np.append(grid, t_stop)
+            y = sol.sol(grid).T
+        else:
+            keep = sol.t <= t_stop
+            grid, y = sol.t[keep][1:], sol.y[:, keep].T[1:]
+            if len(grid) == 0 or grid[-1] < t_stop:
+                grid = np.append(grid, t_stop)
+                y = np.vstack([y, _state_at(sol, t_stop)[None, :]])
+        ts.append(grid); xs.append(y); ms.append(np.full(len(grid), mode)); ds.append(np.tile(d, (len(grid), 1)))
+
+
+def _state_at(sol, t_stop):
+    """State at ``t_stop``: the event state if the solver stopped on an event."""
+    for k, te in enumerate(sol.t_events or []):
+        if len(te) and te[0] == t_stop:
+            return sol.y_events[k][0]
+    return sol.y[:, -1]
