@@ -20,6 +20,8 @@ Conventions
 * A ``terminal`` event (a fall) freezes the model: after it, all derivatives are
   zero and no further event fires.  The model reports it through a discrete
   variable that the event's reset sets.
+* ``max_step`` caps every integrator's step so that no pair of zero
+  crossings of an indicator is stepped over.
 * ``Flow.mass`` (optional) makes the flow implicit: ``mass * dx/dt = rhs``.
 """
 from __future__ import annotations
@@ -131,6 +133,10 @@ class HybridModel:
     start_mode: int = 0
     default_stop_time: float = 1.0
     default_tolerance: float = 1e-10
+    #: longest integration step (s).  Smooth flows (ballistic flight is exactly
+    #: polynomial) let an error-controlled integrator take huge steps that can
+    #: jump over a pair of indicator zeros; every solver caps its step here.
+    max_step: float = 0.01
 
     def __post_init__(self) -> None:
         names = [v.name for v in self.all_variables()]

@@ -79,15 +79,18 @@ class Simulator:
         atol: float = 1e-12,
         dt_out: float | None = None,
         count_guarded: bool = False,
+        max_step: float | None = None,
     ) -> Trajectory:
         """Simulate from ``x0`` until ``t_end``, ``max_events`` events, or a stop.
 
         ``max_interval`` bounds the time between events (a walker that never
         lands again has fallen): past it the status is :data:`NO_EVENT`.
         ``dt_out`` samples the trajectory on a uniform grid per segment (else
-        the integrator's own steps are recorded).
+        the integrator's own steps are recorded).  ``max_step`` defaults to the
+        model's ``max_step``.
         """
         model, num = self.model, self.num
+        max_step = model.max_step if max_step is None else max_step
         if p is None or isinstance(p, Mapping):
             p = model.parameter_vector(p)
         p = np.asarray(p, dtype=float)
@@ -116,7 +119,7 @@ class Simulator:
                 funcs.append(f)
             sol = solve_ivp(
                 lambda tq, xq, dd=d, m=mode: num.rhs(m, tq, xq, dd, p),
-                (tt, seg_end), x, method="DOP853", rtol=rtol, atol=atol,
+                (tt, seg_end), x, method="DOP853", rtol=rtol, atol=atol, max_step=max_step,
                 events=funcs or None, dense_output=dt_out is not None,
             )
             n_rhs += sol.nfev

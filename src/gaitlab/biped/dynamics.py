@@ -1,0 +1,140 @@
+"""Compass-gait biped: kinematics and Euler-Lagrange equations, derived in sympy.
+
+Frames and angles (thesis Sec. 3.2-3.3, Figs. 3.1-3.2).  The stance foot is the
+origin, x is horizontal (the walker moves towards +x, down the slope), y is
+vertical.  Both angles are absolute and counter-clockwise:
+
+* ``q1`` (stance) is the angle of the stance leg: the hip is at
+  ``l (-sin q1, cos q1)``;
+* ``q2`` (swing) is the angle of the swing leg: its foot is at
+  ``hip + l (sin q2, -cos q2)``.
+
+Point masses: ``m1`` on the stance leg at distance ``b`` from its foot, ``mH``
+at the hip, ``m2`` on the swing leg at distance ``a`` from the hip (Table 1,
+m1 = m2 = m).  The slope descends towards +x at the angle ``psi``.
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+# generalized coordinates (3.7): q = [q1 (stance), q2 (swing)]
+q1, q2 = sp.symbols("q1 q2", real=True)
+dq1, dq2 = sp.symbols("dq1 dq2", real=True)
+ddq1, ddq2 = sp.symbols("ddq1 ddq2", real=True)
+q = sp.Matrix([q1, q2])
+dq = sp.Matrix([dq1, dq2])
+ddq = sp.Matrix([ddq1, ddq2])
+
+# physical parameters (Table 1); m = m1 = m2
+m, mH, a, b, g = sp.symbols("m mH a b g", positive=True)
+psi = sp.Symbol("psi", positive=True)  # slope angle (rad)
+m1 = m2 = m
+l = a + b
+
+# the constant parameters p1..p5 printed under (3.10)
+P_EOM = {
+    "p1": mH * l**2 + m1 * b**2 + m2 * l**2,
+    "p2": m2 * l * a,
+    "p3": m2 * a**2,
+    "p4": (m1 * b + m2 * l + mH * l) * g,
+    "p5": m2 * a * g,
+}
+
+
+def unit(angle) -> sp.Matrix:
+    """Unit vector from a hip towards a foot for a leg at ``angle`` (CCW from the downward vertical)."""
+    return sp.Matrix([sp.sin(angle), -sp.cos(angle)])
+
+
+def points(qa=q1, qb=q2, origin=(0, 0)) -> dict[str, sp.Matrix]:
+    """Positions (3.3) of the stance foot, the three point masses and the swing foot."""
+    foot = sp.Matrix(origin)
+    hip = foot - l * unit(qa)
+    return {
+        "stance_foot": foot,
+        "m1": foot - b * unit(qa),
+        "hip": hip,
+        "m2": hip + a * unit(qb),
+        "swing_foot": hip + l * unit(qb),
+    }
+
+
+def velocity(pos: sp.Matrix, coords, rates) -> sp.Matrix:
+    """Time derivative of ``pos`` along ``rates`` of ``coords``."""
+    return pos.jacobian(sp.Matrix(coords)) * sp.Matrix(rates)
+
+
+def kinetic_energy(coords=(q1, q2), rates=(dq1, dq2), origin=(0, 0)) -> sp.Expr:
+    """(3.5): translational kinetic energy of the three point masses."""
+    pts = points(coords[0], coords[1], origin)
+    masses = {"m1": m1, "hip": mH, "m2": m2}
+    return sum(mass * (velocity(pts[k], coords, rates).T * velocity(pts[k], coords, rates))[0] / 2
+               for k, mass in masses.items())
+
+
+def potential_energy(qa=q1, qb=q2) -> sp.Expr:
+    """(3.4): gravity, zero with both legs vertical (the constant of B.1's P0)."""
+    pts = points(qa, qb)
+    pe = g * (m1 * pts["m1"][1] + mH * pts["hip"][1] + m2 * pts["m2"][1])
+    return sp.expand(pe - pe.subs({qa: 0, qb: 0}))
+
+
+def euler_lagrange() -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
+    """M(q), C(q, dq), G(q) of (3.7) from the Lagrangian K - P by (3.6).
+
+    C is built from the Christoffel symbols of M, so that dM/dt - 2C is skew.
+    """
+    K = kinetic_energy()
+    M = sp.simplify(sp.hessian(K, dq))
+    n = 2
+    C = sp.zeros(n, n)
+    for k in range(n):
+        for j in range(n):
+            C[k, j] = sp.simplify(sum(
+                (sp.diff(M[k, j], q[i]) + sp.diff(M[k, i], q[j]) - sp.diff(M[i, j], q[k])) * dq[i] / 2
+                for i in range(n)))
+    G = sp.simplify(sp.Matrix([sp.diff(potential_energy(), qi) for qi in q]))
+    return M, C, G
+
+
+def lagrange_residual() -> sp.Matrix:
+    """d/dt dL/ddq - dL/dq written with ddq: the raw Euler-Lagrange equations (3.6)."""
+    L = kinetic_energy() - potential_energy()
+    res = []
+    for qi, dqi in zip(q, dq):
+        p = sp.diff(L, dqi)
+        dpdt = sum(sp.diff(p, s) * r for s, r in zip([*q, *dq], [*dq, *ddq]))
+        res.append(sp.expand(dpdt - sp.diff(L, qi)))
+    return sp.Matrix(res)
+
+
+def printed_eom(p: dict[str, sp.Expr] = P_EOM) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
+    """(3.8)-(3.10) as printed, with the p1..p5 of the thesis."""
+    c12, s12 = sp.cos(q1 - q2), sp.sin(q1 - q2)
+    M = sp.Matrix([[p["p1"], -p["p2"] * c12], [-p["p2"] * c12, p["p3"]]])
+    C = sp.Matrix([[0, -p["p2"] * dq2 * s12], [p["p2"] * dq1 * s12, 0]])
+    G = sp.Matrix([-p["p4"] * sp.sin(q1), p["p5"] * sp.sin(q2)])
+    return M, C, G
+
+
+def energy() -> sp.Expr:
+    """Total energy (4.7), zero potential with both legs vertical."""
+    return kinetic_energy() + potential_energy()
+
+
+def switching_function(qa=q1, qb=q2) -> sp.Expr:
+    """H(q) of (3.31): proportional to the swing foot's height above the slope."""
+    return sp.cos(qa + psi) - sp.cos(qb + psi)
+
+
+def swing_foot_clearance(qa=q1, qb=q2) -> sp.Expr:
+    """Distance of the swing foot above the slope surface, measured along the slope normal."""
+    foot = points(qa, qb)["swing_foot"]
+    normal = sp.Matrix([sp.sin(psi), sp.cos(psi)])
+    return (foot.T * normal)[0]
+
+
+def hip_height(qa=q1) -> sp.Expr:
+    """Distance of the hip above the slope surface (along the normal)."""
+    hip = points(qa, q2)["hip"]
+    return (hip.T * sp.Matrix([sp.sin(psi), sp.cos(psi)]))[0]

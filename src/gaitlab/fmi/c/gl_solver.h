@@ -1,0 +1,51 @@
+/* Shared hybrid solver: Dormand-Prince 5(4) with dense output, state events
+ * located by root finding on the dense output, resets, terminal events.
+ * Used by the FMI 2.0 and 3.0 Co-Simulation interfaces and by gl_simulate. */
+#ifndef GL_SOLVER_H
+#define GL_SOLVER_H
+
+#include <stddef.h>
+#include "gl_model.h"
+
+enum { GL_OK = 0, GL_MAX_EVENTS = 1, GL_TERMINAL = 2, GL_ERROR = -1 };
+
+/* The complete simulation state: copying it copies the FMU state. */
+typedef struct {
+    double t;
+    double x[GL_NX1];
+    double d[GL_ND1];
+    double p[GL_NP1];
+    int mode;                 /* mode index into gl_mode_values */
+    double z[GL_NEV1];        /* indicators at the last accepted point */
+    unsigned char armed[GL_NEV1]; /* z > 0 there: a downward crossing is possible */
+    int terminated;           /* a terminal event fired: frozen */
+    long event_count;
+    double last_event_time;
+    int last_event;           /* index of the last event, -1: none */
+    double rtol, atol;        /* integration tolerances */
+    double h;                 /* next step size (0: choose) */
+    double hmax;              /* largest step (0: unlimited) */
+    double event_tol;         /* width of the bracket an event time is located in, s */
+    long n_steps, n_rejected, n_rhs;
+} gl_state;
+
+/* called after every event with the pre-event values and the new state */
+typedef void (*gl_event_fn)(void *user, int ev, int mode_before, const double *x_minus,
+                            const double *d_minus, const gl_state *after);
+
+void gl_init(gl_state *s);  /* defaults: start values, tolerances */
+/* dx/dt at (t, x) in s's mode with s's d, p; 0 on success, else -1 and msg */
+int gl_derivatives(const gl_state *s, double t, const double *x, double *dx, char *msg, size_t msglen);
+void gl_update_indicators(gl_state *s);  /* z and armed at the current point */
+/* ME: the event that fires at the current point (armed, active, z <= 0, guard > 0), or -1 */
+int gl_pending_event(const gl_state *s);
+/* apply event ev's reset at s->t; returns GL_TERMINAL for a terminal event, else GL_OK */
+int gl_fire(gl_state *s, int ev, gl_event_fn cb, void *user);
+/* integrate to t_end, handling events; stops early after max_events (< 0: no limit) */
+int gl_advance(gl_state *s, double t_end, long max_events, gl_event_fn cb, void *user, char *msg, size_t msglen);
+/* solve the dense n x n system A y = b in place (partial pivoting); 0 ok, -1 singular */
+int gl_solve_dense(int n, double *a, double *b);
+/* 1 if v is inside parameter i's range, else 0 */
+int gl_param_in_range(int i, double v);
+
+#endif
