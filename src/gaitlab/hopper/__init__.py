@@ -1,0 +1,1 @@
+"""SLIP hopper with an upper body (Lee & Oh, JMST 2015)."""

@@ -1,0 +1,219 @@
+"""The closed-loop SLIP hopper with an upper body, declared once as a HybridModel.
+
+Modes (one common state vector; a state a mode does not use has zero derivative):
+
+* 0 ``flight_up``   ballistic, before the apex (touch-down not yet armed)
+* 1 ``flight_down`` ballistic, after the apex
+* 2 ``compression`` stance, spring shortening, no thrust
+* 3 ``extension``   stance, spring lengthening, constant thrust (8)
+
+Events: ``apex`` (ydot = 0), ``touchdown`` (toe height 0, plastic, angular
+momentum about the toe conserved, Eq. (5)), ``bottom`` (d' = 0, thrust set),
+``liftoff`` (d = l0, Eq. (3)) and a terminal ``fall`` (|th1| past 60 deg).
+Splitting flight and stance at the apex and the bottom keeps every armed
+indicator strictly positive right after every reset.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, Parameter, State, t
+from . import controller as C
+from . import dynamics as D
+
+FLIGHT_UP, FLIGHT_DOWN, COMPRESSION, EXTENSION = 0, 1, 2, 3
+MODES = {FLIGHT_UP: "flight_up", FLIGHT_DOWN: "flight_down", COMPRESSION: "compression", EXTENSION: "extension"}
+STANCE_MODES = (COMPRESSION, EXTENSION)
+FLIGHT_MODES = (FLIGHT_UP, FLIGHT_DOWN)
+
+#: state vector, in order
+Q = [D.x, D.y, D.th1, D.th2, D.d]
+DQ = [D.dx, D.dy, D.dth1, D.dth2, D.dd]
+toe_x = sp.Symbol("toe_x", real=True)
+in_stance = sp.Symbol("in_stance", real=True)
+hops = sp.Symbol("hops", real=True)
+fallen = sp.Symbol("fallen", real=True)
+
+#: physical parameters: name -> (default, unit, min, description); Table 1
+PHYSICAL = {
+    "m1": (4.09, "kg", "leg mass"),
+    "m2": (12.3, "kg", "torso mass"),
+    "J1": (0.103, "kg m2", "leg inertia about its COM"),
+    "J2": (0.101, "kg m2", "torso inertia about its COM (the hip)"),
+    "l0": (0.291, "m", "spring rest length = leg length limit"),
+    "l1": (0.424, "m", "leg body length"),
+    "K": (8000.0, "N/m", "spring constant"),
+    "g": (9.8, "m/s2", "gravity"),
+    "dd0": (1.5, "m/s", "design radial touch-down speed of a vertical hop (sets E_ref, Eq. (8))"),
+}
+FALL_ANGLE = 1.0471975511965976  # 60 deg: |th1| beyond it is a fall
+
+
+def _parameters() -> list[Parameter]:
+    syms = {"m1": D.m1, "m2": D.m2, "J1": D.J1, "J2": D.J2, "l0": D.l0, "l1": D.l1, "K": D.K, "g": D.g, "dd0": C.dd0}
+    out = [Parameter(n, syms[n], unit=u, description=desc, default=v, min=0.0, min_open=True)
+           for n, (v, u, desc) in PHYSICAL.items()]
+    gains = [(C.K_f, "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd]", "rad per unit"),
+             (C.c_f, "flight reference c_f (14)", ""),
+             (C.K_s, "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd]", "rad per unit"),
+             (C.c_s, "stance reference c_s (14)", "")]
+    for syms_, text, unit in gains:
+        for i, s in enumerate(syms_):
+            out.append(Parameter(str(s), s, unit=unit, description=f"{text}, entry {i + 1}", default=0.0,
+                                 min=-100.0, max=100.0))
+    out += [
+        Parameter("kp", C.kp, "1/s2", "joint tracking stiffness of the computed-torque law", 400.0, 0.0, 1e6, True),
+        Parameter("kd", C.kd, "1/s", "joint tracking damping of the computed-torque law", 40.0, 0.0, 1e4, True),
+        Parameter("sigma_f", C.sigma_f, "", "flight swing duration as a fraction of 2 ydot_lo / g", 0.9, 0.0, 1.0, True),
+        Parameter("sigma_s", C.sigma_s, "", "stance swing duration as a fraction of t_s of (9)", 0.95, 0.0, 1.0, True),
+    ]
+    return out
+
+
+def _implicit_rows(lag, joint_row, accel):
+    """Mass rows and rhs of a phase, the joint row replaced by th2dd = accel."""
+    mass = lag.mass.copy()
+    rhs = lag.rhs.copy()
+    mass[joint_row, :] = sp.zeros(1, mass.shape[1])
+    mass[joint_row, lag.dq.index(D.dth2)] = 1
+    rhs[joint_row] = accel
+    return mass, rhs
+
+
+def _flow(lag, accel) -> Flow:
+    """10x10 implicit flow: identity for positions, the phase's Lagrange rows
+    for its own velocities, zero derivative for the states it does not use."""
+    n = len(Q)
+    joint_row = lag.q.index(D.th2)
+    mass_p, rhs_p = _implicit_rows(lag, joint_row, accel)
+    mass = sp.eye(2 * n)
+    rhs = sp.zeros(2 * n, 1)
+    used = [Q.index(q) for q in lag.q]
+    for k in range(n):
+        rhs[k] = DQ[k] if k in used else 0
+    for a, ia in enumerate(used):
+        rhs[n + ia] = rhs_p[a]
+        for b, ib in enumerate(used):
+            mass[n + ia, n + ib] = mass_p[a, b]
+    return Flow(rhs=rhs, mass=mass)
+
+
+def _joint_torque(lag, accel):
+    """tau2 realizing th2dd = accel (computed torque); output only."""
+    joint_row = lag.q.index(D.th2)
+    mass_p, rhs_p = _implicit_rows(lag, joint_row, accel)
+    qdd = mass_p.LUsolve(rhs_p.subs({D.tau2: 0}))
+    return (lag.mass[joint_row, :] * qdd)[0] - (lag.rhs[joint_row] - D.tau2)
+
+
+def flight_state_after_liftoff():
+    """Flight state (x, y, xd, yd) just after lift-off, from the stance state, Eq. (3)."""
+    pos, _ = D.com_from_stance()
+    vel = D.liftoff_com_velocity()
+    pos = pos.subs(D.d, D.l0)
+    return toe_x + pos[0], pos[1], vel[0], vel[1]
+
+
+def liftoff_reset() -> dict:
+    """Eq. (3) plus the flight controller's per-hop update."""
+    x_lo, y_lo, dx_lo, dy_lo = flight_state_after_liftoff()
+    xbar = [D.th1, D.dth1, D.th2, dx_lo]
+    return {
+        D.x: x_lo, D.y: y_lo, D.dx: dx_lo, D.dy: dy_lo, D.d: D.l0, D.dd: 0,
+        C.t_ph: t, C.th2_D: D.th2, C.th2_amp: C.flight_feedback(xbar),
+        C.T_ph: C.sigma_f * 2 * dy_lo / D.g, C.f_thr: 0, in_stance: 0, hops: hops + 1,
+    }
+
+
+def touchdown_reset() -> dict:
+    """Eq. (5): plastic touch-down, angular momentum about the toe conserved,
+    joint rigid during the impact; plus the stance controller's update."""
+    dth1_p = D.touchdown_dth1()
+    dd_p = D.touchdown_dd()
+    xs = [D.th1, dth1_p, D.th2, dd_p]
+    return {
+        D.d: D.l0, D.dth1: dth1_p, D.dd: dd_p, toe_x: D.x - D.r_c0 * sp.sin(D.th1),
+        C.t_ph: t, C.th2_D: D.th2, C.th2_amp: C.stance_feedback(xs),
+        C.T_ph: C.sigma_s * C.stance_duration(dd_p), C.f_thr: 0, in_stance: 1,
+    }
+
+
+def toe_height_flight():
+    """Height of the toe above the ground in flight (touch-down indicator)."""
+    return D.y - D.r_c0 * sp.cos(D.th1)
+
+
+@lru_cache(maxsize=1)
+def build_model() -> HybridModel:
+    accel = C.joint_acceleration(t)
+    st, fl = D.stance(), D.flight()
+    st_f = st.rhs.subs(D.f, C.f_thr)
+    st_thr = type(st)(st.q, st.dq, st.mass, st_f, st.kinetic, st.potential, st.generalized_force)
+    st_free = type(st)(st.q, st.dq, st.mass, st.rhs.subs(D.f, 0), st.kinetic, st.potential, st.generalized_force)
+    flows = {FLIGHT_UP: _flow(fl, accel), FLIGHT_DOWN: _flow(fl, accel),
+             COMPRESSION: _flow(st_free, accel), EXTENSION: _flow(st_thr, accel)}
+    fall_ind = sp.cos(D.th1) - sp.cos(FALL_ANGLE)
+    events = [
+        Event("apex", D.dy, modes=(FLIGHT_UP,), next_mode=FLIGHT_DOWN, description="top of flight: arms touch-down"),
+        Event("touchdown", toe_height_flight(), touchdown_reset(), modes=(FLIGHT_DOWN,), next_mode=COMPRESSION,
+              description="toe reaches the ground, Eq. (5)"),
+        Event("bottom", -D.dd, {C.f_thr: C.bottom_thrust()}, modes=(COMPRESSION,), next_mode=EXTENSION,
+              description="maximum compression: thrust of the energy regulation (8) set"),
+        Event("liftoff", D.l0 - D.d, liftoff_reset(), modes=(EXTENSION,), next_mode=FLIGHT_UP,
+              description="spring back at its limit l0, Eq. (3)"),
+        Event("fall", fall_ind, {fallen: 1}, terminal=True, description="|th1| past 60 deg"),
+    ]
+    # outputs: COM, energy, joint torque, reference
+    pos_s, _ = D.com_from_stance()
+    s = in_stance
+    tau_s = _joint_torque(st_thr, accel)
+    tau_f = _joint_torque(fl, accel)
+    outputs = [
+        Output("com_x", sp.Symbol("com_x"), "m", "COM x", s * (toe_x + pos_s[0]) + (1 - s) * D.x),
+        Output("com_y", sp.Symbol("com_y"), "m", "COM height", s * pos_s[1] + (1 - s) * D.y),
+        Output("energy", sp.Symbol("energy"), "J", "mechanical energy (kinetic + gravity + spring)",
+               s * C.stance_energy() + (1 - s) * C.flight_energy()),
+        Output("tau2", sp.Symbol("tau2_out"), "N m", "joint torque of the computed-torque law",
+               s * tau_s.subs(D.f, C.f_thr) + (1 - s) * tau_f),
+        Output("th2_ref", sp.Symbol("th2_ref"), "rad", "upper-body reference (7)", C.th2_reference(t)[0]),
+    ]
+    states = [
+        State("x", D.x, "m", "COM x in flight (frozen in stance)", 0.0),
+        State("y", D.y, "m", "COM height in flight (frozen in stance)", float(default_apex_height())),
+        State("th1", D.th1, "rad", "leg angle from the vertical, clockwise", 0.0),
+        State("th2", D.th2, "rad", "joint angle torso-leg, clockwise", 0.0),
+        State("d", D.d, "m", "spring length (locked at l0 in flight)", PHYSICAL["l0"][0]),
+        State("dx", D.dx, "m/s", "COM x velocity in flight", 0.0),
+        State("dy", D.dy, "m/s", "COM vertical velocity in flight", 0.0),
+        State("dth1", D.dth1, "rad/s", "leg angular velocity", 0.0),
+        State("dth2", D.dth2, "rad/s", "joint angular velocity", 0.0),
+        State("dd", D.dd, "m/s", "spring length rate", 0.0),
+    ]
+    discretes = [
+        Discrete("toe_x", toe_x, "m", "toe position of the current stance", 0.0),
+        Discrete("in_stance", in_stance, "", "1 in stance, 0 in flight", 0.0),
+        Discrete("t_phase", C.t_ph, "s", "start time of the current phase", 0.0),
+        Discrete("th2_start", C.th2_D, "rad", "D of (7): th2 at the start of the phase", 0.0),
+        Discrete("th2_delta", C.th2_amp, "rad", "Delta theta_2 of the current phase (Sec. 4 feedback)", 0.0),
+        Discrete("T_phase", C.T_ph, "s", "duration of the swing of (7)", 0.1),
+        Discrete("f_thrust", C.f_thr, "N", "leg thrust of the energy regulation (8)", 0.0),
+        Discrete("hops", hops, "", "number of lift-offs", 0.0),
+        Discrete("fallen", fallen, "", "1 after a fall", 0.0),
+    ]
+    return HybridModel(
+        name="hopper",
+        description="SLIP hopper with an upper body (Lee & Oh 2015), closed loop: upper-body trajectories (7), "
+                    "energy regulation (8), per-hop feedback of Sec. 4; gait set by the gains K_s, K_f, c_s, c_f.",
+        states=states, parameters=_parameters(), flows=flows, events=events, discretes=discretes,
+        outputs=outputs, modes=MODES, start_mode=FLIGHT_DOWN, default_stop_time=3.0, default_tolerance=1e-10,
+    )
+
+
+def default_apex_height(dd0: float = PHYSICAL["dd0"][0]) -> float:
+    """COM height at the apex of a vertical hop with touch-down speed dd0 (Table 1)."""
+    g = PHYSICAL["g"][0]
+    rc = float(D.r_c0.subs({D.m1: PHYSICAL["m1"][0], D.m2: PHYSICAL["m2"][0], D.l0: PHYSICAL["l0"][0],
+                            D.l1: PHYSICAL["l1"][0]}))
+    return rc + dd0**2 / (2 * g)
