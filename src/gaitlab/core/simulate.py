@@ -128,9 +128,12 @@ class Simulator:
                 break
             hit = None
             if sol.status == 1:
-                # earliest event (several can fire in one step)
-                cands = [(sol.t_events[k][0], k) for k in range(len(active)) if len(sol.t_events[k])]
-                t_hit, k = min(cands)
+                # earliest crossing; of the events crossing then (several may share an
+                # indicator), the first in declaration order whose guard holds
+                cands = sorted((sol.t_events[k][0], k) for k in range(len(active)) if len(sol.t_events[k]))
+                t_hit = cands[0][0]
+                same = [k for tk, k in cands if tk - t_hit <= 1e-12 * max(1.0, abs(t_hit))]
+                k = next((k for k in same if num.guard(active[k], t_hit, sol.y_events[k][0], d, p)), same[0])
                 hit = (t_hit, active[k], sol.y_events[k][0])
             t_stop = sol.t[-1] if hit is None else hit[0]
             self._record(sol, tt, t_stop, dt_out, ts, xs, ms, ds, mode, d)

@@ -43,6 +43,12 @@ n_collisions, t_last, contact_end, fallen = sp.symbols("n_collisions t_last_coll
 #: next crossing).  It is 1e-9 of the bar scale: far below every tolerance.
 CONTACT_CLEARANCE = sp.Rational(1, 10**10)
 
+#: an end that strikes slower than this (m/s, normal to the slope) comes to
+#: rest on the slope: the rod then pivots on it, a contact phase the model does
+#: not have, so it counts as a fall.  Without it an end of a rod with e << 1
+#: chatters (Zeno) once the running has failed.
+REST_SPEED = sp.Rational(1, 1000)
+
 #: a "fall": the centre of mass comes within this fraction of l of the slope
 FALL_HEIGHT_FRACTION = sp.Rational(1, 4)
 
@@ -111,6 +117,21 @@ def impact_map(sign: int) -> dict[sp.Symbol, sp.Expr]:
     return {dx: v_new[0], dy: v_new[1], dtheta: sol[w_p]}
 
 
+def approach_speed(sign: int) -> sp.Expr:
+    """Speed of end A (-1) or B (+1) towards the slope."""
+    end_velocity = sp.Matrix([dx, dy]) + sign * l * dtheta * across(theta)
+    return -(end_velocity.T * normal)[0]
+
+
+def _rest_event(sign: int) -> Event:
+    end = "A" if sign < 0 else "B"
+    return Event(
+        name=f"rest_{end}", indicator=height(end_position(sign)), guard=REST_SPEED - approach_speed(sign),
+        reset={fallen: 1}, terminal=True,
+        description=f"end {end} reaches the slope slower than {float(REST_SPEED)} m/s: it rests there; the model freezes",
+    )
+
+
 def _impact_event(sign: int) -> Event:
     name = "impact_A" if sign < 0 else "impact_B"
     h = height(end_position(sign))
@@ -120,7 +141,7 @@ def _impact_event(sign: int) -> Event:
     reset[x] = x + lift * normal[0]
     reset[y] = y + lift * normal[1]
     reset.update({n_collisions: n_collisions + 1, t_last: t, contact_end: 1 if sign < 0 else -1})
-    return Event(name=name, indicator=h, reset=reset,
+    return Event(name=name, indicator=h, reset=reset, guard=approach_speed(sign) - REST_SPEED,
                  description=f"end {'A' if sign < 0 else 'B'} strikes the slope: restitution along the axis, Eqs. (2)-(3)")
 
 
@@ -140,7 +161,7 @@ def parameters() -> list[Parameter]:
         Parameter("I", I, "kg.m2", "moment of inertia about the centre of mass", 0.0125, min=0.0, min_open=True, max=1e3),
         Parameter("L", L, "m", "length of the bar (centre of mass at its middle)", 0.57, min=0.0, min_open=True, max=100.0),
         Parameter("e", e, "1", "coefficient of restitution along the axis", 0.001, min=0.0, min_open=True, max=1.0, max_open=True),
-        Parameter("gamma", gamma, "rad", "slope angle", 0.3228859116189522, min=0.0, min_open=True,
+        Parameter("gamma", gamma, "rad", "slope angle (0: level ground)", 0.3228859116189522, min=0.0,
                   max=1.5707963267948966, max_open=True),
         Parameter("g", g, "m/s2", "gravitational acceleration", 9.81, min=0.0, min_open=True, max=100.0),
     ]
@@ -186,7 +207,7 @@ def build_model(start: list[float] | None = None) -> HybridModel:
             Discrete("fallen", fallen, "1", "1 once the rod has fallen (the model is then frozen)", 0.0),
         ],
         flows={0: Flow(rhs=rhs)},
-        events=[_impact_event(-1), _impact_event(+1), fall],
+        events=[_impact_event(-1), _impact_event(+1), _rest_event(-1), _rest_event(+1), fall],
         outputs=[
             Output("theta_contact", sp.Symbol("theta_contact"), "rad",
                    "posture of the axis from the last contact end to the centre, from the slope normal (the paper's theta)",

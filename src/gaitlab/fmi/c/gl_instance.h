@@ -1,0 +1,78 @@
+/* FMI-version-independent instance logic shared by the FMI 2.0 and 3.0
+ * wrappers: state machine, value access with range checks, ME event
+ * handling, CS steps, FMU state snapshots.  Status values equal FMI's
+ * (OK 0, Warning 1, Discard 2, Error 3, Fatal 4) in both versions. */
+#ifndef GL_INSTANCE_H
+#define GL_INSTANCE_H
+
+#include <stddef.h>
+#include "gl_solver.h"
+
+enum { GL_S_OK = 0, GL_S_WARNING = 1, GL_S_DISCARD = 2, GL_S_ERROR = 3, GL_S_FATAL = 4 };
+
+typedef enum {
+    GL_PH_INSTANTIATED = 1 << 0,
+    GL_PH_INIT = 1 << 1,
+    GL_PH_EVENT = 1 << 2,
+    GL_PH_CONTINUOUS = 1 << 3,
+    GL_PH_STEP = 1 << 4,
+    GL_PH_TERMINATED = 1 << 5,
+    GL_PH_ERROR = 1 << 6,
+    GL_PH_CONFIG = 1 << 7
+} gl_phase;
+#define GL_PH_ANY 0xff
+
+typedef enum { GL_IF_ME, GL_IF_CS } gl_iface;
+
+struct gl_instance;
+typedef void (*gl_emit_fn)(struct gl_instance *inst, int status, const char *category, const char *text);
+
+/* everything that an FMU state snapshot holds */
+typedef struct {
+    gl_state s;
+    gl_phase phase;
+    double start_time, stop_time;
+    int stop_time_defined;
+} gl_snapshot;
+
+typedef struct gl_instance {
+    gl_snapshot v;
+    gl_iface iface;
+    char *name;
+    int logging_on;
+    gl_emit_fn emit;
+    void *wrapper;  /* the wrapper's callbacks */
+} gl_instance;
+
+#define GL_STATE_MAGIC 0x474c5354u /* "GLST" */
+
+void gl_log(gl_instance *inst, int status, const char *category, const char *fmt, ...);
+const char *gl_phase_name(gl_phase ph);
+/* error unless inst is in one of the phases `allowed`; names the function */
+int gl_check_phase(gl_instance *inst, const char *fn, unsigned allowed);
+int gl_check_vrs(gl_instance *inst, const char *fn, const unsigned int *vr, size_t nvr, const void *values);
+
+gl_instance *gl_new(const char *name, gl_iface iface, gl_emit_fn emit, void *wrapper, int logging_on);
+void gl_free(gl_instance *inst);
+void gl_reset_instance(gl_instance *inst);
+
+int gl_get_real(gl_instance *inst, const char *fn, unsigned int vr, double *value);
+int gl_set_real(gl_instance *inst, const char *fn, unsigned int vr, double value);
+int gl_get_int(gl_instance *inst, const char *fn, unsigned int vr, long *value);
+int gl_set_int(gl_instance *inst, const char *fn, unsigned int vr, long value);
+
+int gl_enter_init(gl_instance *inst, const char *fn);
+int gl_exit_init(gl_instance *inst, const char *fn);
+/* ME */
+int gl_completed_step(gl_instance *inst, int *enter_event_mode);
+int gl_update_discrete(gl_instance *inst, int *values_changed);
+int gl_get_derivatives_me(gl_instance *inst, const char *fn, double *dx, size_t nx);
+int gl_get_indicators_me(gl_instance *inst, const char *fn, double *z, size_t nz);
+/* CS */
+int gl_do_step(gl_instance *inst, const char *fn, double t, double h);
+
+size_t gl_serialized_size(void);
+void gl_serialize(const gl_snapshot *snap, unsigned char *buf);
+int gl_deserialize(gl_instance *inst, const unsigned char *buf, size_t size, gl_snapshot *snap);
+
+#endif

@@ -1,0 +1,177 @@
+"""The rod's computations behind each figure and claim (no plotting here)."""
+from __future__ import annotations
+
+import dataclasses
+import math
+from functools import lru_cache
+
+import numpy as np
+
+from ..core.config import value
+from ..core.simulate import Simulator
+from . import fixed_point as fp
+from . import model as rm
+from .returnmap import SimulatedMap, symbolic_jacobian
+
+
+def bar_params(cfg: dict, bar: str, gamma_deg: float | None = None) -> dict[str, float]:
+    """Model parameters of the ``experimental_bar`` or ``running_bar`` from the config."""
+    b = cfg[bar]
+    gamma = cfg["slope"]["value"] if gamma_deg is None else gamma_deg
+    return dict(M=value(b["M"]), I=value(b["I"]), L=value(b["L"]), e=value(b["e"]),
+                gamma=math.radians(gamma), g=value(cfg["g"]))
+
+
+@lru_cache(maxsize=4)
+def _simulator(only: str | None = None) -> Simulator:
+    model = rm.build_model(start=[0.0] * 6)
+    if only is not None:
+        model = dataclasses.replace(model, events=[ev for ev in model.events if ev.name == only])
+    return Simulator(model)
+
+
+def _pre_collision_state(params, theta_minus, vx, vy, w):
+    """State of a rod whose end A touches the slope at the origin with posture theta_minus."""
+    half, phi = params["L"] / 2, theta_minus + params["gamma"]
+    return np.array([half * math.sin(phi), half * math.cos(phi), theta_minus, vx, vy, w])
+
+
+def hinged_movement(params, theta_minus, vy, w, vx, collision_time, duration, dt=0.002):
+    """Fig. 2: one hinged movement on level ground, the collision at ``collision_time``."""
+    xc = _pre_collision_state(params, theta_minus, vx, vy, w)
+    g, tc = params["g"], collision_time
+    start = xc.copy()  # run the ballistic flight backwards to t = 0
+    start[0] -= vx * tc
+    start[1] -= vy * tc + g * tc**2 / 2
+    start[2] -= w * tc
+    start[4] = vy + g * tc
+    sim = _simulator()
+    p = sim.model.parameter_vector(params)
+    return sim.simulate(start, p, t_end=duration, dt_out=dt)
+
+
+def jump(params, theta_minus, vx, vy, w):
+    """Fig. 4: (S_opposite, S_same, H_max) after a collision of end A with posture theta_minus."""
+    sim = _simulator()
+    p = sim.model.parameter_vector(params)
+    x_minus = _pre_collision_state(params, theta_minus, vx, vy, w)
+    d0 = np.array([0.0, 0.0, 1.0, 0.0])
+    x_plus, _ = sim.num.reset(0, 0.0, x_minus, d0, p)
+    g = params["g"]
+    h_max = x_plus[1] + max(x_plus[4], 0.0) ** 2 / (2 * g)
+    out = [h_max]
+    for end, sign in (("impact_B", +1), ("impact_A", -1)):
+        tr = _simulator(end).simulate(x_plus, p, d0=d0, max_events=1, max_interval=10.0)
+        if not tr.events:
+            out.insert(0, float("nan"))
+            continue
+        xe = tr.events[0].x_minus
+        half, phi = params["L"] / 2, xe[2] + params["gamma"]
+        out.insert(len(out) - 1, xe[0] + sign * half * math.sin(phi))  # landing point of that end
+    s_opp, s_same, h = out
+    return s_opp, s_same, h
+
+
+def fig4_sweep(params, thetas, vx, vy, w):
+    rows = np.array([jump(params, th, vx, vy, w) for th in thetas])
+    return {"theta_minus": np.asarray(thetas), "S_opposite": rows[:, 0], "S_same": rows[:, 1], "H_max": rows[:, 2]}
+
+
+def hmax_argmax(params, thetas, vx, vy, w) -> float:
+    """theta- (rad) maximising H_max: H_max needs no flight simulation."""
+    sim = _simulator()
+    p = sim.model.parameter_vector(params)
+    d0 = np.array([0.0, 0.0, 1.0, 0.0])
+    h = []
+    for th in thetas:
+        xp, _ = sim.num.reset(0, 0.0, _pre_collision_state(params, th, vx, vy, w), d0, p)
+        h.append(xp[1] + max(xp[4], 0.0) ** 2 / (2 * params["g"]))
+    return float(thetas[int(np.argmax(h))])
+
+
+def fixed_point_analysis(params) -> dict:
+    """Closed form vs Newton on the simulated map; J_f by finite differences and symbolically."""
+    cf = fp.derive()
+    xf = np.array(fp.fixed_point(params))
+    smap = SimulatedMap(params)
+    step = smap.step(xf)
+    x_newton, iters = smap.newton(xf)
+    J_fd = smap.jacobian_fd(x_newton)
+    J_sym = symbolic_jacobian(x_newton, smap.step(x_newton).flight_time, params)
+    lam = np.linalg.eigvals(J_fd)
+    D = params["M"] * (params["L"] / 2) ** 2 + params["I"]
+    a_f = params["M"] * (params["L"] / 2) * math.pi * params["g"] / (D * xf[1])  # from the derivative of (38)
+    A, B = J_fd[0, 0], J_fd[0, 1]
+    J2 = np.array([[A, B], [a_f * A, a_f * B + 1]])  # (29)
+    return {
+        "closed_form": xf, "newton": x_newton, "newton_iterations": iters,
+        "closed_form_residual": step.x_next - xf, "flight_time": step.flight_time,
+        "flight_time_closed_form": fp.evaluate(cf.flight_time, params),
+        "mean_speed": fp.evaluate(cf.mean_speed, params),
+        "mean_speed_simulated": simulated_mean_speed(params, xf),
+        "J_fd": J_fd, "J_sym": J_sym, "eigenvalues": lam, "max_abs_eig": float(np.max(np.abs(lam))),
+        "a_f": a_f, "J2": J2, "eigenvalues_2x2": np.linalg.eigvals(J2),
+        "stability_conditions": stability_conditions(A, B, a_f),
+    }
+
+
+def simulated_mean_speed(params, xf) -> float:
+    """Along-slope distance between successive contact points over the flight time."""
+    sim = _simulator()
+    p = sim.model.parameter_vector(params)
+    ev = sim.simulate(fp.full_state(*xf, params), p, max_events=1, max_interval=10.0).events[0]
+    half, phi = params["L"] / 2, ev.x_minus[2] + params["gamma"]
+    end_x = ev.x_minus[0] + (half if ev.name == "impact_B" else -half) * math.sin(phi)
+    return end_x / math.cos(params["gamma"]) / ev.t
+
+
+def stability_conditions(A: float, B: float, a_f: float) -> dict[str, bool]:
+    """Conditions (30)-(32) on A = d theta_{k+1}/d theta_k, B = d theta_{k+1}/d dtheta_k."""
+    return {"(30)": A < 1, "(31)": a_f * B < 0, "(32)": -a_f * B - 2 * A < 2}
+
+
+def eigen_sweep(params, gammas_deg) -> dict:
+    """Fig. 8: max|lambda| of the finite-difference J_f along the slope angle."""
+    out = {"gamma_deg": np.asarray(gammas_deg), "max_abs_eig": [], "min_abs_eig": [], "max_abs_eig_sym": []}
+    for gd in gammas_deg:
+        par = dict(params, gamma=math.radians(gd))
+        xf = np.array(fp.fixed_point(par))
+        smap = SimulatedMap(par)
+        J = smap.jacobian_fd(xf)
+        lam = np.abs(np.linalg.eigvals(J))
+        Js = symbolic_jacobian(xf, smap.step(xf).flight_time, par)
+        out["max_abs_eig"].append(lam.max())
+        out["min_abs_eig"].append(lam.min())
+        out["max_abs_eig_sym"].append(np.abs(np.linalg.eigvals(Js)).max())
+    return {k: np.asarray(v) for k, v in out.items()}
+
+
+def speed_curve(params, gammas_deg) -> np.ndarray:
+    """Fig. 7: mean speed (22) of the fixed point, m/s, along the slope angle."""
+    cf = fp.derive()
+    return np.array([fp.evaluate(cf.mean_speed, dict(params, gamma=math.radians(gd))) for gd in gammas_deg])
+
+
+def passive_run(params, perturbation, max_steps, upright_limit_deg, dt=0.002):
+    """Simulated Fig. 6: passive running from the perturbed fixed point.
+
+    Returns the trajectory and the number of steps whose posture at collision
+    stays within ``upright_limit_deg`` of vertical.
+    """
+    xf = np.array(fp.fixed_point(params))
+    xf[0] += perturbation
+    sim = _simulator()
+    p = sim.model.parameter_vector(params)
+    tr = sim.simulate(fp.full_state(*xf, params), p, max_events=max_steps, max_interval=5.0, dt_out=dt)
+    postures = []
+    for ev in tr.events:
+        if ev.name == "fall":
+            break
+        out = dict(zip([o.name for o in sim.model.outputs], sim.num.outputs(ev.t, ev.x_plus, ev.d_plus, p)))
+        postures.append(out["theta_contact"] + params["gamma"])  # 0 = vertical
+    survived = 0
+    for phi in postures:
+        if abs(math.degrees(phi)) > upright_limit_deg:
+            break
+        survived += 1
+    return tr, np.array(postures), survived
