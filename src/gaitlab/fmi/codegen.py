@@ -19,7 +19,7 @@ from sympy.printing.c import C99CodePrinter
 from ..core.hybrid import HybridModel, t
 from .variables import fmu_variables
 
-_PRINTER = C99CodePrinter({"standard": "C99"})
+_PRINTER = C99CodePrinter()
 
 
 def _symbol_map(model: HybridModel) -> dict[sp.Symbol, sp.Symbol]:
@@ -78,6 +78,7 @@ def generate_header(model: HybridModel) -> str:
         lines += [f"#define GL_{key} {n}", f"#define GL_{key}1 {max(n, 1)}"]
     lines += [f"#define GL_NMODES {len(model.modes)}", f"#define GL_NVARS {n_vars}",
               f"#define GL_DEFAULT_TOLERANCE {model.default_tolerance!r}",
+              f"#define GL_MAX_STEP {float(getattr(model, 'max_step', 0.0) or 0.0)!r}",
               '#include "gl_model_api.h"', "#endif", ""]
     return "\n".join(lines)
 

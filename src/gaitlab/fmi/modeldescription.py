@@ -95,7 +95,7 @@ def fmi2_xml(model: HybridModel, stop_time: float | None = None) -> str:
         "generationTool": "gaitlab.fmi", "numberOfEventIndicators": str(len(model.events))})
     common = {"modelIdentifier": ident, "canGetAndSetFMUstate": "true", "canSerializeFMUstate": "true",
               "canNotUseMemoryManagementFunctions": "true"}
-    for tag, extra in (("ModelExchange", {"needsCompletedIntegratorStep": "true"}),
+    for tag, extra in (("ModelExchange", {"completedIntegratorStepNotNeeded": "false"}),
                        ("CoSimulation", {"canHandleVariableCommunicationStepSize": "true"})):
         el = ET.SubElement(root, tag, {**common, **extra})
         files = ET.SubElement(el, "SourceFiles")

@@ -14,7 +14,7 @@ from ..core.hybrid import HybridModel
 
 # kinds: how the C layer reads or writes a variable (values of gl_kind in gl_model.h)
 KINDS = ("TIME", "PARAM", "STATE", "DER", "DISCRETE", "MODE", "OUTPUT",
-         "EVENT_COUNT", "LAST_EVENT_TIME", "INDICATOR")
+         "EVENT_COUNT", "LAST_EVENT_TIME", "INDICATOR", "X_AFTER_EVENT")
 
 #: names of the variables the C layer adds to every model
 MODE, EVENT_COUNT, LAST_EVENT_TIME = "mode", "event_count", "last_event_time"
@@ -48,7 +48,8 @@ def c_name(name: str) -> str:
 def fmu_variables(model: HybridModel) -> list[FmuVariable]:
     """Every FMU variable of ``model`` in value-reference order."""
     taken = {v.name for v in model.all_variables()}
-    clash = taken & {"time", MODE, EVENT_COUNT, LAST_EVENT_TIME}
+    reserved = {"time", MODE, EVENT_COUNT, LAST_EVENT_TIME} | {f"{st.name}_after_last_event" for st in model.states}
+    clash = taken & reserved
     if clash:
         raise ValueError(f"model {model.name}: variable names {sorted(clash)} are reserved by the FMU layer")
     out: list[FmuVariable] = []
@@ -80,6 +81,10 @@ def fmu_variables(model: HybridModel) -> list[FmuVariable]:
     add(name=LAST_EVENT_TIME, type="Real", kind="LAST_EVENT_TIME", index=0, causality="output",
         variability="discrete", initial="calculated", start=None, unit="s",
         description="time of the last event (impact); 0 before the first")
+    for i, st in enumerate(model.states):
+        add(name=f"{st.name}_after_last_event", type="Real", kind="X_AFTER_EVENT", index=i, causality="output",
+            variability="discrete", initial="calculated", start=None, unit=st.unit,
+            description=f"{st.name} just after the last event (its start value before the first)")
     for i, ev in enumerate(model.events):
         add(name=f"indicator_{ev.name}", type="Real", kind="INDICATOR", index=i, causality="local",
             variability="continuous", initial="calculated", start=None, unit="",

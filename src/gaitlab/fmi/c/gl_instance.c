@@ -111,6 +111,7 @@ int gl_get_real(gl_instance *inst, const char *fn, unsigned int vr, double *valu
     case GL_STATE: *value = s->x[v->index]; break;
     case GL_DISCRETE: *value = s->d[v->index]; break;
     case GL_LAST_EVENT_TIME: *value = s->last_event_time; break;
+    case GL_X_AFTER_EVENT: *value = s->x_after_event[v->index]; break;
     case GL_DER: {
         double dx[GL_NX1];
         char msg[256];
@@ -221,6 +222,7 @@ int gl_exit_init(gl_instance *inst, const char *fn)
                    gl_params[i].name, s->p[i]);
             return GL_S_ERROR;
         }
+    memcpy(s->x_after_event, s->x, sizeof s->x);
     gl_update_indicators(s);
     inst->v.phase = inst->iface == GL_IF_ME ? GL_PH_EVENT : GL_PH_STEP;
     return GL_S_OK;

@@ -38,6 +38,7 @@ void gl_init(gl_state *s)
 {
     memset(s, 0, sizeof *s);
     memcpy(s->x, gl_x_start, sizeof s->x);
+    memcpy(s->x_after_event, gl_x_start, sizeof s->x);
     memcpy(s->d, gl_d_start, sizeof s->d);
     for (int i = 0; i < GL_NP; i++) s->p[i] = gl_params[i].start;
     s->mode = gl_start_mode;
@@ -45,6 +46,7 @@ void gl_init(gl_state *s)
     s->rtol = GL_DEFAULT_TOLERANCE;
     s->atol = GL_DEFAULT_TOLERANCE;
     s->event_tol = 1e-12;
+    s->hmax = GL_MAX_STEP;  /* the model's max_step: no pair of zero crossings is stepped over */
 }
 
 int gl_solve_dense(int n, double *a, double *b)
@@ -130,6 +132,7 @@ int gl_fire(gl_state *s, int ev, gl_event_fn cb, void *user)
     s->event_count++;
     s->last_event_time = s->t;
     s->last_event = ev;
+    memcpy(s->x_after_event, s->x, sizeof s->x);
     s->h = 0.0;
     if (gl_event_terminal[ev]) s->terminated = 1;
     gl_update_indicators(s);

@@ -21,6 +21,7 @@ typedef struct {
     int terminated;           /* a terminal event fired: frozen */
     long event_count;
     double last_event_time;
+    double x_after_event[GL_NX1]; /* states just after the last event */
     int last_event;           /* index of the last event, -1: none */
     double rtol, atol;        /* integration tolerances */
     double h;                 /* next step size (0: choose) */

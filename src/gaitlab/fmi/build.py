@@ -1,0 +1,91 @@
+"""Build binary FMUs (FMI 2.0 and 3.0, ME + CS, sources included) and the C API library.
+
+Every FMU is the generated model C (:mod:`gaitlab.fmi.codegen`) plus the
+shared C layer in ``gaitlab/fmi/c`` compiled by the system C compiler (``cc``,
+or ``$CC``) against the FMI headers that fmpy ships.
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import tempfile
+import zipfile
+from pathlib import Path
+
+import fmpy
+
+from ..core.hybrid import HybridModel
+from .codegen import generate_header, generate_source
+from .modeldescription import SOURCES, build_description_xml, fmi2_xml, fmi3_xml, model_identifier
+
+C_DIR = Path(__file__).parent / "c"
+FMI_HEADERS = Path(fmpy.__file__).parent / "c-code"
+SHARED = ("gl_model_api.h", "gl_solver.h", "gl_solver.c", "gl_instance.h", "gl_instance.c", "gl_api.h", "gl_api.c")
+WRAPPER = {2: "fmi2.c", 3: "fmi3.c"}
+PLATFORM = {2: "linux64", 3: "x86_64-linux"}
+CFLAGS = ["-std=c99", "-O2", "-fPIC", "-Wall", "-Wextra", "-Werror", "-fvisibility=default"]
+SANITIZE = ["-fsanitize=address,undefined", "-fno-sanitize-recover=undefined", "-fno-omit-frame-pointer", "-g", "-O1"]
+
+
+def write_sources(model: HybridModel, fmi_version: int, dest: Path) -> list[Path]:
+    """Write the generated and the shared C sources of one FMU into ``dest``."""
+    dest.mkdir(parents=True, exist_ok=True)
+    (dest / "gl_model.h").write_text(generate_header(model))
+    (dest / "gl_model.c").write_text(generate_source(model))
+    for name in (*SHARED, WRAPPER[fmi_version]):
+        shutil.copyfile(C_DIR / name, dest / name)
+    if fmi_version == 3:
+        (dest / "buildDescription.xml").write_text(build_description_xml(model))
+    return [dest / f for f in (*SOURCES, WRAPPER[fmi_version])]
+
+
+def compile_shared(sources: list[Path], include: list[Path], out: Path, sanitize: bool = False) -> None:
+    cc = os.environ.get("CC", "cc")
+    flags = CFLAGS + (SANITIZE if sanitize else [])
+    cmd = [cc, *flags, "-shared", *[f"-I{p}" for p in include], *map(str, sources), "-o", str(out), "-lm"]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    if res.returncode != 0:
+        raise RuntimeError(f"C compilation failed ({' '.join(cmd)}):\n{res.stderr}")
+
+
+def build_fmu(model: HybridModel, fmi_version: int, out: Path, sanitize: bool = False,
+              stop_time: float | None = None) -> Path:
+    """Build ``out`` (a .fmu) for ``model`` in FMI ``fmi_version`` (2 or 3)."""
+    if fmi_version not in (2, 3):
+        raise ValueError(f"fmi_version = {fmi_version!r}; valid: 2 or 3")
+    ident = model_identifier(model)
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        root = Path(tmp)
+        sources = write_sources(model, fmi_version, root / "sources")
+        xml = fmi2_xml(model, stop_time) if fmi_version == 2 else fmi3_xml(model, stop_time)
+        (root / "modelDescription.xml").write_text(xml)
+        binary = root / "binaries" / PLATFORM[fmi_version] / f"{ident}.so"
+        binary.parent.mkdir(parents=True)
+        compile_shared(sources, [root / "sources", FMI_HEADERS], binary, sanitize)
+        tmp_out = out.with_suffix(".fmu.tmp")
+        with zipfile.ZipFile(tmp_out, "w", zipfile.ZIP_DEFLATED) as zf:
+            for path in sorted(root.rglob("*")):
+                if path.is_file():
+                    info = zipfile.ZipInfo(str(path.relative_to(root)), date_time=(1980, 1, 1, 0, 0, 0))
+                    info.compress_type = zipfile.ZIP_DEFLATED
+                    info.external_attr = 0o644 << 16
+                    zf.writestr(info, path.read_bytes())
+        tmp_out.replace(out)
+    return out
+
+
+def build_library(model: HybridModel, out: Path, sanitize: bool = False) -> Path:
+    """The gl_simulate C API of ``model`` as a shared library (no FMI wrapper)."""
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        src = Path(tmp)
+        (src / "gl_model.h").write_text(generate_header(model))
+        (src / "gl_model.c").write_text(generate_source(model))
+        for name in SHARED:
+            shutil.copyfile(C_DIR / name, src / name)
+        compile_shared([src / "gl_model.c", src / "gl_solver.c", src / "gl_api.c"], [src], out, sanitize)
+    return out

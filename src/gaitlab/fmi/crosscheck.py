@@ -1,0 +1,174 @@
+"""Cross-check the FMUs against the Python reference simulator.
+
+The reference is :class:`gaitlab.core.simulate.Simulator` on the same
+HybridModel and scenario (``fmu_scenario()`` of the model's module).  Every
+importer run (fmpy ME with CVode, fmpy CS with our solver, fmi-sim ME/CS)
+records ``event_count``, ``last_event_time`` and ``<state>_after_last_event``
+on a fine output grid; each increment of ``event_count`` is one event, whose
+time and post-event state are compared, event by event, with the reference.
+
+Tolerances (stated, per interface): an event time within ``time_tol`` seconds
+and every post-event state within ``state_tol * max(1, |x|)``.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..core.hybrid import HybridModel
+from ..core.simulate import Simulator
+from .registry import load_model, scenario
+from .variables import EVENT_COUNT, LAST_EVENT_TIME
+
+#: stated tolerances: (event time in s, post-event state relative to max(1, |x|))
+TOLERANCES = {"cs": (1e-8, 1e-7), "me": (1e-6, 1e-5)}
+FMU_TOLERANCE = 1e-10  # the FMUs' relative tolerance in every cross-check
+
+
+@dataclass
+class EventSeries:
+    t: np.ndarray  # event times
+    x_plus: np.ndarray  # post-event states, shape (n, nx)
+    missed: int = 0  # output intervals with more than one event
+
+
+@dataclass
+class Comparison:
+    importer: str
+    interface: str
+    fmi_version: int
+    n_reference: int
+    n_fmu: int
+    n_compared: int
+    max_dt: float
+    max_dx: float
+    time_tol: float
+    state_tol: float
+    missed: int
+    passed: bool
+    message: str = ""
+    first_times: list = field(default_factory=list)
+
+
+def start_vectors(model: HybridModel, sc: dict) -> tuple[list[float], list[float], list[float]]:
+    start = dict(sc["start"])
+    unknown = set(start) - {s.name for s in model.states} - {d.name for d in model.discretes}
+    if unknown:
+        raise KeyError(f"scenario of {model.name}: unknown start variables {sorted(unknown)}")
+    x0 = [float(start.get(s.name, s.start)) for s in model.states]
+    d0 = [float(start.get(d.name, d.start)) for d in model.discretes]
+    return x0, d0, model.parameter_vector(sc["parameters"])
+
+
+def reference_events(model: HybridModel, sc: dict) -> EventSeries:
+    x0, d0, p = start_vectors(model, sc)
+    traj = Simulator(model).simulate(x0, p, d0=d0, t_end=float(sc["stop_time"]))
+    return EventSeries(np.array([e.t for e in traj.events]), np.array([e.x_plus for e in traj.events]).reshape(-1, len(x0)))
+
+
+def events_from_samples(model: HybridModel, rows: dict[str, np.ndarray]) -> EventSeries:
+    """Events from sampled ``event_count``, ``last_event_time`` and post-event states."""
+    count = np.asarray(rows[EVENT_COUNT], dtype=float)
+    jumps = np.flatnonzero(np.diff(count) > 0) + 1
+    inc = np.diff(count)[jumps - 1]
+    names = [f"{s.name}_after_last_event" for s in model.states]
+    t = np.asarray(rows[LAST_EVENT_TIME], dtype=float)[jumps]
+    x = np.column_stack([np.asarray(rows[nm], dtype=float)[jumps] for nm in names]) if len(jumps) else np.zeros((0, len(names)))
+    return EventSeries(t, x, int(np.sum(inc > 1)))
+
+
+def recorded_outputs(model: HybridModel) -> list[str]:
+    return [EVENT_COUNT, LAST_EVENT_TIME] + [f"{s.name}_after_last_event" for s in model.states]
+
+
+def compare(model: HybridModel, ref: EventSeries, got: EventSeries, importer: str, interface: str,
+            fmi_version: int, min_events: int) -> Comparison:
+    time_tol, state_tol = TOLERANCES["cs" if interface == "cs" else "me"]
+    n = min(len(ref.t), len(got.t))
+    dt = np.abs(ref.t[:n] - got.t[:n])
+    dx = np.abs(ref.x_plus[:n] - got.x_plus[:n]) / np.maximum(1.0, np.abs(ref.x_plus[:n]))
+    max_dt = float(dt.max()) if n else float("nan")
+    max_dx = float(dx.max()) if n else float("nan")
+    msgs = []
+    if len(ref.t) != len(got.t):
+        msgs.append(f"event counts differ: reference {len(ref.t)}, FMU {len(got.t)}")
+    if n < min_events:
+        msgs.append(f"only {n} events compared, need {min_events}")
+    if got.missed:
+        msgs.append(f"{got.missed} output intervals held more than one event")
+    if n and (max_dt > time_tol or max_dx > state_tol):
+        msgs.append(f"differences exceed the tolerance (time {max_dt:.3g} > {time_tol:g} or state {max_dx:.3g} > {state_tol:g})")
+    return Comparison(importer, interface, fmi_version, len(ref.t), len(got.t), n, max_dt, max_dx, time_tol,
+                      state_tol, got.missed, not msgs, "; ".join(msgs), [float(v) for v in got.t[:3]])
+
+
+def output_interval(ref: EventSeries, stop_time: float) -> float:
+    """Sampling fine enough that every output interval holds at most one event."""
+    gaps = np.diff(np.concatenate([[0.0], ref.t]))
+    smallest = float(gaps[gaps > 0].min()) if np.any(gaps > 0) else stop_time
+    return min(stop_time / 500.0, smallest / 4.0)
+
+
+def run_fmpy(model: HybridModel, sc: dict, fmu: Path, interface: str, interval: float) -> EventSeries:
+    import fmpy
+
+    start = {**sc["start"], **sc["parameters"]}
+    kw = dict(fmi_type="CoSimulation" if interface == "cs" else "ModelExchange", start_time=0.0,
+              stop_time=float(sc["stop_time"]), output_interval=interval, relative_tolerance=FMU_TOLERANCE,
+              start_values=start, output=recorded_outputs(model), record_events=True)
+    if interface == "me":
+        kw["solver"] = "CVode"
+    res = fmpy.simulate_fmu(str(fmu), **kw)
+    return events_from_samples(model, {nm: res[nm] for nm in res.dtype.names})
+
+
+def crosscheck_fmpy(name: str, fmus: dict[int, Path]) -> list[Comparison]:
+    model, sc = load_model(name), scenario(name)
+    ref = reference_events(model, sc)
+    interval = output_interval(ref, float(sc["stop_time"]))
+    out = []
+    for version, fmu in sorted(fmus.items()):
+        for interface in ("me", "cs"):
+            got = run_fmpy(model, sc, fmu, interface, interval)
+            out.append(compare(model, ref, got, "fmpy", interface, version, int(sc["min_events"])))
+    return out
+
+
+def write_report(name: str, results: list[Comparison], json_path: Path, md_path: Path) -> None:
+    json_path.parent.mkdir(parents=True, exist_ok=True)
+    data = {"model": name, "passed": all(r.passed for r in results),
+            "tolerances": {k: {"event_time_s": a, "post_event_state_rel": b} for k, (a, b) in TOLERANCES.items()},
+            "fmu_relative_tolerance": FMU_TOLERANCE, "comparisons": [asdict(r) for r in results]}
+    json_path.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    lines = [f"# FMU cross-check: {name}", "",
+             "Events of each FMU against the Python reference (scipy DOP853, rtol 1e-11, Brent event location), "
+             f"event by event. FMU relative tolerance {FMU_TOLERANCE:g}.", "",
+             "| importer | FMI | interface | events ref/FMU | max abs event-time difference (s) | "
+             "max rel post-event state difference | tolerance (s, rel) | verdict |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in results:
+        verdict = "pass" if r.passed else f"FAIL: {r.message}"
+        lines.append(f"| {r.importer} | {r.fmi_version}.0 | {r.interface.upper()} | {r.n_reference}/{r.n_fmu} | "
+                     f"{r.max_dt:.3g} | {r.max_dx:.3g} | {r.time_tol:g}, {r.state_tol:g} | {verdict} |")
+    md_path.write_text("\n".join(lines) + "\n")
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description="cross-check a model's FMUs in fmpy against the Python reference")
+    ap.add_argument("model")
+    ap.add_argument("--fmu2", type=Path)
+    ap.add_argument("--fmu3", type=Path)
+    ap.add_argument("--json", type=Path, required=True)
+    ap.add_argument("--md", type=Path, required=True)
+    args = ap.parse_args(argv)
+    fmus = {v: p for v, p in ((2, args.fmu2), (3, args.fmu3)) if p is not None}
+    results = crosscheck_fmpy(args.model, fmus)
+    write_report(args.model, results, args.json, args.md)
+    for r in results:
+        print(f"{args.model} fmpy FMI{r.fmi_version} {r.interface}: {r.n_compared} events, max dt {r.max_dt:.3g} s, "
+              f"max dx {r.max_dx:.3g} -> {'pass' if r.passed else 'FAIL ' + r.message}")
+    return 0 if all(r.passed for r in results) else 1
