@@ -133,8 +133,14 @@ class Simulator:
                 cands = sorted((sol.t_events[k][0], k) for k in range(len(active)) if len(sol.t_events[k]))
                 t_hit = cands[0][0]
                 same = [k for tk, k in cands if tk - t_hit <= 1e-12 * max(1.0, abs(t_hit))]
-                k = next((k for k in same if num.guard(active[k], t_hit, sol.y_events[k][0], d, p)), same[0])
-                hit = (t_hit, active[k], sol.y_events[k][0])
+                # scipy keeps only the first of simultaneous terminal events: add those
+                # sharing the hit's indicator value (the same indicator expression)
+                y_hit, z_hit = sol.y_events[same[0]][0], num.indicator(active[same[0]], t_hit, sol.y_events[same[0]][0], d, p)
+                same += [k for k in range(len(active)) if k not in same
+                         and num.indicator(active[k], t_hit, y_hit, d, p) == z_hit]
+                same.sort()
+                k = next((k for k in same if num.guard(active[k], t_hit, y_hit, d, p)), same[0])
+                hit = (t_hit, active[k], y_hit)
             t_stop = sol.t[-1] if hit is None else hit[0]
             self._record(sol, tt, t_stop, dt_out, ts, xs, ms, ds, mode, d)
             if hit is None:
