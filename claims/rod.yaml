@@ -1,0 +1,147 @@
+# Published values of Miyamoto et al. -- comparison targets only (see claims/README.md).
+paper:
+  key: rod
+  title: "A Study of Bouncing Rod Dynamics Aiming at Passive Running"
+  authors: "H. Miyamoto, A. Sano, Y. Ikemata, S. Maruyama, H. Fujimoto (Nagoya Institute of Technology)"
+claims:
+  - id: rod.eq19_theta_f
+    statement: "fixed-point posture theta_f+ = -gamma, at the running bar on 18.5 deg (printed formula evaluated)"
+    source: "Eq. (19), Sec. IV-C"
+    kind: formula
+    printed: "-gamma"
+    unit: rad
+    tol: {abs: 1.0e-7}
+  - id: rod.eq20_dtheta_f
+    statement: "fixed-point angular velocity after collision"
+    source: "Eq. (20), Sec. IV-C"
+    kind: formula
+    printed: "sqrt((1 - e)*pi*g/(2*(1 + e)*l*tan(gamma)))"
+    unit: rad/s
+    tol: {rel: 1.0e-7}
+  - id: rod.eq21_Ldot_f
+    statement: "fixed-point axial velocity after collision"
+    source: "Eq. (21), Sec. IV-C"
+    kind: formula
+    printed: "sqrt(2*e**2*pi*l*g*tan(gamma)/((1 + e)*(1 - e)))"
+    unit: m/s
+    tol: {rel: 1.0e-6}
+  - id: rod.eq22_mean_speed
+    statement: "mean speed of the fixed point along the slope"
+    source: "Eq. (22), Sec. IV-C"
+    kind: formula
+    printed: "sqrt((1 - e)*pi*l*g/((1 + e)*sin(2*gamma)))"
+    unit: m/s
+    tol: {rel: 1.0e-7}
+  - id: rod.a_f
+    statement: "a_f of the simplified Jacobian (27)-(29)"
+    source: "Sec. V-B, below Eq. (28)"
+    kind: formula
+    printed: "M*l*pi*g/(M*l**2 + I)*sqrt(2*(1 + e)*l*tan(gamma)/((1 - e)*pi*g))"
+    unit: "1/s"
+    tol: {rel: 1.0e-2}
+  - id: rod.eq27
+    statement: "d(dtheta_{k+1})/d(theta_k) = a_f d(theta_{k+1})/d(theta_k) holds for the full map (relative deviation below 1%)"
+    source: "Eq. (27)"
+    kind: bool
+    value: true
+  - id: rod.eq28
+    statement: "d(dtheta_{k+1})/d(dtheta_k) = a_f d(theta_{k+1})/d(dtheta_k) + 1 holds for the full map (relative deviation below 1%)"
+    source: "Eq. (28)"
+    kind: bool
+    value: true
+  - id: rod.experiment_speed
+    statement: "measured belt speed 14.5 km/h at 18.5 deg 'corresponds with the theoretical value'"
+    source: "Sec. III-B, Sec. IV-C, Fig. 7"
+    kind: number
+    value: 14.5
+    unit: km/h
+    tol: {rel: 0.1}
+  - id: rod.gamma_min_treadmill
+    statement: "the slope must exceed 16 deg, or the fixed point's speed exceeds the treadmill's limit"
+    source: "Sec. IV-C, Fig. 7"
+    kind: number
+    value: 16.0
+    unit: deg
+    tol: {abs: 0.5}
+  - id: rod.hmax_peak
+    statement: "H_max is largest at theta- = -35 deg"
+    source: "Sec. II-C, Fig. 4"
+    kind: number
+    value: -35.0
+    unit: deg
+    tol: {abs: 2.5}
+  - id: rod.jump_peak_near_zero
+    statement: "the jump distance is largest for theta- near zero"
+    source: "Sec. II-C, Fig. 4"
+    kind: number
+    value: 0.0
+    unit: deg
+    tol: {abs: 10.0}
+  - id: rod.posture_vertical
+    statement: "at the fixed point the posture at collision is vertical (theta+ + gamma = 0)"
+    source: "Sec. IV-B, IV-C; Sec. III-B (experiment: almost vertical)"
+    kind: bool
+    value: true
+  - id: rod.unstable
+    statement: "max|lambda| of J_f is larger than one: the fixed point is unstable"
+    source: "Sec. V-A, Fig. 8"
+    kind: bool
+    value: true
+  - id: rod.instability_decreases
+    statement: "max|lambda| decreases as the slope angle increases"
+    source: "Sec. V-A, Fig. 8"
+    kind: bool
+    value: true
+  - id: rod.eigenvalue_near_zero
+    statement: "one eigenvalue of J_f is almost zero"
+    source: "Sec. V-B"
+    kind: bool
+    value: true
+  - id: rod.outside_region
+    statement: "the fixed point lies outside the stability region (30)-(32)"
+    source: "Sec. V-C, Fig. 9"
+    kind: bool
+    value: true
+  - id: rod.region_exists
+    statement: "the stability region (30)-(32) is not empty"
+    source: "Sec. V-C, Fig. 9"
+    kind: bool
+    value: true
+  - id: rod.nine_steps
+    statement: "passive running succeeded for 9 steps (experiment)"
+    source: "Sec. III-B"
+    kind: number
+    value: 9
+    unit: steps
+    tol: {abs: 0}
+  - id: rod.experiment_point
+    statement: "experimental point of Fig. 7 (for the figure's comparison overlay)"
+    source: "Sec. III-B"
+    kind: overlay
+    gamma_deg: 18.5
+    speed_kmh: 14.5
+errata:
+  - id: rod.eq34_35
+    equation: "(34)-(35)"
+    printed: "xdot_k+ = l thetadot_k+ cos(theta_k+ + gamma),  ydot_k+ = -l thetadot_k+ sin(theta_k+ + gamma)"
+    correct: "xdot_k+ = Ldot_k+ sin(theta_k+ + gamma) + l thetadot_k+ cos(theta_k+ + gamma),  ydot_k+ = Ldot_k+ cos(theta_k+ + gamma) - l thetadot_k+ sin(theta_k+ + gamma)"
+    effect: "The printed velocities drop the axial rebound Ldot+ = -e Ldot-; they contradict (16) (at the fixed point ydot+ = Ldot+, not 0). (38), and with it (27)-(29) and a_f, inherit the approximation: they hold to O(Ldot+/(l thetadot+)); at e = 0.001 the exact Jacobian deviates from (27) by about 0.1 % (see rod.eq27)."
+    checked_by: "tests/test_rod_symbolic.py::test_post_collision_velocity_has_axial_term"
+  - id: rod.text_eq13
+    equation: "text after (14)"
+    printed: "Equation (13) means that the posture at collision is vertical"
+    correct: "Equation (14) means that the posture at collision is vertical"
+    effect: "Reference only: (13) is the condition, (14) its consequence."
+    checked_by: "notebooks/rod.py (derivation of (14) from (13))"
+  - id: rod.eq30
+    equation: "(30)"
+    printed: "d theta_{k+1}/d theta_k < 1"
+    correct: "-1 < d theta_{k+1}/d theta_k < 1 (|det J| < 1; the lower bound follows from (31) and (32))"
+    effect: "None on the region: with (31) and (32), (30) as printed gives the same set as the full Jury conditions."
+    checked_by: "tests/test_rod_symbolic.py::test_jury_conditions_equal_30_32"
+  - id: rod.notation_L
+    equation: "(2)"
+    printed: "L is length of the bar"
+    correct: "L-dot is the speed of the centre of mass along the bar, away from the contact end; the bar's length is 2l"
+    effect: "Notation only."
+    checked_by: "src/gaitlab/rod/model.py (axial_velocity)"
