@@ -1,0 +1,58 @@
+# SLIP hopper with an upper body: H. Lee and J. Oh, "Hopping system control with
+# an approximated dynamics model and upper-body motion", JMST 29(11) 4891-4900, 2015.
+# Table 1 and the published inputs of Table 2 / Sec. 5.1, with units and sources;
+# every input the paper leaves unspecified is listed under `choices`.
+hopper:
+  plant:
+    m1: {value: 4.09, unit: kg, source: "Table 1 (leg mass)"}
+    m2: {value: 12.3, unit: kg, source: "Table 1 (torso mass)"}
+    J1: {value: 0.103, unit: kg m^2, source: "Table 1 (leg inertia)"}
+    J2: {value: 0.101, unit: kg m^2, source: "Table 1 (torso inertia)"}
+    l0: {value: 0.291, unit: m, source: "Table 1 (spring length; OCR '0.29 lm')"}
+    l1: {value: 0.424, unit: m, source: "Table 1 (leg length)"}
+    K: {value: 8000.0, unit: N/m, source: "Table 1 (spring constant)"}
+    g: {value: 9.8, unit: m/s^2, source: "Table 1"}
+    dd0: {value: 1.5, unit: m/s, source: "Table 1 (radial velocity at touch-down)"}
+  published_inputs:            # the gains of Sec. 5.1 and Table 2 (inputs of the table)
+    c_f: {value: [0.0, 0.0, -0.1, 0.0], source: "Sec. 5.1 'c_f = [0 0 -0.1]' (4th entry 0: choice c_f_length)"}
+    c_s: {value: [0.0, 0.0, 0.0, 0.0], source: "Sec. 5.1"}
+    gaits:
+      hold: {K_s: [0.0, 0.0, 0.0, 0.0], K_f: [4.69, 1.00, 0.38, 1.36]}
+      mirror: {K_s: [0.0, 0.0, -2.0, 0.0], K_f: [2.74, 0.55, -0.19, 1.55]}
+      double: {K_s: [0.0, 0.0, -3.0, 0.0], K_f: [2.18, 0.95, -0.24, 0.74]}
+      upright: {K_s: [0.0, 0.0, -1.0, 0.0], K_f: [2.85, 0.60, 0.0, 1.02]}
+  controller:
+    kp: {value: 400.0, unit: 1/s^2, source: "choice joint_tracking"}
+    kd: {value: 40.0, unit: 1/s, source: "choice joint_tracking"}
+    sigma_f: {value: 0.9, unit: "1", source: "choice swing_duration"}
+    sigma_s: {value: 0.95, unit: "1", source: "choice swing_duration"}
+  simulation:
+    hops: 30                   # hops simulated per gait (Figs. 4-7)
+    perturbation: [0.01, 0.0, 0.05, 0.0]   # added to the fixed point z* = [th1, th1d, th2, dd] at lift-off
+    fd_step: 1.0e-6            # finite-difference step of the return-map Jacobian
+    dt_out: 0.002              # s, sampling of the plotted trajectories
+  choices:
+    - id: geometry
+      text: "Toe at the origin in stance; the spring d runs from the toe to the lower end of the leg body (length l1, COM at l1/2); the torso COM is on the hip at d + l1, so its orientation th1 + th2 carries only J2.  This is the geometry the appendix's mass matrix (2) and flight inertia (4) imply."
+    - id: liftoff_at_l0
+      text: "Lift-off when the spring returns to its limit d = l0 (the 'leg length is limited'); the leg is locked at l0 in flight.  All masses move radially with d', so lift-off is continuous (Eq. (3))."
+    - id: touchdown_rigid_joint
+      text: "Touch-down is plastic at the toe; the spring transmits no impulse (d'+ = radial COM velocity) and the joint is rigid during the impact (th2'+ = th2'-, as Eq. (5) prints); angular momentum about the toe is conserved."
+    - id: joint_tracking
+      text: "The upper-body trajectory (7) is enforced by computed torque, th2'' = th2''_ref + kd e' + kp e (kp = 400 1/s^2, kd = 40 1/s); with a zero initial error the tracking is exact and the joint torque is an output."
+    - id: swing_duration
+      text: "The swing of (7) lasts sigma_f * 2 yd_lo / g in flight (sigma_f = 0.9) and sigma_s * t_s in stance (sigma_s = 0.95), t_s the stance time of the approximate radial motion of (9) at the touch-down d'; the swing ends shortly before the predicted transition so that th2' = 0 there, as Sec. 2.1.2 assumes."
+    - id: energy_regulation
+      text: "Energy regulation (8): at maximum compression a constant thrust f = (E_ref - E)/(l0 - d) is applied until lift-off; E is the full mechanical energy and E_ref = M g r_c + M dd0^2 / 2 (a vertical hop touching down with radial speed dd0)."
+    - id: feedback_timing
+      text: "Delta theta_2f = K_f (xbar_f + c_f) is computed from the state just after lift-off, Delta theta_2s = K_s (x_s^- + c_s) from the state just after touch-down, as (14) writes them."
+    - id: c_f_length
+      text: "c_f is printed with three entries '[0 0 -0.1]'; it is read as [0, 0, -0.1, 0] on xbar_f = [th1, th1d, th2, xd].  Only the scalar u0 = K_f c_f enters the controller."
+    - id: vertical_constraint
+      text: "In the paper's linear maps yd_lo is not a state (Sec. 5.1: 'the vertical velocity is constrained by total energy control'); it is fixed either by the energy E_ref (published inputs) or to the value under test (inverse problem)."
+    - id: stance_approximation
+      text: "Stance map (9): radial motion d = -A sin(w t - phi) + B with w = sqrt(K/M), B = l0 - M g/K, t_s = (pi + 2 phi)/w; leg rotation from the angular momentum about the toe with 1/I(d) to first order in d - l0; gravity by one Picard step of th1'' = (g M r_c / I_s) th1 (the '1grav' terms); dd_lo = -dd_td."
+    - id: fall
+      text: "A hop is a fall (terminal event) when |th1| exceeds 60 deg."
+    - id: kf_rule
+      text: "K_f by pole placement on the reduced map (15) with K_s fixed: all poles at 0 (dead-beat, the reading of 'cancels out the initial condition'); also tried: discrete LQR (Q = I, R = 1) of Sec. 4.1.1.2.  Evaluated at the fixed point, recursively (Sec. 3.3.1)."

@@ -1,0 +1,100 @@
+"""Return maps of the full nonlinear closed-loop hopper (the HybridModel).
+
+The section is lift-off.  Its coordinates are the stance state just before
+lift-off, z = [th1, th1d, th2, dd] (x_s^+ of (9)); the flight state after lift-off
+follows from it by (3)/(10).  (The paper's xbar_f = [th1, th1d, th2, xd] is
+degenerate at th1 = 0, where xd = r_c th1d: see the notebook.)
+"""
+from __future__ import annotations
+
+from functools import cached_property
+
+import numpy as np
+
+from ..core.simulate import Simulator
+from . import model as H
+
+SECTION_Z = ["th1", "dth1", "th2", "dd"]
+
+
+class FullHopper:
+    """The closed-loop model at one parameter set, with its lift-off return map."""
+
+    def __init__(self, params: dict | None = None):
+        self.model = H.build_model()
+        self.sim = _simulator()
+        self.params = dict(params or {})
+        self.p = np.array(self.model.parameter_vector(self.params))
+        self.names = [s.name for s in self.model.states]
+        self.dnames = [s.name for s in self.model.discretes]
+
+    @cached_property
+    def _i_liftoff(self):
+        return self.model.event_index("liftoff")
+
+    def stance_state(self, z) -> np.ndarray:
+        th1, dth1, th2, dd = z
+        x = np.zeros(len(self.names))
+        vals = dict(th1=th1, dth1=dth1, th2=th2, dd=dd, d=self.p[self.model.p.index(H.D.l0)])
+        for k, v in vals.items():
+            x[self.names.index(k)] = v
+        return x
+
+    def start_at_liftoff(self, z, t0: float = 0.0):
+        """Flight state and controller discretes just after a lift-off from z (the model's own reset)."""
+        xs = self.stance_state(z)
+        d = np.array([v.start for v in self.model.discretes])
+        d[self.dnames.index("in_stance")] = 1.0
+        return self.sim.num.reset(self._i_liftoff, t0, xs, d, self.p)
+
+    def simulate_hops(self, z, hops: int, dt_out: float | None = None):
+        x0, d0 = self.start_at_liftoff(z)
+        return self.sim.simulate(x0, self.p, d0=d0, mode0=H.FLIGHT_UP, max_events=4 * hops,
+                                 max_interval=2.0, dt_out=dt_out)
+
+    def section_points(self, traj) -> np.ndarray:
+        """z at every lift-off of a trajectory."""
+        pts = []
+        for e in traj.events:
+            if e.name == "liftoff":
+                xm = e.x_minus
+                pts.append([xm[self.names.index(k)] for k in SECTION_Z])
+        return np.array(pts)
+
+    def return_map(self, z) -> np.ndarray:
+        tr = self.simulate_hops(z, 1)
+        pts = self.section_points(tr)
+        if tr.status != "max_events" or len(pts) != 1:
+            raise RuntimeError(f"no next lift-off from z = {list(z)}: status {tr.status} {tr.message}")
+        return pts[0]
+
+    def fixed_point(self, z0, tol: float = 1e-10, max_iter: int = 20, h: float = 1e-6):
+        """Newton on the simulated return map; returns (z*, Jacobian at z*)."""
+        z = np.asarray(z0, float)
+        for _ in range(max_iter):
+            Pz = self.return_map(z)
+            J = self.jacobian(z, h, Pz)
+            step = np.linalg.solve(J - np.eye(len(z)), -(Pz - z))
+            z = z + step
+            if np.max(np.abs(step)) < tol:
+                break
+        return z, self.jacobian(z, h)
+
+    def jacobian(self, z, h: float = 1e-6, Pz=None) -> np.ndarray:
+        """Central finite differences of the return map."""
+        z = np.asarray(z, float)
+        cols = []
+        for i in range(len(z)):
+            e = np.zeros(len(z)); e[i] = h
+            cols.append((self.return_map(z + e) - self.return_map(z - e)) / (2 * h))
+        return np.column_stack(cols)
+
+
+_SIM = None
+
+
+def _simulator() -> Simulator:
+    global _SIM
+    if _SIM is None:
+        _SIM = Simulator(H.build_model())
+    return _SIM
