@@ -1,0 +1,94 @@
+# Miyamoto et al., the bouncing rod: one rule per artefact.
+ROD_CFG = dict(config="config/rod.yaml", schema="workflow/schemas/rod.schema.yaml")
+ROD_ARGS = "--config config/rod.yaml --schema workflow/schemas/rod.schema.yaml"
+ROD_FIGS = ["fig2", "fig4", "fig6", "fig7", "fig8", "fig9"]
+
+
+rule rod_fixed_point:
+    input:
+        **ROD_CFG,
+        code=gaitlab_sources("core", "rod"),
+    output:
+        json="results/rod/fixed_point.json",
+        md="results/rod/fixed_point.md",
+    log:
+        "logs/rod/rod_fixed_point.log",
+    benchmark:
+        "results/benchmarks/rod/rod_fixed_point.tsv"
+    shell:
+        "python -m gaitlab.rod fixed_point {ROD_ARGS} --out results/rod/fixed_point > {log} 2>&1"
+
+
+rule rod_fig2:
+    input:
+        **ROD_CFG,
+        code=gaitlab_sources("core", "rod"),
+    output:
+        png="figures/rod/fig2.png",
+        svg="figures/rod/fig2.svg",
+    log:
+        "logs/rod/rod_fig2.log",
+    benchmark:
+        "results/benchmarks/rod/rod_fig2.tsv"
+    shell:
+        "python -m gaitlab.rod fig2 {ROD_ARGS} --out figures/rod/fig2 > {log} 2>&1"
+
+
+rule rod_figure:
+    input:
+        **ROD_CFG,
+        claims="claims/rod.yaml",
+        code=gaitlab_sources("core", "rod"),
+    output:
+        png="figures/rod/{fig}.png",
+        svg="figures/rod/{fig}.svg",
+        data="results/rod/{fig}.json",
+    wildcard_constraints:
+        fig="fig4|fig6|fig7|fig8|fig9",
+    log:
+        "logs/rod/rod_{fig}.log",
+    benchmark:
+        "results/benchmarks/rod/rod_{fig}.tsv"
+    shell:
+        "python -m gaitlab.rod {wildcards.fig} {ROD_ARGS} --out figures/rod/{wildcards.fig} "
+        "--data {output.data} --claims {input.claims} > {log} 2>&1"
+
+
+rule rod_claims_values:
+    input:
+        **ROD_CFG,
+        claims="claims/rod.yaml",
+        data=expand("results/rod/{name}.json", name=["fixed_point", "fig4", "fig6", "fig7", "fig8", "fig9"]),
+        code=gaitlab_sources("core", "rod"),
+    output:
+        "results/rod/claims_values.json",
+    log:
+        "logs/rod/rod_claims_values.log",
+    benchmark:
+        "results/benchmarks/rod/rod_claims_values.tsv"
+    shell:
+        "python -m gaitlab.rod claims {ROD_ARGS} --claims {input.claims} --results results/rod "
+        "--out {output} > {log} 2>&1"
+
+
+rule rod_notebook:
+    input:
+        notebook="notebooks/rod.py",
+        code=gaitlab_sources("core", "rod"),
+    output:
+        ipynb="results/notebooks/rod.ipynb",
+        html="results/notebooks/rod.html",
+    log:
+        "logs/rod/rod_notebook.log",
+    benchmark:
+        "results/benchmarks/rod/rod_notebook.tsv"
+    shell:
+        "python -m gaitlab.core.notebook {input.notebook} {output.ipynb} {output.html} > {log} 2>&1"
+
+
+ROD_TARGETS = [
+    "results/rod/fixed_point.md",
+    *expand("figures/rod/{fig}.{ext}", fig=ROD_FIGS, ext=["png", "svg"]),
+    "results/rod/claims_values.json",
+    *notebook_outputs("rod"),
+]
