@@ -25,8 +25,11 @@ from .registry import load_model, scenario
 from .variables import EVENT_COUNT, LAST_EVENT_TIME
 
 #: stated tolerances: (event time in s, post-event state relative to max(1, |x|))
-TOLERANCES = {"cs": (1e-8, 1e-7), "me": (1e-6, 1e-5)}
-FMU_TOLERANCE = 1e-10  # the FMUs' relative tolerance in every cross-check
+TOLERANCES = {"cs": (1e-8, 1e-7), "me": (1e-7, 1e-5)}
+#: relative tolerance given to the importer: our CS solver (DOPRI5 + event root
+#: finding) or CVode in ME.  CVode at 1e-10 drifts to ~1e-6 s by the 12th
+#: collision of the (unstable) running rod, so ME runs at 1e-12.
+FMU_TOLERANCE = {"cs": 1e-10, "me": 1e-12}
 
 
 @dataclass
@@ -118,7 +121,7 @@ def run_fmpy(model: HybridModel, sc: dict, fmu: Path, interface: str, interval: 
 
     start = {**sc["start"], **sc["parameters"]}
     kw = dict(fmi_type="CoSimulation" if interface == "cs" else "ModelExchange", start_time=0.0,
-              stop_time=float(sc["stop_time"]), output_interval=interval, relative_tolerance=FMU_TOLERANCE,
+              stop_time=float(sc["stop_time"]), output_interval=interval, relative_tolerance=FMU_TOLERANCE[interface],
               start_values=start, output=recorded_outputs(model), record_events=True)
     if interface == "me":
         kw["solver"] = "CVode"
@@ -146,7 +149,7 @@ def write_report(name: str, results: list[Comparison], json_path: Path, md_path:
     json_path.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
     lines = [f"# FMU cross-check: {name}", "",
              "Events of each FMU against the Python reference (scipy DOP853, rtol 1e-11, Brent event location), "
-             f"event by event. FMU relative tolerance {FMU_TOLERANCE:g}.", "",
+             f"event by event. Importer relative tolerance: CS {FMU_TOLERANCE['cs']:g}, ME (CVode) {FMU_TOLERANCE['me']:g}.", "",
              "| importer | FMI | interface | events ref/FMU | max abs event-time difference (s) | "
              "max rel post-event state difference | tolerance (s, rel) | verdict |",
              "|---|---|---|---|---|---|---|---|"]
