@@ -92,3 +92,8 @@ ROD_TARGETS = [
     "results/rod/claims_values.json",
     *notebook_outputs("rod"),
 ]
+
+
+rule rod_all:
+    input:
+        ROD_TARGETS,
