@@ -6,6 +6,7 @@ or ``$CC``) against the FMI headers that fmpy ships.
 """
 from __future__ import annotations
 
+import hashlib
 import os
 import shutil
 import subprocess
@@ -88,4 +89,17 @@ def build_library(model: HybridModel, out: Path, sanitize: bool = False) -> Path
         for name in SHARED:
             shutil.copyfile(C_DIR / name, src / name)
         compile_shared([src / "gl_model.c", src / "gl_solver.c", src / "gl_api.c"], [src], out, sanitize)
+    return out
+
+
+def cached_fmu(model: HybridModel, fmi_version: int, root: Path = Path("build/fmi/cache"),
+               sanitize: bool = False) -> Path:
+    """The FMU of ``model``, built once per content of its sources (tests, benchmarks)."""
+    h = hashlib.sha1((generate_header(model) + generate_source(model)
+                      + (fmi2_xml(model) if fmi_version == 2 else fmi3_xml(model))).encode())
+    for name in (*SHARED, WRAPPER[fmi_version]):
+        h.update((C_DIR / name).read_bytes())
+    out = Path(root) / f"{model_identifier(model)}_fmi{fmi_version}_{h.hexdigest()[:12]}{'_asan' if sanitize else ''}.fmu"
+    if not out.exists():
+        build_fmu(model, fmi_version, out, sanitize=sanitize)
     return out

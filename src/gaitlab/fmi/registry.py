@@ -22,15 +22,18 @@ def _module(name: str) -> str:
 
 
 def available_models() -> list[str]:
-    """Registered models whose module exists (the biped and hopper arrive later)."""
+    """Registered models that are ready for FMUs: their module exists and
+    defines ``fmu_scenario()`` (the biped and hopper arrive later)."""
     out = []
     for name, target in REGISTRY.items():
         mod = target.split(":")[0]
         try:
-            if util.find_spec(mod) is not None:
-                out.append(name)
+            if util.find_spec(mod) is None:
+                continue
         except ModuleNotFoundError:
             continue
+        if hasattr(import_module(mod), "fmu_scenario"):
+            out.append(name)
     return out
 
 

@@ -1,0 +1,109 @@
+"""The generated C and the shared solver, through the gl_simulate C API.
+
+Independent references: the closed-form impact times of a bouncing ball on a
+slope, the Python reference simulator, and the modelDescription.xml parsed
+back (one variable list generates the XML and the C tables).
+"""
+import re
+import xml.etree.ElementTree as ET
+import zipfile
+
+import numpy as np
+import pytest
+
+from gaitlab.core.simulate import Simulator
+from gaitlab.fmi.build import cached_fmu
+from gaitlab.fmi.capi import CModel
+from gaitlab.fmi.codegen import generate_source
+from gaitlab.fmi.crosscheck import start_vectors
+from gaitlab.fmi.examples import ball_impact_times
+from gaitlab.fmi.registry import load_model, scenario
+from gaitlab.fmi.variables import base_units, derivative_unit, fmu_variables
+
+
+@pytest.fixture(scope="module")
+def ball():
+    return load_model("ball")
+
+
+@pytest.fixture(scope="module")
+def cball(ball):
+    return CModel(ball)
+
+
+def test_ball_impact_times_match_closed_form_to_1e_9(ball, cball):
+    # a heavy ball (m = 3: the mass matrix is not the identity) on a 0.3 rad slope
+    p = ball.parameter_vector({"m": 3.0, "alpha": 0.3, "e": 0.7})
+    res = cball.simulate([0.0, 0.8, 0.2, 0.5], p, t_end=2.5, max_events=50)
+    bounces = res.t[res.index == ball.event_index("bounce")]
+    exact = ball_impact_times(0.8, 0.5, 9.81, 0.3, 0.7, len(bounces))
+    assert len(bounces) >= 10
+    # the clearance of 1e-12 m after each bounce shifts the impacts by < 1e-11 s
+    assert np.max(np.abs(bounces - exact)) < 1e-9
+
+
+def test_guard_terminal_and_mode_switch(ball, cball):
+    res = cball.simulate([0.0, 1.0, 0.5, 0.0], t_end=10.0, max_events=100)
+    names = [ball.events[i].name for i in res.index]
+    assert res.status == "terminal" and names[-1] == "rest"
+    assert names.count("enter_drag_zone") == 1 and res.mode_final == 1
+    # every bounce hit faster than v_rest (the guard), the rest slower
+    v_rest = ball.parameter("v_rest").default
+    speeds = -res.x_minus[:, 3]
+    assert np.all(speeds[np.array(names) == "bounce"] > v_rest)
+    assert speeds[-1] <= v_rest
+    # the discretes count the bounces and record the last one's time (a reset using t)
+    assert res.d_final[0] == names.count("bounce")
+    assert res.d_final[1] == pytest.approx(res.t[np.array(names) == "bounce"][-1], abs=0)
+
+
+def test_frozen_after_terminal_event(ball, cball):
+    res = cball.simulate([0.0, 1.0, 0.5, 0.0], t_end=10.0, max_events=100)
+    again = cball.simulate(res.x_final, d0=res.d_final, mode0=res.mode_final, t0=res.t_final, t_end=20.0)
+    assert len(again.t) == 0 or again.status == "terminal"
+
+
+def test_c_api_matches_python_reference_on_the_rod():
+    model = load_model("rod")
+    sc = scenario("rod")
+    x0, d0, p = start_vectors(model, sc)
+    ref = Simulator(model).simulate(x0, p, d0=d0, t_end=sc["stop_time"])
+    res = CModel(model).simulate(x0, p, d0=d0, t_end=sc["stop_time"], max_events=100)
+    assert len(res.t) == len(ref.events) >= sc["min_events"]
+    assert np.max(np.abs(res.t - [e.t for e in ref.events])) < 1e-8
+    assert np.max(np.abs(res.x_plus - np.array([e.x_plus for e in ref.events]))) < 1e-7
+
+
+def test_parameter_out_of_range_is_rejected_by_name(ball, cball):
+    p = ball.parameter_vector()
+    p[ball.p.index(ball.parameter("e").symbol)] = 1.0  # e lives in the open interval (0, 1)
+    with pytest.raises(ValueError, match="parameter e = 1 "):
+        cball.simulate([0.0, 1.0, 0.5, 0.0], p, t_end=1.0)
+
+
+@pytest.mark.parametrize("version", [2, 3])
+def test_xml_and_c_tables_come_from_one_list(ball, version):
+    fmu = cached_fmu(ball, version)
+    with zipfile.ZipFile(fmu) as zf:
+        root = ET.fromstring(zf.read("modelDescription.xml"))
+        c_src = zf.read("sources/gl_model.c").decode()
+    tag = "ScalarVariable" if version == 2 else "*"
+    xml_vars = {int(v.get("valueReference")): v.get("name") for v in root.find("ModelVariables").iter(tag)
+                if v.get("valueReference") is not None}
+    c_vars = {int(vr): name for name, vr in re.findall(r'\{"([^"]+)", GL_\w+, GL_\w+, \d+\}, /\* vr (\d+) \*/', c_src)}
+    listed = {v.vr: v.name for v in fmu_variables(ball)}
+    assert xml_vars == c_vars == listed
+    assert len(set(listed.values())) == len(listed)
+
+
+def test_generated_c_uses_common_subexpressions():
+    src = generate_source(load_model("rod"))
+    assert re.search(r"const double c\d+ = ", src)
+
+
+def test_units():
+    assert base_units("kg.m2") == {"kg": 1, "m": 2}
+    assert base_units("m/s2") == {"m": 1, "s": -2}
+    assert base_units("1") == {}
+    assert base_units("furlong") is None
+    assert derivative_unit("m") == "m/s" and derivative_unit("m/s") == "m/s2" and derivative_unit("rad") == "rad/s"
