@@ -28,7 +28,7 @@ hopper:
     sigma_s: {value: 0.95, unit: "1", source: "choice swing_duration"}
   simulation:
     hops: 30                   # hops simulated per gait (Figs. 4-7)
-    perturbation: [0.01, 0.0, 0.05, 0.0]   # added to the fixed point z* = [th1, th1d, th2, dd] at lift-off
+    perturbation: [0.005, 0.0, 0.02, 0.0]   # added to the fixed point z* = [th1, th1d, th2, dd] at lift-off
     fd_step: 1.0e-6            # finite-difference step of the return-map Jacobian
     dt_out: 0.002              # s, sampling of the plotted trajectories
   choices:

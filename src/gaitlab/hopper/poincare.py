@@ -47,6 +47,46 @@ class FullHopper:
         d[self.dnames.index("in_stance")] = 1.0
         return self.sim.num.reset(self._i_liftoff, t0, xs, d, self.p)
 
+    def stance_map(self, xs_minus, delta_s: float) -> np.ndarray:
+        """Full stance from just after touch-down, x_s^- = [th1, th1d, th2, dd], with
+        the swing Delta_theta_2s imposed (K_s ignored) to x_s^+ just before lift-off."""
+        xs = self.stance_state(xs_minus)
+        num, p = self.sim.num, self.p
+        d = np.array([v.start for v in self.model.discretes])
+        # the touch-down reset's discretes at this state, then the imposed swing
+        xf = xs.copy()  # a flight state whose radial velocity is dd: sets T_phase of (9)
+        th1, dd = xs_minus[0], xs_minus[3]
+        xf[self.names.index("dx")] = np.sin(th1) * dd
+        xf[self.names.index("dy")] = np.cos(th1) * dd
+        _, d = num.reset(self.model.event_index("touchdown"), 0.0, xf, d, p)
+        d[self.dnames.index("th2_delta")] = delta_s
+        tr = self.sim.simulate(xs, p, d0=d, mode0=H.COMPRESSION, max_events=2, max_interval=2.0)
+        lo = [e for e in tr.events if e.name == "liftoff"]
+        if not lo:
+            raise RuntimeError(f"no lift-off from x_s^- = {list(xs_minus)}: {tr.status} {tr.message}")
+        xm = lo[0].x_minus
+        return np.array([xm[self.names.index(k)] for k in SECTION_Z])
+
+    def flight_map(self, xf_minus, delta_f: float) -> np.ndarray:
+        """Full flight from just after lift-off, x_f^- = [th1, th1d, th2, xd, yd] (toe on
+        the ground), with the swing Delta_theta_2f imposed, to x_f^+ before touch-down."""
+        th1, dth1, th2, dx, dy = xf_minus
+        rc = float(H.D.r_c0.subs(dict(zip(self.model.p, self.p))))
+        x = np.zeros(len(self.names))
+        for k, v in dict(y=rc * np.cos(th1), th1=th1, th2=th2, dth1=dth1, dx=dx, dy=dy,
+                         d=self.p[self.model.p.index(H.D.l0)]).items():
+            x[self.names.index(k)] = v
+        d = np.array([v.start for v in self.model.discretes])
+        i = self.dnames.index
+        d[i("th2_start")], d[i("th2_delta")] = th2, delta_f
+        d[i("T_phase")] = self.p[self.model.p.index(H.C.sigma_f)] * 2 * dy / self.p[self.model.p.index(H.D.g)]
+        tr = self.sim.simulate(x, self.p, d0=d, mode0=H.FLIGHT_UP, max_events=2, max_interval=2.0)
+        td = [e for e in tr.events if e.name == "touchdown"]
+        if not td:
+            raise RuntimeError(f"no touch-down from x_f^- = {list(xf_minus)}: {tr.status} {tr.message}")
+        xm = td[0].x_minus
+        return np.array([xm[self.names.index(k)] for k in ("th1", "dth1", "th2", "dx", "dy")])
+
     def simulate_hops(self, z, hops: int, dt_out: float | None = None):
         x0, d0 = self.start_at_liftoff(z)
         return self.sim.simulate(x0, self.p, d0=d0, mode0=H.FLIGHT_UP, max_events=4 * hops,

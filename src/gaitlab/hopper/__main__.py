@@ -1,0 +1,230 @@
+"""Command line of the hopper's pipeline: one sub-command per artefact.
+
+    python -m gaitlab.hopper <target> --config config/hopper.yaml --schema workflow/schemas/hopper.schema.yaml --out PREFIX
+
+Targets: table2 (needs --claims for the inverse problem), matrices, gait (needs
+--gait and --table2), claims (needs --results).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from ..core.config import ConfigError, load
+from ..core.io import markdown_table, read_json, write_json, write_text
+from . import analysis as an
+from . import gaits as G
+
+TARGETS = ("table2", "matrices", "gait", "claims")
+XF = ["th1_lo", "dth1_lo", "th2_lo", "dx_lo", "dy_lo"]
+
+
+def published_fixed_points(claims_path) -> dict:
+    """Table 2's fixed points from the claims file: the targets of the inverse problem only."""
+    values = {c["id"]: c["value"] for c in yaml.safe_load(Path(claims_path).read_text())["claims"]}
+    return {g: [values[f"hopper.table2.{g}.{k}"] for k in XF] for g in G.GAITS}
+
+
+def table2(cfg, claims_path) -> dict:
+    pl = an.plant(cfg)
+    dd0 = float(cfg["plant"]["dd0"]["value"])
+    published_x = published_fixed_points(claims_path)
+    out = {}
+    for gait in G.GAITS:
+        Ks, Kf, cf, cs = an.published_gait(cfg, gait)
+        vert = G.Vertical(dd0=dd0)
+        pub = an.linear_analysis(pl, Ks, Kf, cf, cs, vert)
+        K_db, lin_db = an.gain_by_rule(pl, Ks, cf, cs, vert, "deadbeat")
+        inv = an.inverse_problem(pl, Ks, Kf, cs, published_x[gait])
+        vfit = G.Vertical(dy=inv["dy"])
+        K_db_fit, lin_db_fit = an.gain_by_rule(pl, Ks, inv["u0"], cs, vfit, "deadbeat", fixed_offset=True)
+        K_lqr_fit, _ = an.gain_by_rule(pl, Ks, inv["u0"], cs, vfit, "lqr", fixed_offset=True)
+        lin_fit = inv["lin"]
+        out[gait] = dict(
+            K_s=Ks, K_f_published=Kf, c_f_published=cf,
+            published_inputs=dict(x=pub["x"], dy=pub["dy"], eig_Abar=pub["eig_Abar"], eig_jac=pub["eig_jac"],
+                                  rho_Abar=float(np.max(np.abs(pub["eig_Abar"]))),
+                                  rho_jac=float(np.max(np.abs(pub["eig_jac"])))),
+            deadbeat_published_inputs=dict(K_f=K_db, x=lin_db["x"], dy=lin_db["dy"]),
+            inverse=dict(u0=inv["u0"], dy=inv["dy"], dd0=inv["dd0"], residual=inv["residual"], x=lin_fit["x"],
+                         c_f=an.cf_for_offset(Kf, inv["u0"]), eig_Abar=lin_fit["eig_Abar"], eig_jac=lin_fit["eig_jac"],
+                         rho_Abar=float(np.max(np.abs(lin_fit["eig_Abar"]))),
+                         rho_jac=float(np.max(np.abs(lin_fit["eig_jac"]))),
+                         K_f_deadbeat=K_db_fit, K_f_lqr=K_lqr_fit, x_deadbeat=lin_db_fit["x"]),
+        )
+    return out
+
+
+def _fmt(v, n=3):
+    return "[" + ", ".join(f"{float(x):.{n}f}" for x in v) + "]"
+
+
+def table2_markdown(res) -> tuple[str, list[list]]:
+    rows, csv = [], [["gait", "quantity", "th1_lo|Kf1", "dth1_lo|Kf2", "th2_lo|Kf3", "dx_lo|Kf4", "dy_lo"]]
+    for g, r in res.items():
+        pi, iv = r["published_inputs"], r["inverse"]
+        rows.append([g, _fmt(r["K_f_published"], 2), _fmt(iv["K_f_deadbeat"]), _fmt(iv["K_f_lqr"]),
+                     _fmt([*pi["x"], pi["dy"]]), f"{pi['rho_Abar']:.3f}",
+                     f"{iv['u0']:.4f}", f"{iv['dd0']:.3f}", _fmt([*iv["x"], iv["dy"]]), f"{iv['rho_Abar']:.3f}"])
+        csv.append([g, "K_f_published", *r["K_f_published"], ""])
+        csv.append([g, "K_f_deadbeat_at_inverse_point", *iv["K_f_deadbeat"], ""])
+        csv.append([g, "K_f_lqr_at_inverse_point", *iv["K_f_lqr"], ""])
+        csv.append([g, "K_f_deadbeat_published_inputs", *r["deadbeat_published_inputs"]["K_f"], ""])
+        csv.append([g, "x_fix_published_inputs", *pi["x"], pi["dy"]])
+        csv.append([g, "x_fix_inverse_inputs", *iv["x"], iv["dy"]])
+    text = ("## Table 2: flight gains K_f and fixed points x_f^- = [th1, th1d, th2, xd, yd] after lift-off\n\n"
+            "Published inputs: K_s, K_f of Table 2 / Sec. 5.1, c_f = [0, 0, -0.1, 0], vertical speed from the "
+            "energy E_ref with dd0 of Table 1.  Inverse problem: the offset u0 = K_f c_f and yd under which the "
+            "published fixed point is a fixed point of the maps (dd0 is the energy-equivalent design speed).\n\n")
+    text += markdown_table(["gait", "K_f published", "K_f dead-beat (ours)", "K_f LQR (ours)",
+                            "x_fix, published inputs", "rho(A_fix)", "u0 fitted", "dd0 fitted",
+                            "x_fix, fitted inputs", "rho(A_fix) fitted"], rows)
+    return text, csv
+
+
+def matrices_report(cfg) -> dict:
+    """(9)-(13) at the vertical operating point against finite differences of the full model."""
+    from .maps import gamma_fs, gamma_sf, matrices_at, stance_matrices
+    from .poincare import FullHopper
+    pl = an.plant(cfg)
+    dd0 = float(cfg["plant"]["dd0"]["value"])
+    sigma_s = float(cfg["controller"]["sigma_s"]["value"])
+    fh = FullHopper(an.full_params(cfg, np.zeros(4), np.zeros(4), np.zeros(4), np.zeros(4), dd0))
+    h = 1e-5
+    xs0 = np.array([0.0, 0.0, 0.0, -dd0])
+    J_s = np.column_stack([(fh.stance_map(xs0 + e, 0) - fh.stance_map(xs0 - e, 0)) / (2 * h) for e in np.eye(4) * h])
+    B_s = (fh.stance_map(xs0, h) - fh.stance_map(xs0, -h)) / (2 * h)
+    xf0 = np.array([0.0, 0.0, 0.0, 0.0, dd0])
+    J_f = np.column_stack([(fh.flight_map(xf0 + e, 0) - fh.flight_map(xf0 - e, 0)) / (2 * h) for e in np.eye(5) * h])
+    B_f = (fh.flight_map(xf0, h) - fh.flight_map(xf0, -h)) / (2 * h)
+    As, Bs = stance_matrices(pl, -dd0, sigma_s)
+    P = matrices_at(pl, 0.0, 0.0, dd0, -dd0, sigma_s)
+    return dict(A_s=As, B_s=Bs[:, 0], A_s_full_fd=J_s, B_s_full_fd=B_s, A_f=P.Af, B_f=P.Bf[:, 0], A_f_full_fd=J_f,
+                B_f_full_fd=B_f, Gamma_sf=gamma_sf(pl, 0.0), Gamma_fs=gamma_fs(pl, 0.0), Abar=P.A, B1=P.B1[:, 0],
+                B2=P.B2[:, 0], eig_Abar=np.linalg.eigvals(P.A), I_s=pl.I_s, I_f=pl.I_f, r_c=pl.r_c, R=pl.R)
+
+
+def gait_run(cfg, gait, table2_json):
+    t2 = read_json(table2_json)[gait]
+    Ks, Kf, _, cs = an.published_gait(cfg, gait)
+    inv = t2["inverse"]
+    cf = np.array(inv["c_f"])
+    params = an.full_params(cfg, Ks, Kf, cf, cs, inv["dd0"])
+    z_guess = an.section_z(inv["x"], inv["dy"])
+    run = an.full_gait(cfg, params, z_guess)
+    summ = an.gait_summary(run)
+    # the same gait with our dead-beat K_f (same offset u0): its full-model contraction
+    Kdb = np.array(inv["K_f_deadbeat"])
+    from .poincare import FullHopper
+    fh_db = FullHopper(an.full_params(cfg, Ks, Kdb, an.cf_for_offset(Kdb, inv["u0"]), cs, inv["dd0"]))
+    z_db, J_db = fh_db.fixed_point(an.section_z(inv["x_deadbeat"], inv["dy"]), h=float(cfg["simulation"]["fd_step"]))
+    lin_eig = np.array([complex(e["re"], e["im"]) if isinstance(e, dict) else e for e in inv["eig_jac"]])
+    res = dict(gait=gait, params=params, z_linear=z_guess, z_star=run["z_star"], jacobian=run["jac"],
+               eig=run["eig"], rho=run["rho"], rho_linear_jac=float(np.max(np.abs(lin_eig))),
+               rho_linear_Abar=inv["rho_Abar"], status=run["status"], section=run["section"], err=run["err"],
+               empirical_rate=an.empirical_rate(run["err"]), summary=summ,
+               deadbeat=dict(K_f=Kdb, z_star=z_db, eig=np.linalg.eigvals(J_db),
+                             rho=float(np.max(np.abs(np.linalg.eigvals(J_db))))))
+    return res, run
+
+
+def claims_values(res_dir) -> dict:
+    res_dir = Path(res_dir)
+    t2 = read_json(res_dir / "table2.json")
+    runs = {g: read_json(res_dir / f"gait_{g}.json") for g in G.GAITS}
+    vals = {}
+    for g, r in t2.items():
+        for i, k in enumerate(r["inverse"]["K_f_deadbeat"]):
+            vals[f"hopper.table2.{g}.Kf{i + 1}"] = dict(
+                value=k, how=f"dead-beat pole placement on the reduced map (15) at the fixed point of the inverse "
+                             f"problem (recursive); LQR gives {r['inverse']['K_f_lqr'][i]:.3f}")
+        x = [*r["published_inputs"]["x"], r["published_inputs"]["dy"]]
+        xi = [*r["inverse"]["x"], r["inverse"]["dy"]]
+        for i, k in enumerate(XF):
+            vals[f"hopper.table2.{g}.{k}"] = dict(
+                value=x[i], how=f"fixed point of the recursive maps (14)-(18) with the published inputs; with the fitted "
+                                f"offset u0 = {r['inverse']['u0']:.4f} (c_f3 = -0.1 printed) and yd = {r['inverse']['dy']} "
+                                f"the maps give {xi[i]:.4f}")
+    s = {g: runs[g]["summary"] for g in runs}
+    rho = {g: runs[g]["rho"] for g in runs}
+    conv = {g: runs[g]["status"] == "max_events" and runs[g]["rho"] < 1 for g in runs}
+    vals["hopper.hold_in_place"] = dict(value=bool(conv["hold"] and abs(s["hold"]["mean_dx"]) < 1e-3
+                                                   and abs(s["hold"]["th2_lo"]) > 0.05),
+                                        how=f"full model: rho = {rho['hold']:.3f}, mean xd = {s['hold']['mean_dx']:.2e} m/s, "
+                                            f"th2 = {s['hold']['th2_lo']:.3f} rad")
+    vals["hopper.mirror_forward_symmetric"] = dict(
+        value=bool(conv["mirror"] and s["mirror"]["mean_dx"] > 0.01 and s["mirror"]["asym_th2"] < 0.02),
+        how=f"full model: rho = {rho['mirror']:.3f}, xd = {s['mirror']['mean_dx']:.3f} m/s, |th2_lo + th2_td| = "
+            f"{s['mirror']['asym_th2']:.3g}, |th1_lo + th1_td| = {s['mirror']['asym_th1']:.3g}")
+    vals["hopper.mirror_slow"] = dict(value=bool(rho["mirror"] == max(rho.values())),
+                                      how="spectral radii of the full return map: " + ", ".join(f"{g} {v:.3f}" for g, v in rho.items()))
+    for g, cid in (("double", "hopper.double_forward_nonsymmetric"), ("upright", "hopper.upright_forward_nonsymmetric")):
+        vals[cid] = dict(value=bool(conv[g] and s[g]["mean_dx"] > 0.01 and s[g]["asym_th1"] + s[g]["asym_th2"] > 0.02),
+                         how=f"full model: rho = {rho[g]:.3f}, xd = {s[g]['mean_dx']:.3f} m/s, |th1_lo + th1_td| = "
+                             f"{s[g]['asym_th1']:.3g}, |th2_lo + th2_td| = {s[g]['asym_th2']:.3g}")
+    vals["hopper.upright_fast"] = dict(value=bool(rho["upright"] == min(rho.values())),
+                                       how="spectral radii of the full return map: " + ", ".join(f"{g} {v:.3f}" for g, v in rho.items()))
+    rA = {g: t2[g]["published_inputs"]["rho_Abar"] for g in t2}
+    vals["hopper.all_stable"] = dict(value=bool(all(v < 1 for v in rA.values())),
+                                     how="rho(A_fix) of our maps with the published inputs: " + ", ".join(f"{g} {v:.3f}" for g, v in rA.items())
+                                     + "; at the fitted inputs: " + ", ".join(f"{g} {t2[g]['inverse']['rho_Abar']:.3f}" for g in t2))
+    vals["hopper.linear_narrow_convergence"] = dict(
+        not_reproducible="no basin measured; the perturbed starts of Figs. 4-7 (config simulation.perturbation) all converge")
+    return vals
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m gaitlab.hopper", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("target", help=f"one of {', '.join(TARGETS)}")
+    ap.add_argument("--config", required=True)
+    ap.add_argument("--schema", required=True)
+    ap.add_argument("--out", required=True, help="output path prefix (suffixes are added)")
+    ap.add_argument("--claims", help="claims/hopper.yaml (table2: the inverse problem's targets)")
+    ap.add_argument("--gait", help=f"gait: one of {', '.join(G.GAITS)}")
+    ap.add_argument("--table2", help="results/hopper/table2.json (gait)")
+    ap.add_argument("--figure", help="figure stem (gait)")
+    ap.add_argument("--results", help="results/hopper (claims)")
+    args = ap.parse_args(argv)
+    if args.target not in TARGETS:
+        ap.error(f"unknown target {args.target!r}; valid targets: {', '.join(TARGETS)}")
+    try:
+        cfg = load(args.config, args.schema, "hopper")
+    except ConfigError as exc:
+        print(exc, file=sys.stderr)
+        return 2
+    out = Path(args.out)
+    if args.target == "table2":
+        res = table2(cfg, args.claims)
+        write_json(out.with_suffix(".json"), res)
+        text, csv = table2_markdown(res)
+        write_text(out.with_suffix(".md"), text)
+        write_text(out.with_suffix(".csv"), "\n".join(",".join(str(v) for v in row) for row in csv) + "\n")
+    elif args.target == "matrices":
+        res = matrices_report(cfg)
+        write_json(out.with_suffix(".json"), res)
+        lines = ["## Mapping matrices at the vertical operating point (th1 = 0, yd = dd0)\n"]
+        for k in ("A_s", "A_s_full_fd", "B_s", "B_s_full_fd", "A_f", "A_f_full_fd", "B_f", "B_f_full_fd",
+                  "Gamma_sf", "Gamma_fs", "Abar", "B1", "B2"):
+            m = np.atleast_2d(np.asarray(res[k]))
+            lines.append(f"\n{k}:\n\n" + markdown_table([""] + [str(j + 1) for j in range(m.shape[1])],
+                                                        [[i + 1, *map(float, row)] for i, row in enumerate(m)]))
+        lines.append("\neig(A-bar) = " + ", ".join(f"{complex(v):.4g}" for v in res["eig_Abar"]) + "\n")
+        write_text(out.with_suffix(".md"), "".join(lines))
+    elif args.target == "gait":
+        G.check_gait(args.gait)
+        from .figures import gait_figure
+        res, run = gait_run(cfg, args.gait, args.table2)
+        write_json(out.with_suffix(".json"), res)
+        gait_figure(args.gait, run, args.figure)
+    elif args.target == "claims":
+        write_json(out.with_suffix(".json"), claims_values(args.results))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

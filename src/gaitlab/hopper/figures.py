@@ -1,0 +1,91 @@
+"""Figures 4-7 equivalents: one gait of the full closed-loop model per figure."""
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ..core.plotting import save
+
+FIG_OF_GAIT = {"hold": "fig4", "mirror": "fig5", "double": "fig6", "upright": "fig7"}
+TITLE = {"hold": "hold position", "mirror": "mirror image motion", "double": "double angle motion",
+         "upright": "upright motion"}
+
+
+def _com(run):
+    """COM (x, y) along the trajectory from the model's own outputs."""
+    fh, tr = run["hopper"], run["traj"]
+    num, p = fh.sim.num, fh.p
+    names = [o.name for o in fh.model.outputs]
+    out = np.array([num.outputs(t, x, d, p) for t, x, d in zip(tr.t, tr.x, tr.d)])
+    return out[:, names.index("com_x")], out[:, names.index("com_y")]
+
+
+def _stick(ax, run, t_from, t_to, n=9):
+    fh, tr = run["hopper"], run["traj"]
+    N = fh.names
+    p = dict(zip([q.name for q in fh.model.parameters], fh.p))
+    rc = (p["m1"] * (p["l0"] + p["l1"] / 2) + p["m2"] * (p["l0"] + p["l1"])) / (p["m1"] + p["m2"])
+    sel = np.nonzero((tr.t >= t_from) & (tr.t <= t_to))[0]
+    if len(sel) == 0:
+        return
+    idx = sel[np.linspace(0, len(sel) - 1, n).astype(int)]
+    cx, cy = _com(run)
+    x_first = cx[idx[0]]
+    for k, i in enumerate(idx):
+        x = tr.x[i]
+        th1, th2, d = x[N.index("th1")], x[N.index("th2")], x[N.index("d")]
+        e = np.array([np.sin(th1), np.cos(th1)])
+        if tr.d[i][fh.dnames.index("in_stance")] > 0.5:
+            toe = np.array([tr.d[i][fh.dnames.index("toe_x")], 0.0])
+        else:  # flight: the leg is locked at l0, the toe is r_c below the COM along the leg
+            toe = np.array([cx[i], cy[i]]) - rc * e
+        hip = toe + (d + p["l1"]) * e
+        knee = toe + d * e
+        et = np.array([np.sin(th1 + th2), np.cos(th1 + th2)])
+        head = hip + 0.35 * et
+        c = plt.cm.viridis(k / max(n - 1, 1))
+        shift = np.array([0.3 * k - x_first, 0.0])  # snapshots spread out in x for legibility
+        toe, knee, hip, head = toe + shift, knee + shift, hip + shift, head + shift
+        ax.plot(*np.array([toe, knee]).T, color=c, lw=1, ls=":")
+        ax.plot(*np.array([knee, hip]).T, color=c, lw=2)
+        ax.plot(*np.array([hip, head]).T, color=c, lw=3)
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]"); ax.set_ylabel("y [m]")
+    ax.set_title("stick figures over the last cycle (each shifted 0.3 m)")
+
+
+def gait_figure(gait: str, run: dict, stem):
+    tr, fh = run["traj"], run["hopper"]
+    N = fh.names
+    fig, axs = plt.subplots(2, 3, figsize=(14, 7.5))
+    t = tr.t
+    ax = axs[0, 0]
+    ax.plot(t, tr.x[:, N.index("th1")], label=r"$\theta_1$ leg")
+    ax.plot(t, tr.x[:, N.index("th2")], label=r"$\theta_2$ joint")
+    ax.set_xlabel("t [s]"); ax.set_ylabel("rad"); ax.legend(); ax.set_title("angles")
+    ax = axs[0, 1]
+    ax.plot(t, tr.x[:, N.index("th1")] + tr.x[:, N.index("th2")], color="C2")
+    ax.set_xlabel("t [s]"); ax.set_ylabel("rad"); ax.set_title(r"torso angle $\theta_1+\theta_2$")
+    cx, cy = _com(run)
+    ax = axs[0, 2]
+    ax.plot(cx, cy, color="C3")
+    ax.set_xlabel("x [m]"); ax.set_ylabel("y [m]"); ax.set_title("COM trajectory")
+    lo = tr.event_times("liftoff")
+    ax = axs[1, 0]
+    if len(lo) >= 2:
+        _stick(ax, run, lo[-2], lo[-1])
+    ax = axs[1, 1]
+    sec = run["section"]
+    labels = [r"$\theta_1$", r"$\dot\theta_1$", r"$\theta_2$", r"$\dot d$"]
+    for j in range(4):
+        ax.plot(np.arange(len(sec)), sec[:, j], "o-", ms=3, label=labels[j] + " (lift-off)")
+    ax.set_xlabel("hop k"); ax.set_title("Poincare section, hop by hop"); ax.legend(fontsize=8)
+    ax = axs[1, 2]
+    ax.semilogy(np.arange(len(run["err"])), np.maximum(run["err"], 1e-16), "o-", ms=3)
+    ax.set_xlabel("hop k"); ax.set_ylabel(r"$|z_k - z^*|$")
+    ax.set_title(rf"distance to the fixed point; $\rho(J)$ = {run['rho']:.3f}")
+    fig.suptitle(f"{FIG_OF_GAIT[gait].replace('fig', 'Fig. ')} equivalent: {TITLE[gait]} "
+                 f"(full nonlinear closed-loop model, published K_f, inputs of the inverse problem)")
+    fig.tight_layout()
+    return save(fig, stem)
