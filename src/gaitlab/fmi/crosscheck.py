@@ -24,8 +24,19 @@ from ..core.simulate import Simulator
 from .registry import load_model, scenario
 from .variables import EVENT_COUNT, LAST_EVENT_TIME
 
-#: stated tolerances: (event time in s, post-event state relative to max(1, |x|))
-TOLERANCES = {"cs": (1e-8, 1e-7), "me": (1e-7, 1e-5)}
+#: stated tolerances per (importer, interface): (event time in s, post-event
+#: state relative to max(1, |x|), events compared: None = all)
+TOLERANCES = {
+    ("fmpy", "cs"): (1e-8, 1e-7, None),
+    ("fmpy", "me"): (1e-7, 1e-5, None),
+    ("fmi-sim", "cs"): (1e-8, 1e-7, None),
+    # fmi-sim's ME is explicit Euler at the output interval (EULER_STEP), first
+    # order and without event location; on an unstable gait its error grows
+    # ~2.5x per impact, so only the first EULER_EVENTS events are compared
+    # (the rest must still occur: the count is checked against min_events).
+    ("fmi-sim", "me"): (1e-4, 5e-3, 3),
+}
+EULER_STEP = 1e-5
 #: relative tolerance given to the importer: our CS solver (DOPRI5 + event root
 #: finding) or CVode in ME.  CVode at 1e-10 drifts to ~1e-6 s by the 12th
 #: collision of the (unstable) running rod, so ME runs at 1e-12.
@@ -90,17 +101,18 @@ def recorded_outputs(model: HybridModel) -> list[str]:
 
 def compare(model: HybridModel, ref: EventSeries, got: EventSeries, importer: str, interface: str,
             fmi_version: int, min_events: int) -> Comparison:
-    time_tol, state_tol = TOLERANCES["cs" if interface == "cs" else "me"]
-    n = min(len(ref.t), len(got.t))
+    time_tol, state_tol, n_max = TOLERANCES[(importer, interface)]
+    n_all = min(len(ref.t), len(got.t))
+    n = n_all if n_max is None else min(n_all, n_max)
     dt = np.abs(ref.t[:n] - got.t[:n])
     dx = np.abs(ref.x_plus[:n] - got.x_plus[:n]) / np.maximum(1.0, np.abs(ref.x_plus[:n]))
     max_dt = float(dt.max()) if n else float("nan")
     max_dx = float(dx.max()) if n else float("nan")
     msgs = []
-    if len(ref.t) != len(got.t):
+    if n_max is None and len(ref.t) != len(got.t):
         msgs.append(f"event counts differ: reference {len(ref.t)}, FMU {len(got.t)}")
-    if n < min_events:
-        msgs.append(f"only {n} events compared, need {min_events}")
+    if n_all < min_events:
+        msgs.append(f"only {n_all} events, need {min_events}")
     if got.missed:
         msgs.append(f"{got.missed} output intervals held more than one event")
     if n and (max_dt > time_tol or max_dx > state_tol):
@@ -144,12 +156,16 @@ def crosscheck_fmpy(name: str, fmus: dict[int, Path]) -> list[Comparison]:
 def write_report(name: str, results: list[Comparison], json_path: Path, md_path: Path) -> None:
     json_path.parent.mkdir(parents=True, exist_ok=True)
     data = {"model": name, "passed": all(r.passed for r in results),
-            "tolerances": {k: {"event_time_s": a, "post_event_state_rel": b} for k, (a, b) in TOLERANCES.items()},
-            "fmu_relative_tolerance": FMU_TOLERANCE, "comparisons": [asdict(r) for r in results]}
+            "tolerances": {f"{i} {f}": {"event_time_s": a, "post_event_state_rel": b, "events_compared": c or "all"}
+                           for (i, f), (a, b, c) in TOLERANCES.items()},
+            "fmu_relative_tolerance": FMU_TOLERANCE, "fmi_sim_euler_step": EULER_STEP, "comparisons": [asdict(r) for r in results]}
     json_path.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
-    lines = [f"# FMU cross-check: {name}", "",
+    importers = sorted({r.importer for r in results})
+    lines = [f"# FMU cross-check: {name} in {', '.join(importers)}", "",
              "Events of each FMU against the Python reference (scipy DOP853, rtol 1e-11, Brent event location), "
-             f"event by event. Importer relative tolerance: CS {FMU_TOLERANCE['cs']:g}, ME (CVode) {FMU_TOLERANCE['me']:g}.", "",
+             f"event by event. Relative tolerance given to the FMU: CS {FMU_TOLERANCE['cs']:g}; fmpy ME runs CVode at "
+             f"{FMU_TOLERANCE['me']:g}; fmi-sim ME is explicit Euler with step {EULER_STEP:g} s "
+             f"(first {TOLERANCES[('fmi-sim', 'me')][2]} events compared).", "",
              "| importer | FMI | interface | events ref/FMU | max abs event-time difference (s) | "
              "max rel post-event state difference | tolerance (s, rel) | verdict |",
              "|---|---|---|---|---|---|---|---|"]
@@ -161,7 +177,8 @@ def write_report(name: str, results: list[Comparison], json_path: Path, md_path:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description="cross-check a model's FMUs in fmpy against the Python reference")
+    ap = argparse.ArgumentParser(description="cross-check a model's FMUs against the Python reference")
+    ap.add_argument("--importer", choices=("fmpy", "fmi-sim"), default="fmpy")
     ap.add_argument("model")
     ap.add_argument("--fmu2", type=Path)
     ap.add_argument("--fmu3", type=Path)
@@ -169,9 +186,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--md", type=Path, required=True)
     args = ap.parse_args(argv)
     fmus = {v: p for v, p in ((2, args.fmu2), (3, args.fmu3)) if p is not None}
-    results = crosscheck_fmpy(args.model, fmus)
+    if args.importer == "fmpy":
+        results = crosscheck_fmpy(args.model, fmus)
+    else:
+        from .fmisim import crosscheck_fmisim
+        results = crosscheck_fmisim(args.model, fmus)
     write_report(args.model, results, args.json, args.md)
     for r in results:
-        print(f"{args.model} fmpy FMI{r.fmi_version} {r.interface}: {r.n_compared} events, max dt {r.max_dt:.3g} s, "
+        print(f"{args.model} {r.importer} FMI{r.fmi_version} {r.interface}: {r.n_compared} events, max dt {r.max_dt:.3g} s, "
               f"max dx {r.max_dx:.3g} -> {'pass' if r.passed else 'FAIL ' + r.message}")
     return 0 if all(r.passed for r in results) else 1
