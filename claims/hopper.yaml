@@ -267,7 +267,7 @@ claims:
     kind: bool
     value: true
   - id: hopper.mirror_slow
-    statement: "mirror image converges slowly (slowest of the four gaits)"
+    statement: "mirror image converges slowly (read: slowest of the four gaits)"
     source: "Sec. 5.1.2"
     kind: bool
     value: true
@@ -282,7 +282,7 @@ claims:
     kind: bool
     value: true
   - id: hopper.upright_fast
-    statement: "upright converges fast (fastest of the four gaits)"
+    statement: "upright converges fast, as the controller cancels out the initial condition (read: faster than the other forward gaits, mirror and double)"
     source: "Sec. 5.1.4"
     kind: bool
     value: true

@@ -132,3 +132,19 @@ def test_flight_energy_changes_only_by_joint_work():
     work = np.trapezoid(tau * tr.x[:, 8], tr.t)
     assert E[-1] - E[0] == pytest.approx(work, abs=2e-4 * max(1.0, abs(work)))
     assert tr.x[-1, 3] == pytest.approx(0.4, abs=1e-6)  # the swing of (7) completed
+
+
+def test_fmu_scenario_runs_and_hops_forward():
+    """The FMU cross-check scenario: valid resets, enough events, steady forward hopping."""
+    model = H.build_model()
+    sc = H.fmu_scenario()
+    assert set(sc["start"]) == {s.name for s in model.states}
+    sim = Simulator(model)
+    x0 = [sc["start"][s.name] for s in model.states]
+    tr = sim.simulate(x0, sc["parameters"], t_end=sc["stop_time"])
+    assert tr.status == "ok", tr.message
+    assert len(tr.events) >= sc["min_events"]
+    lo = [e for e in tr.events if e.name == "liftoff"]
+    # periodic: the last two lift-off states agree, and the hopper moves forward
+    assert np.allclose(lo[-1].x_minus[[2, 3, 7, 9]], lo[-2].x_minus[[2, 3, 7, 9]], atol=1e-3)
+    assert lo[-1].x_plus[5] > 0.1

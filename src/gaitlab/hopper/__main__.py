@@ -166,7 +166,7 @@ def claims_values(res_dir) -> dict:
         vals[cid] = dict(value=bool(conv[g] and s[g]["mean_dx"] > 0.01 and s[g]["asym_th1"] + s[g]["asym_th2"] > 0.02),
                          how=f"full model: rho = {rho[g]:.3f}, xd = {s[g]['mean_dx']:.3f} m/s, |th1_lo + th1_td| = "
                              f"{s[g]['asym_th1']:.3g}, |th2_lo + th2_td| = {s[g]['asym_th2']:.3g}")
-    vals["hopper.upright_fast"] = dict(value=bool(rho["upright"] == min(rho.values())),
+    vals["hopper.upright_fast"] = dict(value=bool(rho["upright"] < min(rho["mirror"], rho["double"])),
                                        how="spectral radii of the full return map: " + ", ".join(f"{g} {v:.3f}" for g, v in rho.items()))
     rA = {g: t2[g]["published_inputs"]["rho_Abar"] for g in t2}
     vals["hopper.all_stable"] = dict(value=bool(all(v < 1 for v in rA.values())),

@@ -217,3 +217,20 @@ def default_apex_height(dd0: float = PHYSICAL["dd0"][0]) -> float:
     rc = float(D.r_c0.subs({D.m1: PHYSICAL["m1"][0], D.m2: PHYSICAL["m2"][0], D.l0: PHYSICAL["l0"][0],
                             D.l1: PHYSICAL["l1"][0]}))
     return rc + dd0**2 / (2 * g)
+
+
+#: the upright gait of Sec. 5.1.4 (Fig. 7): published K_s, K_f; the offset c_f and the design speed dd0
+#: are those of the inverse problem (results/hopper/table2.json, rounded), under which the
+#: published fixed point is a fixed point of the paper's maps.  Any stabilizing set would do here.
+UPRIGHT_SCENARIO = {
+    "Ks3": -1.0, "Kf1": 2.85, "Kf2": 0.60, "Kf3": 0.0, "Kf4": 1.02,
+    "cf1": -0.030813, "cf2": -0.006487, "cf4": -0.011028, "dd0": 0.896481,
+}
+
+
+def fmu_scenario() -> dict:
+    """Closed-loop FMU cross-check: upright gait from the default apex of a vertical hop;
+    it settles to forward hopping within a few hops (about 4 events per hop)."""
+    model = build_model()
+    return dict(start={s.name: s.start for s in model.states}, parameters=dict(UPRIGHT_SCENARIO),
+                stop_time=4.0, min_events=40)
