@@ -15,7 +15,11 @@ def load_model_configs():
     """
     for path in sorted(glob.glob("config/*.yaml")):
         name = os.path.splitext(os.path.basename(path))[0]
+        if not os.path.exists(f"workflow/rules/{name}.smk"):
+            continue  # a model whose rules are not part of the workflow (yet)
         schema = f"workflow/schemas/{name}.schema.yaml"
+        if not os.path.exists(schema):
+            raise ConfigError(f"{path} has no schema {schema}")
         configfile_data = __import__("yaml").safe_load(open(path)) or {}
         if name not in configfile_data:
             raise ConfigError(f"config file {path} has no top-level key {name!r}")
@@ -24,7 +28,7 @@ def load_model_configs():
             gaitlab_validate(config[name], schema, name)
         except ConfigError as exc:
             raise ConfigError(f"{path}: {exc}") from None
-        validate(config[name], schema)
+        validate(config[name], os.path.abspath(schema))
 
 
 def gaitlab_sources(*packages):
