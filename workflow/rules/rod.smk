@@ -1,6 +1,5 @@
 # Miyamoto et al., the bouncing rod: one rule per artefact.
 ROD_CFG = dict(config="config/rod.yaml", schema="workflow/schemas/rod.schema.yaml")
-ROD_ARGS = "--config config/rod.yaml --schema workflow/schemas/rod.schema.yaml"
 ROD_FIGS = ["fig2", "fig4", "fig6", "fig7", "fig8", "fig9"]
 
 
@@ -16,7 +15,7 @@ rule rod_fixed_point:
     benchmark:
         "results/benchmarks/rod/rod_fixed_point.tsv"
     shell:
-        "python -m gaitlab.rod fixed_point {ROD_ARGS} --out results/rod/fixed_point > {log} 2>&1"
+        "python -m gaitlab.rod fixed_point --config {input.config} --schema {input.schema} --out results/rod/fixed_point > {log} 2>&1"
 
 
 rule rod_fig2:
@@ -31,7 +30,7 @@ rule rod_fig2:
     benchmark:
         "results/benchmarks/rod/rod_fig2.tsv"
     shell:
-        "python -m gaitlab.rod fig2 {ROD_ARGS} --out figures/rod/fig2 > {log} 2>&1"
+        "python -m gaitlab.rod fig2 --config {input.config} --schema {input.schema} --out figures/rod/fig2 > {log} 2>&1"
 
 
 rule rod_figure:
@@ -50,7 +49,7 @@ rule rod_figure:
     benchmark:
         "results/benchmarks/rod/rod_{fig}.tsv"
     shell:
-        "python -m gaitlab.rod {wildcards.fig} {ROD_ARGS} --out figures/rod/{wildcards.fig} "
+        "python -m gaitlab.rod {wildcards.fig} --config {input.config} --schema {input.schema} --out figures/rod/{wildcards.fig} "
         "--data {output.data} --claims {input.claims} > {log} 2>&1"
 
 
@@ -67,7 +66,7 @@ rule rod_claims_values:
     benchmark:
         "results/benchmarks/rod/rod_claims_values.tsv"
     shell:
-        "python -m gaitlab.rod claims {ROD_ARGS} --claims {input.claims} --results results/rod "
+        "python -m gaitlab.rod claims --config {input.config} --schema {input.schema} --claims {input.claims} --results results/rod "
         "--out {output} > {log} 2>&1"
 
 
