@@ -87,6 +87,7 @@ rule rod_notebook:
 
 ROD_TARGETS = [
     "results/rod/fixed_point.md",
+    "results/rod/fig4.json",
     *expand("figures/rod/{fig}.{ext}", fig=ROD_FIGS, ext=["png", "svg"]),
     "results/rod/claims_values.json",
     *notebook_outputs("rod"),

@@ -68,10 +68,15 @@ def main(argv=None) -> int:
     elif t == "fig4":
         _, data = figures.fig4(cfg, out)
         c = cfg["fig4"]
+        sens = figures.fig4_sensitivity(cfg)
         write_json(args.data, dict(
             data, hmax_peak_deg=rod_claims.hmax_peak_deg(data),
             s_opposite_peak_deg=math.degrees(data["theta_minus"][int(np.nanargmax(data["S_opposite"]))]),
-            sensitivity=figures.fig4_sensitivity(cfg), vertical_speed=c["vertical_speed"], spin=c["spin"]))
+            sensitivity=sens, vertical_speed=c["vertical_speed"], spin=c["spin"]))
+        write_text(Path(args.data).with_suffix(".md"),
+                   "## Fig. 4: theta- of the H_max peak against the two unpublished inputs\n\n"
+                   + markdown_table(["vertical speed before [m/s]", "spin before [rad/s]", "H_max peak at theta- [deg]"],
+                                    [list(row) for row in sens]))
     elif t == "fig6":
         _, survived, postures, tr = figures.fig6(cfg, out)
         write_json(args.data, dict(survived=survived, postures=postures, status=tr.status,

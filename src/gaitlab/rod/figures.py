@@ -66,11 +66,16 @@ def fig6(cfg, stem):
     params = an.bar_params(cfg, "running_bar")
     tr, postures, survived = an.passive_run(params, c["perturbation_theta"], c["max_steps"], c["upright_limit_deg"])
     fig, ax = plt.subplots(figsize=(7, 3.5))
-    ax.plot(tr.t, np.degrees(tr.x[:, 2]))
-    for ev in tr.events:
-        ax.axvline(ev.t, color="0.7", lw=0.6, ls=":")
+    # the bar seen as a line: its angle from the vertical, in (-90, 90] deg
+    line = np.degrees((tr.x[:, 2] + params["gamma"] + np.pi / 2) % np.pi - np.pi / 2)
+    jumps = np.flatnonzero(np.abs(np.diff(line)) > 90) + 1
+    ax.plot(np.insert(tr.t, jumps, np.nan), np.insert(line, jumps, np.nan), lw=1)
+    t_col = [ev.t for ev in tr.events if ev.name.startswith("impact")][: len(postures)]
+    ax.plot(t_col, np.degrees(postures[: len(t_col)]), "o", ms=3, color="k", label="posture at collision")
+    ax.axhline(0, color="0.5", lw=0.6)
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("theta [deg] (unwrapped)")
+    ax.set_ylabel("bar angle from vertical [deg]")
+    ax.legend(fontsize=8, loc="lower left")
     ax.set_title(f"Simulated Fig. 6: passive running from the fixed point + {c['perturbation_theta']} rad; "
                  f"{survived} steps within {c['upright_limit_deg']} deg of vertical; end: {tr.status}", fontsize=8)
     return save(fig, stem), survived, postures, tr
