@@ -43,7 +43,7 @@ rule rod_figure:
         svg="figures/rod/{fig}.svg",
         data="results/rod/{fig}.json",
     wildcard_constraints:
-        fig="fig4|fig6|fig7|fig8|fig9",
+        fig="fig6|fig7|fig8|fig9",
     log:
         "logs/rod/rod_{fig}.log",
     benchmark:
@@ -51,6 +51,24 @@ rule rod_figure:
     shell:
         "python -m gaitlab.rod {wildcards.fig} --config {input.config} --schema {input.schema} --out figures/rod/{wildcards.fig} "
         "--data {output.data} --claims {input.claims} > {log} 2>&1"
+
+
+rule rod_fig4:
+    input:
+        **ROD_CFG,
+        code=gaitlab_sources("core", "rod"),
+    output:
+        png="figures/rod/fig4.png",
+        svg="figures/rod/fig4.svg",
+        data="results/rod/fig4.json",
+        sensitivity="results/rod/fig4.md",
+    log:
+        "logs/rod/rod_fig4.log",
+    benchmark:
+        "results/benchmarks/rod/rod_fig4.tsv"
+    shell:
+        "python -m gaitlab.rod fig4 --config {input.config} --schema {input.schema} --out figures/rod/fig4 "
+        "--data {output.data} > {log} 2>&1"
 
 
 rule rod_claims_values:
@@ -87,7 +105,7 @@ rule rod_notebook:
 
 ROD_TARGETS = [
     "results/rod/fixed_point.md",
-    "results/rod/fig4.json",
+    "results/rod/fig4.md",
     *expand("figures/rod/{fig}.{ext}", fig=ROD_FIGS, ext=["png", "svg"]),
     "results/rod/claims_values.json",
     *notebook_outputs("rod"),
