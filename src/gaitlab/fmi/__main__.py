@@ -20,7 +20,7 @@ def main(argv: list[str] | None = None) -> int:
     if argv and argv[0] == "crosscheck":
         from .crosscheck import main as crosscheck_main
         return crosscheck_main(argv[1:])
-    if argv and argv[0] in ("validate", "fmisim", "artefacts", "readme"):
+    if argv and argv[0] in ("validate", "artefacts", "readme", "sanitize"):
         from importlib import import_module
         return import_module(f".{argv[0]}", __package__).main(argv[1:])
     ap = argparse.ArgumentParser(prog="python -m gaitlab.fmi", description=__doc__,
