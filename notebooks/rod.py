@@ -80,6 +80,23 @@ for name, value in cf.steps.items():
     print(f"{name:35s} {value}")
 
 # %% [markdown]
+# The intermediate results equal the printed (8), (9), (11) and (17), with
+# $\dot x^+_k=l\dot\theta$ (`w`) and $\dot y^+_k$ (`v_y`):
+
+# %%
+w, vy = sp.symbols("w v_y", positive=True)
+xd = rm.l * w
+printed_steps = {
+    "(8) x_f": 2 * xd * (vy + xd * sp.tan(rm.gamma)) / rm.g,
+    "(9) t_f": 2 * (vy + xd * sp.tan(rm.gamma)) / rm.g,
+    "(11) dy-_{k+1}": -vy - 2 * xd * sp.tan(rm.gamma),
+    "(17) dy+": 2 * rm.e * sp.tan(rm.gamma) / (1 - rm.e) * xd,
+}
+for key, printed_form in printed_steps.items():
+    assert sp.simplify(cf.steps[key] - printed_form) == 0, key
+    print(key, "agrees with the print")
+
+# %% [markdown]
 # (13) forces $\sin\varphi=0$: the posture at collision is vertical, (14) (the text
 # says "Equation (13) means…"; it is (14), erratum `rod.text_eq13`).  The results:
 

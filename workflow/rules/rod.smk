@@ -23,7 +23,7 @@ rule rod_fig2:
         **ROD_CFG,
         code=gaitlab_sources("core", "rod"),
     output:
-        png="figures/rod/fig2.png",
+        png=report("figures/rod/fig2.png", caption="../report/rod_figure.rst", category="Rod"),
         svg="figures/rod/fig2.svg",
     log:
         "logs/rod/rod_fig2.log",
@@ -39,7 +39,7 @@ rule rod_figure:
         claims="claims/rod.yaml",
         code=gaitlab_sources("core", "rod"),
     output:
-        png="figures/rod/{fig}.png",
+        png=report("figures/rod/{fig}.png", caption="../report/rod_figure.rst", category="Rod"),
         svg="figures/rod/{fig}.svg",
         data="results/rod/{fig}.json",
     wildcard_constraints:
@@ -58,7 +58,7 @@ rule rod_fig4:
         **ROD_CFG,
         code=gaitlab_sources("core", "rod"),
     output:
-        png="figures/rod/fig4.png",
+        png=report("figures/rod/fig4.png", caption="../report/rod_figure.rst", category="Rod"),
         svg="figures/rod/fig4.svg",
         data="results/rod/fig4.json",
         sensitivity="results/rod/fig4.md",
