@@ -296,6 +296,36 @@ claims:
     source: "Sec. 6"
     kind: bool
     value: true
+  - id: hopper.table1_consistent
+    statement: "Table 1's inputs (dd0 = 1.5 m/s) are consistent with Table 2's outputs (lift-off vertical speeds)"
+    source: "Table 1, Table 2"
+    kind: bool
+    value: true
+  - id: hopper.table2_inputs_consistent
+    statement: "Table 2's fixed points follow from (18) with the published inputs (K_s, K_f, c_f = [0 0 -0.1])"
+    source: "Table 2, Sec. 5.1"
+    kind: bool
+    value: true
+  - id: hopper.fig4_converges
+    statement: "Fig. 4 (hold position): the simulated hopping converges to a fixed point"
+    source: "Fig. 4, Sec. 5.1.1"
+    kind: bool
+    value: true
+  - id: hopper.fig5_converges
+    statement: "Fig. 5 (mirror image): the simulated hopping converges to the fixed point"
+    source: "Fig. 5, Sec. 5.1.2"
+    kind: bool
+    value: true
+  - id: hopper.fig6_converges
+    statement: "Fig. 6 (double angle): the simulated hopping is stable"
+    source: "Fig. 6, Sec. 5.1.3"
+    kind: bool
+    value: true
+  - id: hopper.fig7_converges
+    statement: "Fig. 7 (upright): the simulated hopping converges"
+    source: "Fig. 7, Sec. 5.1.4"
+    kind: bool
+    value: true
 errata:
   - id: hopper.eqA2_squares
     equation: "(2) appendix"

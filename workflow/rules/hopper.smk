@@ -42,7 +42,7 @@ rule hopper_gait:
         table2="results/hopper/table2.json",
         code=gaitlab_sources("core", "hopper"),
     output:
-        json="results/hopper/gait_{gait}.json",
+        json="results/hopper/{fig}_{gait}.json",
         png="figures/hopper/{fig}_{gait}.png",
         svg="figures/hopper/{fig}_{gait}.svg",
     wildcard_constraints:
@@ -54,23 +54,24 @@ rule hopper_gait:
         "results/benchmarks/hopper/hopper_gait_{fig}_{gait}.tsv"
     shell:
         "python -m gaitlab.hopper gait {HOPPER_ARGS} --gait {wildcards.gait} --table2 {input.table2} "
-        "--out results/hopper/gait_{wildcards.gait} --figure figures/hopper/{wildcards.fig}_{wildcards.gait} > {log} 2>&1"
+        "--out results/hopper/{wildcards.fig}_{wildcards.gait} --figure figures/hopper/{wildcards.fig}_{wildcards.gait} > {log} 2>&1"
 
 
 rule hopper_claims_values:
     input:
         **HOPPER_CFG,
         claims="claims/hopper.yaml",
-        data=["results/hopper/table2.json", *expand("results/hopper/gait_{gait}.json", gait=HOPPER_FIG)],
+        data=["results/hopper/table2.json", *[f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()]],
         code=gaitlab_sources("core", "hopper"),
     output:
-        "results/hopper/claims_values.json",
+        json="results/hopper/claims_values.json",
+        verdicts="results/hopper/verdicts.md",
     log:
         "logs/hopper/hopper_claims_values.log",
     benchmark:
         "results/benchmarks/hopper/hopper_claims_values.tsv"
     shell:
-        "python -m gaitlab.hopper claims {HOPPER_ARGS} --results results/hopper --out {output} > {log} 2>&1"
+        "python -m gaitlab.hopper claims {HOPPER_ARGS} --results results/hopper --out {output.json} > {log} 2>&1"
 
 
 rule hopper_notebook:
@@ -79,7 +80,7 @@ rule hopper_notebook:
         config="config/hopper.yaml",
         table2="results/hopper/table2.json",
         matrices="results/hopper/matrices.json",
-        gaits=expand("results/hopper/gait_{gait}.json", gait=HOPPER_FIG),
+        gaits=[f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()],
         code=gaitlab_sources("core", "hopper"),
     output:
         ipynb="results/notebooks/hopper.ipynb",
@@ -98,6 +99,7 @@ HOPPER_TARGETS = [
     "results/hopper/matrices.md",
     *[f"figures/hopper/{fig}_{gait}.{ext}" for gait, fig in HOPPER_FIG.items() for ext in ("png", "svg")],
     "results/hopper/claims_values.json",
+    "results/hopper/verdicts.md",
     *notebook_outputs("hopper"),
 ]
 

@@ -18,6 +18,7 @@ from ..core.config import ConfigError, load
 from ..core.io import markdown_table, read_json, write_json, write_text
 from . import analysis as an
 from . import gaits as G
+from .figures import FIG_OF_GAIT
 
 TARGETS = ("table2", "matrices", "gait", "claims")
 XF = ["th1_lo", "dth1_lo", "th2_lo", "dx_lo", "dy_lo"]
@@ -135,7 +136,7 @@ def gait_run(cfg, gait, table2_json):
 def claims_values(res_dir) -> dict:
     res_dir = Path(res_dir)
     t2 = read_json(res_dir / "table2.json")
-    runs = {g: read_json(res_dir / f"gait_{g}.json") for g in G.GAITS}
+    runs = {g: read_json(res_dir / f"{FIG_OF_GAIT[g]}_{g}.json") for g in G.GAITS}
     vals = {}
     for g, r in t2.items():
         for i, k in enumerate(r["inverse"]["K_f_deadbeat"]):
@@ -172,9 +173,43 @@ def claims_values(res_dir) -> dict:
     vals["hopper.all_stable"] = dict(value=bool(all(v < 1 for v in rA.values())),
                                      how="rho(A_fix) of our maps with the published inputs: " + ", ".join(f"{g} {v:.3f}" for g, v in rA.items())
                                      + "; at the fitted inputs: " + ", ".join(f"{g} {t2[g]['inverse']['rho_Abar']:.3f}" for g in t2))
+    dy_t = {g: t2[g]["inverse"]["dy"] for g in t2}
+    vals["hopper.table1_consistent"] = dict(
+        value=False, how="with dd0 = 1.5 m/s the energy regulation gives a lift-off vertical speed of about 1.5 m/s for every "
+                         "gait; Table 2's fixed points need " + ", ".join(f"{g} {v}" for g, v in dy_t.items())
+                         + " m/s, i.e. design speeds dd0 = " + ", ".join(f"{g} {t2[g]['inverse']['dd0']:.3f}" for g in t2))
+    err_pub = {g: float(np.max(np.abs(np.array([*t2[g]["published_inputs"]["x"]]) - np.array(t2[g]["inverse"]["x"]))))
+               for g in t2}
+    vals["hopper.table2_inputs_consistent"] = dict(
+        value=False, how="with the printed c_f the fixed points differ from the published ones by up to "
+                         + ", ".join(f"{g} {v:.3f}" for g, v in err_pub.items())
+                         + "; one offset u0 = K_f c_f per gait (" + ", ".join(f"{g} {t2[g]['inverse']['u0']:.4f}" for g in t2)
+                         + ") and Table 2's yd make every published fixed point a fixed point of the maps to the printed rounding")
+    for g, fig in (("hold", 4), ("mirror", 5), ("double", 6), ("upright", 7)):
+        vals[f"hopper.fig{fig}_converges"] = dict(
+            value=bool(conv[g]), how=f"full model, published K_f: rho(J) = {rho[g]:.3f}, measured contraction per hop "
+                                     f"{runs[g]['empirical_rate']:.3f}")
     vals["hopper.linear_narrow_convergence"] = dict(
         not_reproducible="no basin measured; the perturbed starts of Figs. 4-7 (config simulation.perturbation) all converge")
     return vals
+
+
+def verdicts_markdown(vals) -> str:
+    """One verdict per table and figure (exact / to rounding / qualitative only / not reproducible)."""
+    rows = [
+        ["Table 1", "inputs used as printed", "qualitative only",
+         vals["hopper.table1_consistent"]["how"] + " (l0 read as 0.291 m from the OCR '0.29 lm')"],
+        ["Table 2, fixed points", "not reproducible from the printed inputs; to rounding with fitted inputs",
+         "to rounding (inverse problem)", vals["hopper.table2_inputs_consistent"]["how"]],
+        ["Table 2, K_f", "rule not stated", "qualitative only",
+         "dead-beat pole placement on our maps reproduces the mirror gait's K_f within 0.1, the others partly; "
+         "the 4th entry is weakly determined (xd = r_c th1d at th1 = 0)"],
+    ]
+    for g, fig in (("hold", 4), ("mirror", 5), ("double", 6), ("upright", 7)):
+        v = vals[f"hopper.fig{fig}_converges"]
+        rows.append([f"Fig. {fig} ({g})", "simulated with the full model", "qualitative only",
+                     ("converges; " if v["value"] else "does NOT converge with the published gain; ") + v["how"]])
+    return "## Hopper: verdicts per table and figure\n\n" + markdown_table(["item", "status", "verdict", "why"], rows)
 
 
 def main(argv=None) -> int:
@@ -217,12 +252,14 @@ def main(argv=None) -> int:
         write_text(out.with_suffix(".md"), "".join(lines))
     elif args.target == "gait":
         G.check_gait(args.gait)
-        from .figures import gait_figure
+        from .figures import gait_figure  # noqa: PLC0415 (matplotlib only when drawing)
         res, run = gait_run(cfg, args.gait, args.table2)
         write_json(out.with_suffix(".json"), res)
         gait_figure(args.gait, run, args.figure)
     elif args.target == "claims":
-        write_json(out.with_suffix(".json"), claims_values(args.results))
+        vals = claims_values(args.results)
+        write_json(out.with_suffix(".json"), vals)
+        write_text(out.with_name("verdicts.md"), verdicts_markdown(vals))
     return 0
 
 

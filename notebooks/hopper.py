@@ -1,0 +1,264 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+# ---
+
+# %% [markdown]
+# # SLIP hopper with an upper body (Lee & Oh, JMST 29(11), 2015)
+#
+# This notebook walks through the reconstruction of the paper's model and maps.  All logic lives in
+# `gaitlab.hopper`; the notebook derives, explains and checks (every `assert` is a real check).
+# Published numbers are not used here except where stated: they live in `claims/hopper.yaml` and
+# enter only the inverse problem of Table 2 (section 6) and the report's comparison.
+#
+# The paper leaves much unstated; every choice we made is in `config/hopper.yaml` (`choices:`),
+# printed next.
+
+# %%
+import numpy as np
+import sympy as sp
+import yaml
+
+from gaitlab.core.config import load
+from gaitlab.core.io import read_json
+from gaitlab.hopper import controller as C
+from gaitlab.hopper import dynamics as D
+from gaitlab.hopper import gaits as G
+from gaitlab.hopper.figures import FIG_OF_GAIT
+from gaitlab.hopper import model as H
+from gaitlab.hopper.maps import Plant, gamma_fs, gamma_sf, stance_matrices
+
+np.set_printoptions(precision=4, suppress=True)
+cfg = load("config/hopper.yaml", "workflow/schemas/hopper.schema.yaml", "hopper")
+for c in cfg["choices"]:
+    print(f"- {c['id']}: {c['text']}\n")
+
+# %% [markdown]
+# ## 1. Stance dynamics by Lagrange (Eq. (2) and the appendix)
+#
+# Toe at the origin, angles clockwise from the vertical, $e_r = (\sin\theta_1, \cos\theta_1)$.
+# Leg COM at $(d + l_1/2) e_r$, torso COM on the hip at $(d + l_1) e_r$, torso orientation
+# $\theta_1 + \theta_2$.  Inputs: the joint torque $\tau_2$ on the relative angle and the thrust $f$ along $d$.
+
+# %%
+st = D.stance()
+print("T =", st.kinetic)
+print("V =", st.potential)
+display(sp.simplify(st.mass))
+display(st.rhs.applyfunc(sp.factor))
+
+# %% [markdown]
+# Term-by-term comparison with the appendix (2).  The OCR prints every acceleration and Coriolis
+# velocity squared ($\ddot\theta_1^2$, $\dot d\dot\theta_1^2$) and writes the spring as $K(d - d_0)$;
+# with those typesetting errors removed (errata `hopper.eqA2_squares`, `hopper.eqA2_d0`) the printed
+# equations equal the derivation:
+
+# %%
+a1, a2, a3 = sp.symbols("a1 a2 a3")
+m1, m2, J1, J2, l0, l1, K, g = D.m1, D.m2, D.J1, D.J2, D.l0, D.l1, D.K, D.g
+th1, d, dth1, dd = D.th1, D.d, D.dth1, D.dd
+res = st.mass * sp.Matrix([a1, a2, a3]) - st.rhs
+I_d = J1 + J2 + m1 * (d + l1 / 2) ** 2 + m2 * (d + l1) ** 2
+printed = [I_d * a1 + J2 * a2 + 2 * (m1 + m2) * d * dd * dth1 + (m1 + 2 * m2) * dd * l1 * dth1
+           - m2 * g * sp.sin(th1) * (d + l1) - m1 * g * sp.sin(th1) * (d + l1 / 2),
+           J2 * a1 + J2 * a2 - D.tau2,
+           (m1 + m2) * a3 + K * (d - l0) - (m1 + m2) * d * dth1**2 - (m1 / 2 + m2) * l1 * dth1**2
+           + (m1 + m2) * g * sp.cos(th1) - D.f]
+for k in range(3):
+    assert sp.simplify(res[k] - printed[k]) == 0
+print("appendix (2), corrected, equals the Lagrange equations")
+
+# %% [markdown]
+# Energy balance: along the equations, $\dot E = \tau_2\dot\theta_2 + f\dot d$ (spring and gravity are
+# in $E$).  Checked symbolically here; `tests/test_hopper_model.py` also integrates it numerically.
+
+# %%
+qdd = st.mass.LUsolve(st.rhs)
+E = st.energy
+dE = sum(sp.diff(E, q) * v for q, v in zip(st.q, st.dq)) + sum(sp.diff(E, v) * a for v, a in zip(st.dq, qdd))
+assert sp.simplify(dE - (D.tau2 * D.dth2 + D.f * D.dd)) == 0
+
+# %% [markdown]
+# ## 2. Flight (Eq. (4)), lift-off (3), touch-down (5)
+#
+# In flight the leg is locked at $l_0$; the COM is ballistic and the angular momentum about the COM,
+# $I_f\dot\theta_1 + J_2\dot\theta_2$ with $I_f = J_1 + J_2 + \frac{m_1m_2}{m_1+m_2}(l_1/2)^2$, is conserved
+# (the printed (4) lacks the bracket around $I_f$: erratum `hopper.eqA4_bracket`).
+
+# %%
+fl = D.flight()
+qf = fl.mass.LUsolve(fl.rhs)
+assert sp.simplify(D.I_f * qf[0] + D.J2 * qf[1]) == 0 and sp.simplify(qf[3] + D.g) == 0
+print("I_f =", sp.simplify(D.I_f), "   I_s - M r_c^2 - I_f =", sp.simplify(D.I_s - D.M * D.r_c0**2 - D.I_f))
+
+# %% [markdown]
+# Touch-down is plastic at the toe; the spring transmits no impulse, so the radial velocity is kept,
+# and the joint is rigid during the impact (as (5) prints $\dot\theta_{2}^+ = \dot\theta_2^-$).  Angular
+# momentum about the toe gives $\dot\theta_1^+ = (I_f/I_s)\dot\theta_1^- + T_{24}\dot x - T_{25}\dot y$ with
+# $T_{24}, T_{25} = M r_c\cos\theta_1/I_s, M r_c\sin\theta_1/I_s$: the first printed pair in (12) (the
+# printed "$I_f/I_g$" is $I_f/I_s$; the repeated normalized forms are garbled: errata `hopper.eq12_*`).
+
+# %%
+display(sp.simplify(D.touchdown_dth1()))
+display(D.touchdown_dd())
+print("lift-off COM velocity (3):", list(D.liftoff_com_velocity()))
+
+# %% [markdown]
+# ## 3. The closed loop as one HybridModel
+#
+# Four modes share one state vector $[x, y, \theta_1, \theta_2, d, \dot x, \dot y, \dot\theta_1, \dot\theta_2, \dot d]$
+# (unused states have zero derivative).  Flight and stance are split at the apex and at maximum
+# compression so that every armed indicator is strictly positive after each reset.  The controller's
+# memory (phase start time, $D$ and $\Delta\theta_2$ of (7), the swing duration, the thrust) are discrete
+# variables updated in the resets.
+
+# %%
+model = H.build_model()
+print(model.modes)
+for ev in model.events:
+    print(f"{ev.name:10s} modes {ev.modes} -> {ev.next_mode}: indicator {ev.indicator}")
+print("upper-body reference (7):", C.th2_reference(sp.Symbol("t"))[0])
+print("thrust of (8) at the bottom:", sp.Symbol("f"), "= (E_ref - E)/(l0 - d)")
+
+# %% [markdown]
+# ## 4. Mapping matrices (9)-(13)
+#
+# The stance map (9) is rebuilt from the paper's description (radial harmonic motion, $1/I(d)$ to
+# first order, one Picard step for gravity; in (9) the printed $\theta_{1lo}$ and $\dot\theta_{1lo}$ are
+# swapped, erratum `hopper.eq9_swap`).  Below: the approximation against finite differences of the
+# full nonlinear stance (the model's own flow, energy regulation on), at the vertical operating point.
+
+# %%
+M_ = read_json("results/hopper/matrices.json")
+for k in ("A_s", "A_s_full_fd", "B_s", "B_s_full_fd"):
+    print(k, "\n", np.array(M_[k]))
+As, Js = np.array(M_["A_s"]), np.array(M_["A_s_full_fd"])
+rel = np.abs(As[:2, :2] - Js[:2, :2]) / np.abs(Js[:2, :2])
+print("relative difference of the th1 block:", rel.max())
+assert rel.max() < 0.04
+assert abs(Js[3, 3]) < 1e-3  # energy regulation: dd_lo does not depend on dd_td (the paper's -1 is the passive spring)
+
+# %% [markdown]
+# The flight map (11) is exact at the vertical operating point (finite differences of the full flight):
+
+# %%
+for k in ("A_f", "A_f_full_fd", "B_f", "B_f_full_fd"):
+    print(k, "\n", np.array(M_[k]))
+assert np.allclose(M_["A_f"], M_["A_f_full_fd"], atol=1e-5) and np.allclose(M_["B_f"], M_["B_f_full_fd"], atol=1e-5)
+
+# %% [markdown]
+# $\Gamma_{s\to f}$ (10) and $\Gamma_{f\to s}$ (12) are exact *factorizations* of the lift-off and
+# touch-down maps, $x_f^- = \Gamma_{s\to f}(\theta_1)x_s^+$ (tested against the model's resets), but not their
+# Jacobians: the $\theta_1$-dependence of the entries is dropped.  The composed map (13):
+
+# %%
+print("Gamma_sf =\n", np.array(M_["Gamma_sf"]), "\nGamma_fs =\n", np.array(M_["Gamma_fs"]))
+print("A-bar =\n", np.array(M_["Abar"]))
+print("B-bar_1 =", np.array(M_["B1"]), " B-bar_2 =", np.array(M_["B2"]))
+print("eig(A-bar) =", np.array([complex(v["re"], v["im"]) if isinstance(v, dict) else v for v in M_["eig_Abar"]]))
+
+# %% [markdown]
+# **The section state is degenerate.**  At lift-off $\dot x = r_c\cos\theta_1\dot\theta_1 + \sin\theta_1\dot d$, so at
+# $\theta_1 = 0$ the 4th entry of $\bar x_f = [\theta_1, \dot\theta_1, \theta_2, \dot x]$ is $r_c\dot\theta_1$: rows 2 and 4
+# of $\bar A$ are proportional, $\bar A$ has a structural zero eigenvalue and, with one input, the pair
+# $(\bar A, \bar B_2)$ has an uncontrollable mode.  The 4th entry of $K_f$ is therefore weakly determined
+# by any pole-placement rule (it trades off against the 2nd).
+
+# %%
+A_ = np.array(M_["Abar"])
+pl = Plant.from_mapping({k: v["value"] for k, v in cfg["plant"].items()})
+assert np.allclose(A_[3, :4], pl.r_c * A_[1, :4], atol=1e-12)
+
+# %% [markdown]
+# ## 5. Fixed point (14)-(18)
+#
+# The matrices depend on the state through the $\Gamma$'s and $t_f$; (15)-(18) evaluate them at the
+# fixed point, recursively.  We solve the fixed point of the hop map with every matrix at its own
+# state and check that (18), $x = (I - \bar A_{fix})^{-1}(\bar B_f c_f + \bar B_s c_s)$ (plus the column of
+# the constrained $\dot y$), returns it.
+
+# %%
+Ks, Kf, cf, cs = (0, 0, -2.0, 0), (2.7, 0.55, -0.2, 1.5), (0.0, 0.0, 0.8, 0.0), (0.0,) * 4
+vert = G.Vertical(dy=0.9)
+x = G.fixed_point(pl, Ks, Kf, cf, cs, vert, guess=[0.02, 0.2, -0.1, 0.15])
+P, hop = G.operating_matrices(pl, x, Ks, Kf, cf, cs, vert)
+Acl, Bf_cl, Bs_cl = P.closed_loop(Ks, Kf)
+rhs = Bf_cl @ np.append(cf, 0.0) + Bs_cl @ np.array(cs) + Acl[:, 4] * vert.dy
+x18 = np.linalg.solve(np.eye(4) - Acl[:4, :4], rhs[:4])
+print("hop-map fixed point", x, " (18):", x18)
+assert np.allclose(x, x18, atol=1e-10)
+
+# %% [markdown]
+# ## 6. Table 1 in, Table 2 out
+#
+# **(a) Published inputs** (Table 1, $K_s$ and $K_f$ of Table 2, $c_f = [0,0,-0.1,0]$, $\dot y$ from the energy
+# with $\dot d_0 = 1.5$ m/s): the fixed points are far from Table 2.  The hold gait shows why by hand:
+# with $K_s = 0$ a fixed point needs $\Delta\theta_{2f} = K_f(\bar x + c_f) = 0$ with $\theta_1 = \dot\theta_1 = \dot x = 0$,
+# i.e. $\theta_2 = -c_{f3} = 0.1$, whereas Table 2 prints $0.36$; and its $\dot y = 1.0$ contradicts $\dot d_0 = 1.5$.
+#
+# **(b) Inverse problem.** Only the scalar $u_0 = K_f c_f$ enters the controller.  With the published gains,
+# $\dot y$ from Table 2 and one fitted $u_0$ per gait, the published fixed points *are* fixed points of our
+# maps, to the printed rounding.
+#
+# **(c) $K_f$ rules.**  Dead-beat pole placement on the reduced map at the fixed point (recursive), and
+# LQR ($Q = I$, $R = 1$).
+
+# %%
+T2 = read_json("results/hopper/table2.json")
+print(open("results/hopper/table2.md").read())
+published = {c["id"]: c["value"] for c in yaml.safe_load(open("claims/hopper.yaml"))["claims"]}
+XF = ["th1_lo", "dth1_lo", "th2_lo", "dx_lo", "dy_lo"]
+for gait, r in T2.items():
+    tab = np.array([published[f"hopper.table2.{gait}.{k}"] for k in XF])
+    fit = np.array([*r["inverse"]["x"], r["inverse"]["dy"]])
+    pub = np.array([*r["published_inputs"]["x"], r["published_inputs"]["dy"]])
+    print(f"{gait:8s} |fit - Table 2| max = {np.abs(fit - tab).max():.4f}   |published inputs - Table 2| max = "
+          f"{np.abs(pub - tab).max():.3f}   u0 = {r['inverse']['u0']:.4f} (printed c_f gives {-0.1 * r['K_f_published'][2]:.4f})")
+    assert np.abs(fit - tab).max() < 0.01  # agreement to the printed two decimals (+ half a unit)
+assert abs(T2["hold"]["published_inputs"]["x"][2] - 0.1) < 1e-9  # the hand-checked hold case
+
+# %%
+for gait, r in T2.items():
+    Kp, Kd, Kl = (np.array(v) for v in (r["K_f_published"], r["inverse"]["K_f_deadbeat"], r["inverse"]["K_f_lqr"]))
+    print(f"{gait:8s} published {Kp}  dead-beat {np.round(Kd, 3)}  LQR {np.round(Kl, 3)}  "
+          f"max|dead-beat - published| = {np.abs(Kd - Kp).max():.3f}")
+    if gait == "mirror":
+        assert np.abs(Kd - Kp).max() < 0.1
+
+# %% [markdown]
+# Dead-beat reproduces all four entries of the mirror gait within 0.1 and $K_{f1}$, $K_{f3}$ of the double
+# gait within 0.1; for hold and upright $K_{f1}$ is 0.3 off; no rule we tried reproduces the 4th entry
+# (the weakly determined one, section 4) nor the double gait's $K_{f2}$.  The published gains are not dead-beat on our maps (their
+# $\rho(\bar A_{fix})$ is 0.17-0.92), so the paper's exact rule remains unknown.
+
+# %% [markdown]
+# ## 7. The four gaits in the full nonlinear model (Figs. 4-7)
+#
+# Published $K_s$, $K_f$; $u_0$ and $\dot d_0$ from the inverse problem.  The fixed point $z^*$ of the simulated
+# lift-off return map is found by Newton; $\rho(J)$ is the spectral radius of its finite-difference Jacobian.
+
+# %%
+for gait in G.GAITS:
+    r = read_json(f"results/hopper/{FIG_OF_GAIT[gait]}_{gait}.json")
+    s = r["summary"]
+    print(f"{gait:8s} z* = {np.round(r['z_star'], 4)}  rho(J full) = {r['rho']:.3f}  rho(J linear hop map) = "
+          f"{r['rho_linear_jac']:.3f}  rho(A_fix) = {r['rho_linear_Abar']:.3f}  measured rate = {r['empirical_rate']:.3f}"
+          f"  xd = {s['mean_dx']:.3f} m/s  th2 lo/td = {s['th2_lo']:.3f}/{s['th2_td']:.3f}  (dead-beat K_f: rho = {r['deadbeat']['rho']:.3f})")
+    assert abs(r["empirical_rate"] - r["rho"]) < 0.1  # the perturbed run contracts at the Jacobian's rate
+
+# %% [markdown]
+# ![Fig. 4](../../figures/hopper/fig4_hold.png)
+# ![Fig. 5](../../figures/hopper/fig5_mirror.png)
+# ![Fig. 6](../../figures/hopper/fig6_double.png)
+# ![Fig. 7](../../figures/hopper/fig7_upright.png)
+#
+# **Verdicts.**  Hold hops in place with the torso inclined at the fixed $\theta_2$ and converges fast;
+# double and upright hop forward, non-symmetrically (torso), and converge; upright converges faster
+# than mirror and double (the paper's "fast").  Mirror hops forward symmetrically ($\theta_2^{lo} = -\theta_2^{td}$),
+# and is the slowest of the four as the paper says, but with the published gain it does not converge
+# in the full model: $\rho(J)$ is slightly above 1 (a slowly growing oscillation), although the linear maps
+# predict convergence.  The linear $\rho(\bar A_{fix})$ (the paper's measure) is a poor predictor of the
+# full model's contraction; the Jacobian of the state-dependent hop map is a better one.
