@@ -1,0 +1,188 @@
+# FMUs of every registered model that is ready (its module defines fmu_scenario()):
+# FMI 2.0 and 3.0 builds, the fmpy and fmi-sim cross-checks against the Python
+# reference, both validators, the sanitizer run, the fmi-cross-check artefacts.
+import glob
+
+from gaitlab.fmi.registry import available_models
+
+FMU_MODELS = available_models()
+FMU_NAME_OF = {m[:1].upper() + m[1:]: m for m in FMU_MODELS}  # FMU identifier -> model name
+FMU_IDENT = {m: i for i, m in FMU_NAME_OF.items()}
+FMU_CODE = gaitlab_sources("core", "fmi", "models") + sorted(glob.glob("src/gaitlab/fmi/c/*"))
+FMU_XCHECK = "results/fmu/fmi-cross-check"
+FMU_VERSION = __import__("gaitlab.fmi.artefacts", fromlist=["gaitlab_version"]).gaitlab_version()
+
+
+wildcard_constraints:
+    Model="[A-Z][A-Za-z0-9_]*",
+
+
+def fmu_model_code(wildcards):
+    name = FMU_NAME_OF[wildcards.Model] if hasattr(wildcards, "Model") else wildcards.model
+    return gaitlab_sources(name)
+
+
+def fmu_pair(wildcards):
+    ident = wildcards.Model if hasattr(wildcards, "Model") else FMU_IDENT[wildcards.model]
+    return {"fmu2": f"fmu/{ident}.fmu", "fmu3": f"fmu/fmi3/{ident}.fmu"}
+
+
+def fmu_artefacts(ident):
+    return [f"{FMU_XCHECK}/fmus/{v}/{i}/linux64/gaitlab/{FMU_VERSION}/{ident}/{ident}{suffix}"
+            for v in ("2.0", "3.0") for i in ("me", "cs") for suffix in (".fmu", "_ref.csv", "_ref.opt")]
+
+
+rule fmu_build_fmi2:
+    input:
+        code=FMU_CODE,
+        model_code=fmu_model_code,
+    output:
+        "fmu/{Model}.fmu",
+    params:
+        name=lambda w: FMU_NAME_OF[w.Model],
+    log:
+        "logs/fmu/fmu_build_fmi2_{Model}.log",
+    benchmark:
+        "results/benchmarks/fmu/fmu_build_fmi2_{Model}.tsv"
+    shell:
+        "python -m gaitlab.fmi build {params.name} --fmi-version 2 --out {output} > {log} 2>&1"
+
+
+rule fmu_build_fmi3:
+    input:
+        code=FMU_CODE,
+        model_code=fmu_model_code,
+    output:
+        "fmu/fmi3/{Model}.fmu",
+    params:
+        name=lambda w: FMU_NAME_OF[w.Model],
+    log:
+        "logs/fmu/fmu_build_fmi3_{Model}.log",
+    benchmark:
+        "results/benchmarks/fmu/fmu_build_fmi3_{Model}.tsv"
+    shell:
+        "python -m gaitlab.fmi build {params.name} --fmi-version 3 --out {output} > {log} 2>&1"
+
+
+rule fmu_crosscheck:
+    input:
+        unpack(fmu_pair),
+        code=FMU_CODE,
+        model_code=fmu_model_code,
+    output:
+        json="results/fmu/{model}_crosscheck.json",
+        md="results/fmu/{model}_crosscheck.md",
+    log:
+        "logs/fmu/fmu_crosscheck_{model}.log",
+    benchmark:
+        "results/benchmarks/fmu/fmu_crosscheck_{model}.tsv"
+    shell:
+        "python -m gaitlab.fmi crosscheck {wildcards.model} --fmu2 {input.fmu2} --fmu3 {input.fmu3}"
+        " --json {output.json} --md {output.md} > {log} 2>&1"
+
+
+rule fmu_validate:
+    input:
+        unpack(fmu_pair),
+        code=FMU_CODE,
+    output:
+        "results/fmu/{model}_validation.json",
+    log:
+        "logs/fmu/fmu_validate_{model}.log",
+    benchmark:
+        "results/benchmarks/fmu/fmu_validate_{model}.tsv"
+    shell:
+        "python -m gaitlab.fmi validate {input.fmu2} {input.fmu3} --json {output} > {log} 2>&1"
+
+
+rule fmu_install_fmisim:
+    input:
+        "scripts/install_fmi_sim.sh",
+    output:
+        ".tools/fmi-sim/bin/fmi-sim",
+    log:
+        "logs/fmu/fmu_install_fmisim.log",
+    benchmark:
+        "results/benchmarks/fmu/fmu_install_fmisim.tsv"
+    shell:
+        "scripts/install_fmi_sim.sh > {log} 2>&1 && touch {output}"
+
+
+rule fmu_fmisim:
+    input:
+        unpack(fmu_pair),
+        fmisim=".tools/fmi-sim/bin/fmi-sim",
+        code=FMU_CODE,
+        model_code=fmu_model_code,
+    output:
+        json="results/fmu/{model}_fmisim.json",
+        md="results/fmu/{model}_fmisim.md",
+    log:
+        "logs/fmu/fmu_fmisim_{model}.log",
+    benchmark:
+        "results/benchmarks/fmu/fmu_fmisim_{model}.tsv"
+    shell:
+        "FMI_SIM={input.fmisim} python -m gaitlab.fmi crosscheck {wildcards.model} --importer fmi-sim"
+        " --fmu2 {input.fmu2} --fmu3 {input.fmu3} --json {output.json} --md {output.md} > {log} 2>&1"
+
+
+rule fmu_sanitizer:
+    input:
+        code=FMU_CODE,
+        model_code=fmu_model_code,
+    output:
+        "results/fmu/{model}_sanitizer.json",
+    log:
+        "logs/fmu/fmu_sanitizer_{model}.log",
+    benchmark:
+        "results/benchmarks/fmu/fmu_sanitizer_{model}.tsv"
+    shell:
+        "python -m gaitlab.fmi sanitize {wildcards.model} --json {output} --build-dir build/fmi/asan > {log} 2>&1"
+
+
+rule fmu_artefacts:
+    input:
+        unpack(fmu_pair),
+        code=FMU_CODE,
+        model_code=fmu_model_code,
+    output:
+        fmu_artefacts("{Model}"),
+    params:
+        name=lambda w: FMU_NAME_OF[w.Model],
+    log:
+        "logs/fmu/fmu_artefacts_{Model}.log",
+    benchmark:
+        "results/benchmarks/fmu/fmu_artefacts_{Model}.tsv"
+    shell:
+        "python -m gaitlab.fmi artefacts {params.name} --fmu2 {input.fmu2} --fmu3 {input.fmu3}"
+        " --root {FMU_XCHECK} > {log} 2>&1"
+
+
+rule fmu_readme:
+    input:
+        code=FMU_CODE,
+        model_code=[gaitlab_sources(m) for m in FMU_MODELS],
+    output:
+        "results/fmu/README.md",
+    log:
+        "logs/fmu/fmu_readme.log",
+    benchmark:
+        "results/benchmarks/fmu/fmu_readme.tsv"
+    shell:
+        "python -m gaitlab.fmi readme {FMU_MODELS} --out {output} > {log} 2>&1"
+
+
+FMU_TARGETS = [
+    *[f"fmu/{FMU_IDENT[m]}.fmu" for m in FMU_MODELS],
+    *[f"fmu/fmi3/{FMU_IDENT[m]}.fmu" for m in FMU_MODELS],
+    *[f"results/fmu/{m}_{kind}.{ext}" for m in FMU_MODELS
+      for kind, ext in (("crosscheck", "json"), ("crosscheck", "md"), ("validation", "json"),
+                        ("fmisim", "json"), ("fmisim", "md"), ("sanitizer", "json"))],
+    *[f for m in FMU_MODELS for f in fmu_artefacts(FMU_IDENT[m])],
+    "results/fmu/README.md",
+]
+
+
+rule fmu_all:
+    input:
+        FMU_TARGETS,
