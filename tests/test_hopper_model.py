@@ -148,3 +148,33 @@ def test_fmu_scenario_runs_and_hops_forward():
     # periodic: the last two lift-off states agree, and the hopper moves forward
     assert np.allclose(lo[-1].x_minus[[2, 3, 7, 9]], lo[-2].x_minus[[2, 3, 7, 9]], atol=1e-3)
     assert lo[-1].x_plus[5] > 0.1
+
+
+def test_choice_c_f_enters_only_through_u0():
+    """choice c_f_length: two c_f with the same K_f c_f give the same hop."""
+    from gaitlab.hopper.poincare import FullHopper
+    base = dict(Ks3=-1.0, Kf1=2.85, Kf2=0.6, Kf4=1.02, dd0=0.9)
+    z = np.array([0.03, 0.28, 0.0, 0.84])
+    a = FullHopper(dict(base, cf1=-0.1 / 2.85)).return_map(z)
+    b = FullHopper(dict(base, cf4=-0.1 / 1.02)).return_map(z)
+    assert np.allclose(a, b, atol=1e-10)
+
+
+def test_choice_swing_ends_before_the_transition():
+    """choice swing_duration: th2' = 0 at every touch-down and lift-off of the scenario (Sec. 2.1.2)."""
+    model = H.build_model()
+    sc = H.fmu_scenario()
+    tr = Simulator(model).simulate([sc["start"][s.name] for s in model.states], sc["parameters"], t_end=2.0)
+    trans = [e for e in tr.events if e.name in ("touchdown", "liftoff")]
+    assert len(trans) > 8
+    assert max(abs(e.x_minus[8]) for e in trans[2:]) < 1e-9
+
+
+def test_choice_fall_is_terminal():
+    """choice fall: a hop that tips over ends with the terminal event and fallen = 1."""
+    model = H.build_model()
+    x0 = [v.start for v in model.states]
+    x0[7] = 3.0  # a violent spin of the leg
+    tr = Simulator(model).simulate(x0, max_events=20)
+    assert tr.status == "terminal" and tr.events[-1].name == "fall"
+    assert tr.d_final[[v.name for v in model.discretes].index("fallen")] == 1.0

@@ -1,6 +1,5 @@
 # Lee & Oh, the SLIP hopper with an upper body: one rule per artefact.
 HOPPER_CFG = dict(config="config/hopper.yaml", schema="workflow/schemas/hopper.schema.yaml")
-HOPPER_ARGS = "--config config/hopper.yaml --schema workflow/schemas/hopper.schema.yaml"
 HOPPER_FIG = {"hold": "fig4", "mirror": "fig5", "double": "fig6", "upright": "fig7"}
 
 
@@ -18,7 +17,7 @@ rule hopper_table2:
     benchmark:
         "results/benchmarks/hopper/hopper_table2.tsv"
     shell:
-        "python -m gaitlab.hopper table2 {HOPPER_ARGS} --claims {input.claims} --out results/hopper/table2 > {log} 2>&1"
+        "python -m gaitlab.hopper table2 --config {input.config} --schema {input.schema} --claims {input.claims} --out results/hopper/table2 > {log} 2>&1"
 
 
 rule hopper_matrices:
@@ -33,7 +32,7 @@ rule hopper_matrices:
     benchmark:
         "results/benchmarks/hopper/hopper_matrices.tsv"
     shell:
-        "python -m gaitlab.hopper matrices {HOPPER_ARGS} --out results/hopper/matrices > {log} 2>&1"
+        "python -m gaitlab.hopper matrices --config {input.config} --schema {input.schema} --out results/hopper/matrices > {log} 2>&1"
 
 
 rule hopper_gait:
@@ -53,7 +52,7 @@ rule hopper_gait:
     benchmark:
         "results/benchmarks/hopper/hopper_gait_{fig}_{gait}.tsv"
     shell:
-        "python -m gaitlab.hopper gait {HOPPER_ARGS} --gait {wildcards.gait} --table2 {input.table2} "
+        "python -m gaitlab.hopper gait --config {input.config} --schema {input.schema} --gait {wildcards.gait} --table2 {input.table2} "
         "--out results/hopper/{wildcards.fig}_{wildcards.gait} --figure figures/hopper/{wildcards.fig}_{wildcards.gait} > {log} 2>&1"
 
 
@@ -71,7 +70,7 @@ rule hopper_claims_values:
     benchmark:
         "results/benchmarks/hopper/hopper_claims_values.tsv"
     shell:
-        "python -m gaitlab.hopper claims {HOPPER_ARGS} --results results/hopper --out {output.json} > {log} 2>&1"
+        "python -m gaitlab.hopper claims --config {input.config} --schema {input.schema} --results results/hopper --out {output.json} > {log} 2>&1"
 
 
 rule hopper_notebook:
