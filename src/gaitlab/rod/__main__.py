@@ -6,7 +6,6 @@ Targets: fixed_point, fig2, fig4, fig6, fig7, fig8, fig9, claims (needs --result
 """
 from __future__ import annotations
 
-import argparse
 import math
 import sys
 from pathlib import Path
@@ -14,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core import claims as core_claims
-from ..core.config import ConfigError, load
+from ..core.cli import model_parser, parse
 from ..core.io import markdown_table, read_json, write_json, write_text
 from . import analysis as an
 from . import claims as rod_claims
@@ -40,23 +39,11 @@ def _fixed_point(cfg, out):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m gaitlab.rod", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("target", help=f"one of {', '.join(TARGETS)}")
-    ap.add_argument("--config", required=True)
-    ap.add_argument("--schema", required=True)
-    ap.add_argument("--out", required=True, help="output path prefix (suffixes are added)")
+    ap = model_parser("rod", __doc__, TARGETS)
     ap.add_argument("--data", help="JSON file for a figure's data (figN targets)")
     ap.add_argument("--claims", help="claims/rod.yaml (claims, fig7)")
     ap.add_argument("--results", help="results/rod (claims)")
-    args = ap.parse_args(argv)
-    if args.target not in TARGETS:
-        ap.error(f"unknown target {args.target!r}; valid targets: {', '.join(TARGETS)}")
-    try:
-        cfg = load(args.config, args.schema, "rod")
-    except ConfigError as exc:
-        print(exc, file=sys.stderr)
-        return 2
+    args, cfg = parse(ap, "rod", TARGETS, argv)
     out = Path(args.out)
     t = args.target
     if t.startswith("fig") and t != "fig2" and not args.data:
