@@ -31,6 +31,7 @@ hopper:
     perturbation: [0.005, 0.0, 0.02, 0.0]   # added to the fixed point z* = [th1, th1d, th2, dd] at lift-off
     fd_step: 1.0e-6            # finite-difference step of the return-map Jacobian
     dt_out: 0.002              # s, sampling of the plotted trajectories
+    sensitivity_sigma_s: [0.85, 1.0]   # stance swing fractions for the sensitivity of rho (choice swing_duration)
   choices:
     - id: geometry
       text: "Toe at the origin in stance; the spring d runs from the toe to the lower end of the leg body (length l1, COM at l1/2); the torso COM is on the hip at d + l1, so its orientation th1 + th2 carries only J2.  This is the geometry the appendix's mass matrix (2) and flight inertia (4) imply."

@@ -248,6 +248,8 @@ for gait in G.GAITS:
           f"{r['rho_linear_jac']:.3f}  rho(A_fix) = {r['rho_linear_Abar']:.3f}  measured rate = {r['empirical_rate']:.3f}"
           f"  xd = {s['mean_dx']:.3f} m/s  th2 lo/td = {s['th2_lo']:.3f}/{s['th2_td']:.3f}  (dead-beat K_f: rho = {r['deadbeat']['rho']:.3f})")
     assert abs(r["empirical_rate"] - r["rho"]) < 0.1  # the perturbed run contracts at the Jacobian's rate
+    print("          sensitivity of rho to sigma_s (choice swing_duration):",
+          {k: round(v["rho"], 3) for k, v in r["sensitivity_sigma_s"].items()})
 
 # %% [markdown]
 # ![Fig. 4](../../figures/hopper/fig4_hold.png)
@@ -260,5 +262,6 @@ for gait in G.GAITS:
 # than mirror and double (the paper's "fast").  Mirror hops forward symmetrically ($\theta_2^{lo} = -\theta_2^{td}$),
 # and is the slowest of the four as the paper says, but with the published gain it does not converge
 # in the full model: $\rho(J)$ is slightly above 1 (a slowly growing oscillation), although the linear maps
-# predict convergence.  The linear $\rho(\bar A_{fix})$ (the paper's measure) is a poor predictor of the
+# predict convergence; this holds for every stance swing duration we tried (sigma_s 0.85-1, printed above;
+# the flight swing duration cannot matter: angular momentum is conserved in flight).  The linear $\rho(\bar A_{fix})$ (the paper's measure) is a poor predictor of the
 # full model's contraction; the Jacobian of the state-dependent hop map is a better one.

@@ -79,13 +79,18 @@ properties:
       sigma_s: {$ref: "#/$defs/fraction", description: "stance swing fraction in (0, 1]"}
   simulation:
     type: object
-    required: [hops, perturbation, fd_step, dt_out]
+    required: [hops, perturbation, fd_step, dt_out, sensitivity_sigma_s]
     additionalProperties: false
     properties:
       hops: {type: integer, minimum: 3, maximum: 500, description: "hops simulated per gait"}
       perturbation: {$ref: "#/$defs/vec4", description: "offset of the start from the fixed point"}
       fd_step: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "finite-difference step"}
       dt_out: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "plot sampling (s)"}
+      sensitivity_sigma_s:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+        maxItems: 5
+        description: "stance swing fractions in (0, 1] for the sensitivity of the contraction"
   choices:
     type: array
     items:

@@ -123,11 +123,18 @@ def gait_run(cfg, gait, table2_json):
     from .poincare import FullHopper
     fh_db = FullHopper(an.full_params(cfg, Ks, Kdb, an.cf_for_offset(Kdb, inv["u0"]), cs, inv["dd0"]))
     z_db, J_db = fh_db.fixed_point(an.section_z(inv["x_deadbeat"], inv["dy"]), h=float(cfg["simulation"]["fd_step"]))
+    # sensitivity of the contraction to the stance swing duration (choice swing_duration)
+    sens = {}
+    for ss in cfg["simulation"]["sensitivity_sigma_s"]:
+        fh_s = FullHopper(dict(params, sigma_s=float(ss)))
+        z_s, J_s = fh_s.fixed_point(run["z_star"], h=float(cfg["simulation"]["fd_step"]))
+        sens[str(ss)] = dict(z_star=z_s, rho=float(np.max(np.abs(np.linalg.eigvals(J_s)))))
     lin_eig = np.array([complex(e["re"], e["im"]) if isinstance(e, dict) else e for e in inv["eig_jac"]])
     res = dict(gait=gait, params=params, z_linear=z_guess, z_star=run["z_star"], jacobian=run["jac"],
                eig=run["eig"], rho=run["rho"], rho_linear_jac=float(np.max(np.abs(lin_eig))),
                rho_linear_Abar=inv["rho_Abar"], status=run["status"], section=run["section"], err=run["err"],
                empirical_rate=an.empirical_rate(run["err"]), summary=summ,
+               sensitivity_sigma_s=sens,
                deadbeat=dict(K_f=Kdb, z_star=z_db, eig=np.linalg.eigvals(J_db),
                              rho=float(np.max(np.abs(np.linalg.eigvals(J_db))))))
     return res, run
@@ -188,7 +195,9 @@ def claims_values(res_dir) -> dict:
     for g, fig in (("hold", 4), ("mirror", 5), ("double", 6), ("upright", 7)):
         vals[f"hopper.fig{fig}_converges"] = dict(
             value=bool(conv[g]), how=f"full model, published K_f: rho(J) = {rho[g]:.3f}, measured contraction per hop "
-                                     f"{runs[g]['empirical_rate']:.3f}")
+                                     f"{runs[g]['empirical_rate']:.3f}; rho at other stance swing fractions: "
+                                     + ", ".join(f"sigma_s {k}: {v['rho']:.3f}" for k, v in runs[g]["sensitivity_sigma_s"].items())
+                                     + f"; paper's linear map rho(A_fix) = {runs[g]['rho_linear_Abar']:.3f}")
     vals["hopper.linear_narrow_convergence"] = dict(
         not_reproducible="no basin measured; the perturbed starts of Figs. 4-7 (config simulation.perturbation) all converge")
     return vals
