@@ -29,7 +29,7 @@ from gaitlab.hopper import dynamics as D
 from gaitlab.hopper import gaits as G
 from gaitlab.hopper.figures import FIG_OF_GAIT
 from gaitlab.hopper import model as H
-from gaitlab.hopper.maps import Plant, gamma_fs, gamma_sf, stance_matrices
+from gaitlab.hopper.maps import Plant
 
 np.set_printoptions(precision=4, suppress=True)
 cfg = load("config/hopper.yaml", "workflow/schemas/hopper.schema.yaml", "hopper")
@@ -158,6 +158,7 @@ assert np.allclose(M_["A_f"], M_["A_f_full_fd"], atol=1e-5) and np.allclose(M_["
 print("Gamma_sf =\n", np.array(M_["Gamma_sf"]), "\nGamma_fs =\n", np.array(M_["Gamma_fs"]))
 print("A-bar =\n", np.array(M_["Abar"]))
 print("B-bar_1 =", np.array(M_["B1"]), " B-bar_2 =", np.array(M_["B2"]))
+print(f"I_s = {M_['I_s']:.4f} kg m^2, I_f = {M_['I_f']:.4f} kg m^2, r_c = {M_['r_c']:.4f} m, R_l/u = {M_['R']:.4f}")
 print("eig(A-bar) =", np.array([complex(v["re"], v["im"]) if isinstance(v, dict) else v for v in M_["eig_Abar"]]))
 
 # %% [markdown]

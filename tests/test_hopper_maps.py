@@ -5,11 +5,10 @@ import pytest
 from gaitlab.core.numeric import NumericModel
 from gaitlab.hopper import gaits as G
 from gaitlab.hopper import model as H
-from gaitlab.hopper.maps import Plant, flight_matrices, gamma_fs, gamma_sf, matrices_at, stance_matrices
+from gaitlab.hopper.maps import Plant, flight_matrices, gamma_fs, gamma_sf, stance_matrices
 from gaitlab.hopper.poincare import FullHopper
 
 PL = Plant()
-NAMES = ["x", "y", "th1", "th2", "d", "dx", "dy", "dth1", "dth2", "dd"]
 
 
 def _model():

@@ -151,7 +151,7 @@ def empirical_rate(err, floor=1e-9):
     return float((e[n - 1] / e[0]) ** (1.0 / (n - 1)))
 
 
-def gait_summary(run, fh=None):
+def gait_summary(run):
     """Qualitative measures of a simulated gait over its last hops."""
     tr = run["traj"]
     fh = run["hopper"]
