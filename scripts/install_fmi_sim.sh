@@ -6,9 +6,9 @@ set -euo pipefail
 VERSION="${FMI_SIM_VERSION:-0.7.0}"
 ROOT="${FMI_SIM_ROOT:-$(cd "$(dirname "$0")/.." && pwd)/.tools/fmi-sim}"
 BIN="$ROOT/bin/fmi-sim"
-version_of() { "$BIN" --version 2>&1 | head -1 || true; }  # fmi-sim prints its version on stderr
+version_of() { "$BIN" --version 2>&1 | head -1 | sed 's/^Error: //' || true; }  # fmi-sim prints its version on stderr
 if [[ -x "$BIN" ]] && [[ "$(version_of)" == *"$VERSION"* ]]; then
-    echo "fmi-sim $VERSION already installed at $BIN"; exit 0
+    echo "fmi-sim $VERSION already installed at $BIN"; echo "$(version_of)"; exit 0
 fi
 if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p | grep -q libclang; then
     if [[ $(id -u) -eq 0 ]]; then
@@ -23,4 +23,4 @@ if ! command -v cargo >/dev/null; then
     echo "error: cargo is missing; install Rust from https://rustup.rs" >&2; exit 1
 fi
 cargo install fmi-sim --version "$VERSION" --locked --root "$ROOT"
-echo "installed $(version_of) at $BIN"
+echo "installed at $BIN"; echo "$(version_of)"

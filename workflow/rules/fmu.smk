@@ -99,19 +99,20 @@ rule fmu_install_fmisim:
     input:
         "scripts/install_fmi_sim.sh",
     output:
-        ".tools/fmi-sim/bin/fmi-sim",
+        # a stamp with the installed version: snakemake must never delete the binary itself
+        "results/fmu/fmi-sim.version",
     log:
         "logs/fmu/fmu_install_fmisim.log",
     benchmark:
         "results/benchmarks/fmu/fmu_install_fmisim.tsv"
     shell:
-        "scripts/install_fmi_sim.sh > {log} 2>&1 && touch {output}"
+        "scripts/install_fmi_sim.sh > {log} 2>&1 && tail -1 {log} > {output}"
 
 
 rule fmu_fmisim:
     input:
         unpack(fmu_pair),
-        fmisim=".tools/fmi-sim/bin/fmi-sim",
+        fmisim_version="results/fmu/fmi-sim.version",
         code=FMU_CODE,
         model_code=fmu_model_code,
     output:
@@ -122,7 +123,7 @@ rule fmu_fmisim:
     benchmark:
         "results/benchmarks/fmu/fmu_fmisim_{model}.tsv"
     shell:
-        "FMI_SIM={input.fmisim} python -m gaitlab.fmi crosscheck {wildcards.model} --importer fmi-sim"
+        "python -m gaitlab.fmi crosscheck {wildcards.model} --importer fmi-sim"
         " --fmu2 {input.fmu2} --fmu3 {input.fmu3} --json {output.json} --md {output.md} > {log} 2>&1"
 
 
