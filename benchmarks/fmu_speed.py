@@ -9,8 +9,9 @@ Each measurement repeats the model's cross-check scenario until at least
 the same scenario with relative tolerance --tol (fmpy ME: CVode's; CS: the
 FMU's DOPRI5); the reference uses rtol = --tol, atol = --tol.  fmpy runs from an
 extracted FMU (no unzip per run); fmi-sim's time includes its process start and
-CSV output; fmpy and fmi-sim sample the outputs on 500 intervals.  The
-gl_simulate C API (ctypes) is listed too.
+CSV output (also shown net of its start-up, measured by a zero-length run);
+fmpy and fmi-sim sample the outputs on 500 intervals.  The gl_simulate C API
+(ctypes) is listed too.
 """
 from __future__ import annotations
 
@@ -79,6 +80,10 @@ def bench(name: str, tol: float, min_time: float) -> dict[str, tuple[float, int]
             data = np.genfromtxt(csv, delimiter=",", names=True, deletechars="")
             return int(data["event_count"][-1])
         out["fmi-sim CS"] = best_time(run_fs, min_time)
+        # its process start-up and FMU loading: the same run with a zero-length experiment
+        cmd0 = [c if c != repr(stop) else repr(stop * 1e-9) for c in cmd]
+        out["fmi-sim start-up"] = (best_time(lambda: subprocess.run(cmd0, check=True, capture_output=True) and 0,
+                                             min_time)[0], 0)
     return out
 
 
@@ -93,9 +98,13 @@ def main(argv: list[str] | None = None) -> int:
         t_ref, n_ref = res["Python reference"]
         rate_ref = n_ref / t_ref
         print(f"\n{name}: scenario of {n_ref} events, tolerance {args.tol:g}")
-        print(f"  {'runner':24s} {'events':>7s} {'wall s':>10s} {'events/s':>12s} {'x reference':>12s}")
+        print(f"  {'runner':28s} {'events':>7s} {'wall s':>10s} {'events/s':>12s} {'x reference':>12s}")
+        t_start = res.pop("fmi-sim start-up")[0]
+        t_fs, n_fs = res["fmi-sim CS"]
+        res["fmi-sim CS net of start-up"] = (max(t_fs - t_start, 1e-9), n_fs)
         for label, (t, n) in res.items():
-            print(f"  {label:24s} {n:7d} {t:10.4f} {n / t:12.1f} {n / t / rate_ref:12.1f}")
+            print(f"  {label:28s} {n:7d} {t:10.4f} {n / t:12.1f} {n / t / rate_ref:12.1f}")
+        print(f"  (fmi-sim process start-up and FMU loading: {t_start:.4f} s)")
     return 0
 
 
