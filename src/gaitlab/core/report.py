@@ -10,6 +10,7 @@ where the paper is silent (from the model's config).
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from collections import Counter
 
@@ -30,7 +31,8 @@ def _fmt(v) -> str:
     return str(v)
 
 
-def paper_section(claims_path: str, values_path: str, config_path: str) -> tuple[str, Counter]:
+def paper_section(claims_path: str, values_path: str, config_path: str,
+                  extra: list[str] = ()) -> tuple[str, Counter]:
     data = load(claims_path)
     values = read_json(values_path)
     verdicts = judge_all(data, values)
@@ -45,6 +47,8 @@ def paper_section(claims_path: str, values_path: str, config_path: str) -> tuple
              f"**{v.verdict}**", v.how] for v in verdicts]
     out.append(markdown_table(["id", "claim", "source", "paper", "ours", "difference", "tolerance", "verdict", "how / why"],
                               rows))
+    for path in extra:  # a model's own summary tables (e.g. a verdict per table and figure)
+        out.append("\n" + re.sub(r"^(#+) ", r"#\1 ", open(path).read(), flags=re.M))  # one level down
     errata = data.get("errata", [])
     out.append(f"\n### Errata ({len(errata)})\n")
     if errata:
@@ -59,10 +63,10 @@ def paper_section(claims_path: str, values_path: str, config_path: str) -> tuple
     return "\n".join(out) + "\n", count
 
 
-def build(papers: list[tuple[str, str, str, str]]) -> str:
+def build(papers: list[tuple[str, str, str, str]], extras: list[tuple[str, str]] = ()) -> str:
     sections, total = [], Counter()
-    for _key, claims_path, values_path, config_path in papers:
-        text, count = paper_section(claims_path, values_path, config_path)
+    for key, claims_path, values_path, config_path in papers:
+        text, count = paper_section(claims_path, values_path, config_path, [f for k, f in extras if k == key])
         sections.append(text)
         total += count
     head = ["# gaitlab reproduction report\n",
@@ -86,10 +90,12 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m gaitlab.core.report", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--paper", nargs=4, action="append", required=True, metavar=("KEY", "CLAIMS", "VALUES", "CONFIG"))
+    ap.add_argument("--section", nargs=2, action="append", default=[], metavar=("KEY", "MARKDOWN"),
+                    help="a Markdown file appended to paper KEY's section")
     ap.add_argument("--md", required=True)
     ap.add_argument("--html", required=True)
     args = ap.parse_args(argv)
-    text = build(args.paper)
+    text = build(args.paper, args.section)
     write_text(args.md, text)
     write_text(args.html, HTML_HEAD + markdown.markdown(text, extensions=["tables"]) + "\n</body></html>\n")
     return 0

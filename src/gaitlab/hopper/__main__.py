@@ -7,14 +7,13 @@ Targets: table2 (needs --claims for the inverse problem), matrices, gait (needs
 """
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
 import numpy as np
 import yaml
 
-from ..core.config import ConfigError, load
+from ..core.cli import model_parser, parse
 from ..core.io import markdown_table, read_json, write_json, write_text
 from . import analysis as an
 from . import gaits as G
@@ -222,25 +221,13 @@ def verdicts_markdown(vals) -> str:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m gaitlab.hopper", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("target", help=f"one of {', '.join(TARGETS)}")
-    ap.add_argument("--config", required=True)
-    ap.add_argument("--schema", required=True)
-    ap.add_argument("--out", required=True, help="output path prefix (suffixes are added)")
+    ap = model_parser("hopper", __doc__, TARGETS)
     ap.add_argument("--claims", help="claims/hopper.yaml (table2: the inverse problem's targets)")
     ap.add_argument("--gait", help=f"gait: one of {', '.join(G.GAITS)}")
     ap.add_argument("--table2", help="results/hopper/table2.json (gait)")
     ap.add_argument("--figure", help="figure stem (gait)")
     ap.add_argument("--results", help="results/hopper (claims)")
-    args = ap.parse_args(argv)
-    if args.target not in TARGETS:
-        ap.error(f"unknown target {args.target!r}; valid targets: {', '.join(TARGETS)}")
-    try:
-        cfg = load(args.config, args.schema, "hopper")
-    except ConfigError as exc:
-        print(exc, file=sys.stderr)
-        return 2
+    args, cfg = parse(ap, "hopper", TARGETS, argv)
     out = Path(args.out)
     if args.target == "table2":
         res = table2(cfg, args.claims)
