@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core.numeric import NumericModel
-from ..core.simulate import Simulator
+from ..core.simulate import TERMINAL, Simulator
 from .crosscheck import FMU_TOLERANCE, start_vectors
 from .modeldescription import model_identifier
 from .registry import load_model, scenario
@@ -76,7 +76,10 @@ def reference_table(name: str) -> tuple[list[str], np.ndarray]:
     mode_keys = sorted(model.modes)
     table = np.zeros((len(grid), len(outputs) + 1))
     for j, g in enumerate(grid):
-        i = row_of[j]
+        if j not in row_of and g >= traj.t_final and traj.status == TERMINAL:
+            i = len(traj.t) - 1  # after a terminal event the model is frozen
+        else:
+            i = row_of[j]
         x, d, mode = traj.x[i], traj.d[i], int(traj.mode[i])
         n_ev = int(np.sum(ev_t <= g + 1e-12))
         last = traj.events[n_ev - 1] if n_ev else None
