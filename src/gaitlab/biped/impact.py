@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+import numpy as np
 import sympy as sp
 
 from .dynamics import a, b, dq1, dq2, kinetic_energy, l, m1, m2, mH, points, psi, q1, q2
@@ -68,8 +69,8 @@ def momentum_matrices() -> tuple[sp.Matrix, sp.Matrix]:
         return sp.Matrix([whole, leg])
 
     Lp, Lm = momenta(v_plus), momenta(v_minus)
-    Qp = sp.simplify(Lp.jacobian(sp.Matrix([dq1p, dq2p])))
-    Qm = sp.simplify(Lm.jacobian(sp.Matrix([dq1, dq2])))
+    Qp = Lp.jacobian(sp.Matrix([dq1p, dq2p])).applyfunc(lambda e: sp.factor(sp.trigsimp(sp.expand(e))))
+    Qm = Lm.jacobian(sp.Matrix([dq1, dq2])).applyfunc(lambda e: sp.factor(sp.trigsimp(sp.expand(e))))
     return Qp, Qm
 
 
@@ -87,7 +88,9 @@ def printed_momentum_matrices(variant: str = "text") -> tuple[sp.Matrix, sp.Matr
 def impact_matrix_momentum() -> sp.Matrix:
     """P_q(q) of (3.33)-(3.34): dq+ = P Q+^-1 Q- dq-, relabelled."""
     Qp, Qm = momentum_matrices()
-    return sp.simplify(P * Qp.LUsolve(Qm))
+    det = Qp[0, 0] * Qp[1, 1] - Qp[0, 1] * Qp[1, 0]
+    Qp_inv = sp.Matrix([[Qp[1, 1], -Qp[0, 1]], [-Qp[1, 0], Qp[0, 0]]]) / det
+    return P * Qp_inv * Qm
 
 
 z1, z2, dz1, dz2 = sp.symbols("z1 z2 dz1 dz2", real=True)
@@ -109,24 +112,47 @@ def excess_coordinates() -> tuple[sp.Matrix, sp.Matrix]:
     return Mx, E
 
 
-@lru_cache(maxsize=None)
-def impact_map_excess() -> tuple[sp.Matrix, sp.Matrix]:
-    """Solve (3.27) symbolically with dz- = 0: post-impact rates (relabelled) and the impulse F.
-
-    Returns ``(dq_plus, F)``: dq_plus = [dq1+, dq2+] after relabelling as
-    functions of (q, dq-); F = [Fx, Fy] the impulse (N s) at the impacting foot.
-    """
+def impact_system() -> tuple[sp.Matrix, sp.Matrix]:
+    """The linear system (3.27) with dz- = 0: ``A [dx+; F] = rhs`` (symbolic)."""
     Mx, E = excess_coordinates()
     dxm = sp.Matrix([dq1, dq2, 0, 0])
-    unknowns = sp.symbols("u1:7")
-    u = sp.Matrix(unknowns)
     A = sp.Matrix(sp.BlockMatrix([[Mx, -E.T], [E, sp.zeros(2, 2)]]))
     rhs = sp.Matrix([*(Mx * dxm), 0, 0])
-    sol = A.LUsolve(rhs)
-    sol = sp.Matrix([sp.simplify(s) for s in sol])
-    dq_old = sol[0:2, 0]
-    F = sol[4:6, 0]
-    return sp.simplify(P * dq_old), F
+    return A, rhs
+
+
+@lru_cache(maxsize=None)
+def _impact_system_numeric():
+    from .dynamics import g, m
+    A, rhs = impact_system()
+    args = (q1, q2, dq1, dq2, m, mH, a, b, g, psi)
+    return sp.lambdify(args, A, "numpy", cse=True), sp.lambdify(args, rhs, "numpy", cse=True)
+
+
+def impact_map_excess(x_minus, params) -> tuple[np.ndarray, np.ndarray]:
+    """(3.28) solved numerically: relabelled post-impact state and the impulse F = [Fx, Fy] (N s).
+
+    ``x_minus`` = [q1, q2, dq1, dq2] just before impact; ``params`` = (m, mH, a, b, g, psi).
+    """
+    fa, fr = _impact_system_numeric()
+    args = (*x_minus, *params)
+    sol = np.linalg.solve(np.asarray(fa(*args), float), np.asarray(fr(*args), float).reshape(-1))
+    dq_old, F = sol[0:2], sol[4:6]
+    q_minus = np.asarray(x_minus[:2], float)
+    return np.concatenate([q_minus[::-1], dq_old[::-1]]), F
+
+
+@lru_cache(maxsize=None)
+def _momentum_map_numeric():
+    from .dynamics import g, m
+    args = (q1, q2, dq1, dq2, m, mH, a, b, g, psi)
+    return sp.lambdify(args, impact_matrix_momentum() * sp.Matrix([dq1, dq2]), "numpy", cse=True)
+
+
+def impact_map_momentum(x_minus, params) -> np.ndarray:
+    """(3.32)-(3.33) numerically: the relabelled post-impact state [q+, dq+]."""
+    dqp = np.asarray(_momentum_map_numeric()(*x_minus, *params), float).reshape(-1)
+    return np.concatenate([np.asarray(x_minus[:2], float)[::-1], dqp])
 
 
 def slope_normal() -> sp.Matrix:

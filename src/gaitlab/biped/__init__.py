@@ -1,0 +1,1 @@
+"""Compass-gait biped (Anstensrud 2013): model, impact maps, gait searches, stability."""
