@@ -3,39 +3,22 @@
 # reference, both validators, the sanitizer run, the fmi-cross-check artefacts.
 import glob
 
-from gaitlab.fmi.registry import available_models
+from gaitlab.fmi.workflow import XCHECK_ROOT as FMU_XCHECK, artefact_paths, fmu_pair, models
 
-FMU_MODELS = available_models()
-FMU_NAME_OF = {m[:1].upper() + m[1:]: m for m in FMU_MODELS}  # FMU identifier -> model name
+FMU_NAME_OF = models()  # FMU identifier -> model name
 FMU_IDENT = {m: i for i, m in FMU_NAME_OF.items()}
+FMU_MODELS = list(FMU_IDENT)
 FMU_CODE = gaitlab_sources("core", "fmi", "models") + sorted(glob.glob("src/gaitlab/fmi/c/*"))
-FMU_XCHECK = "results/fmu/fmi-cross-check"
-FMU_VERSION = __import__("gaitlab.fmi.artefacts", fromlist=["gaitlab_version"]).gaitlab_version()
 
 
 wildcard_constraints:
     Model="[A-Z][A-Za-z0-9_]*",
 
 
-def fmu_model_code(wildcards):
-    name = FMU_NAME_OF[wildcards.Model] if hasattr(wildcards, "Model") else wildcards.model
-    return gaitlab_sources(name)
-
-
-def fmu_pair(wildcards):
-    ident = wildcards.Model if hasattr(wildcards, "Model") else FMU_IDENT[wildcards.model]
-    return {"fmu2": f"fmu/{ident}.fmu", "fmu3": f"fmu/fmi3/{ident}.fmu"}
-
-
-def fmu_artefacts(ident):
-    return [f"{FMU_XCHECK}/fmus/{v}/{i}/linux64/gaitlab/{FMU_VERSION}/{ident}/{ident}{suffix}"
-            for v in ("2.0", "3.0") for i in ("me", "cs") for suffix in (".fmu", "_ref.csv", "_ref.opt")]
-
-
 rule fmu_build_fmi2:
     input:
         code=FMU_CODE,
-        model_code=fmu_model_code,
+        model_code=lambda w: gaitlab_sources(FMU_NAME_OF[w.Model]),
     output:
         "fmu/{Model}.fmu",
     params:
@@ -51,7 +34,7 @@ rule fmu_build_fmi2:
 rule fmu_build_fmi3:
     input:
         code=FMU_CODE,
-        model_code=fmu_model_code,
+        model_code=lambda w: gaitlab_sources(FMU_NAME_OF[w.Model]),
     output:
         "fmu/fmi3/{Model}.fmu",
     params:
@@ -66,9 +49,9 @@ rule fmu_build_fmi3:
 
 rule fmu_crosscheck:
     input:
-        unpack(fmu_pair),
+        unpack(lambda w: fmu_pair(FMU_IDENT[w.model])),
         code=FMU_CODE,
-        model_code=fmu_model_code,
+        model_code=lambda w: gaitlab_sources(w.model),
     output:
         json="results/fmu/{model}_crosscheck.json",
         md="results/fmu/{model}_crosscheck.md",
@@ -83,7 +66,7 @@ rule fmu_crosscheck:
 
 rule fmu_validate:
     input:
-        unpack(fmu_pair),
+        unpack(lambda w: fmu_pair(FMU_IDENT[w.model])),
         code=FMU_CODE,
     output:
         "results/fmu/{model}_validation.json",
@@ -111,10 +94,10 @@ rule fmu_install_fmisim:
 
 rule fmu_fmisim:
     input:
-        unpack(fmu_pair),
+        unpack(lambda w: fmu_pair(FMU_IDENT[w.model])),
         fmisim_version="results/fmu/fmi-sim.version",
         code=FMU_CODE,
-        model_code=fmu_model_code,
+        model_code=lambda w: gaitlab_sources(w.model),
     output:
         json="results/fmu/{model}_fmisim.json",
         md="results/fmu/{model}_fmisim.md",
@@ -130,7 +113,7 @@ rule fmu_fmisim:
 rule fmu_sanitizer:
     input:
         code=FMU_CODE,
-        model_code=fmu_model_code,
+        model_code=lambda w: gaitlab_sources(w.model),
     output:
         "results/fmu/{model}_sanitizer.json",
     log:
@@ -143,11 +126,11 @@ rule fmu_sanitizer:
 
 rule fmu_artefacts:
     input:
-        unpack(fmu_pair),
+        unpack(lambda w: fmu_pair(w.Model)),
         code=FMU_CODE,
-        model_code=fmu_model_code,
+        model_code=lambda w: gaitlab_sources(FMU_NAME_OF[w.Model]),
     output:
-        fmu_artefacts("{Model}"),
+        artefact_paths("{Model}"),
     params:
         name=lambda w: FMU_NAME_OF[w.Model],
     log:
@@ -179,7 +162,7 @@ FMU_TARGETS = [
     *[f"results/fmu/{m}_{kind}.{ext}" for m in FMU_MODELS
       for kind, ext in (("crosscheck", "json"), ("crosscheck", "md"), ("validation", "json"),
                         ("fmisim", "json"), ("fmisim", "md"), ("sanitizer", "json"))],
-    *[f for m in FMU_MODELS for f in fmu_artefacts(FMU_IDENT[m])],
+    *[f for m in FMU_MODELS for f in artefact_paths(FMU_IDENT[m])],
     "results/fmu/README.md",
 ]
 
