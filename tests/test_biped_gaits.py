@@ -1,0 +1,129 @@
+"""Biped: VHC relations (B.3-B.4), gait searches, periodicity, two stability methods (B.5-B.6)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from gaitlab.biped import dynamics as dyn
+from gaitlab.biped import reduced as red
+from gaitlab.biped import returnmap as rm
+from gaitlab.biped import transverse as tv
+from gaitlab.biped.fast import Biped
+from gaitlab.biped.gaitrel import Relations
+from gaitlab.biped.model import load_config
+from gaitlab.biped.search import Problem1, Problem2, newton
+
+P3 = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3.0))
+NUM = dict(zip((dyn.m, dyn.mH, dyn.a, dyn.b, dyn.g, dyn.psi), P3))
+
+
+@pytest.fixture(scope="module")
+def stable():
+    res = newton(Problem1(P3, 2), [0.20, -1.0], tol=1e-10)
+    assert res.success and res.residual <= 1e-10
+    return Relations(P3).gait(res.x[0], res.x[1], res.gait["d"])
+
+
+def test_reduced_dynamics_4_6_and_weight_4_24():
+    got = red.alpha_beta_gamma()
+    printed = red.printed_alpha_beta_gamma()
+    for g_row, p_row in zip(got, printed):
+        for u, v in zip(g_row, p_row):
+            assert sp.simplify(u - v) == 0
+    assert sp.simplify(red.mu_from_kinetic_energy() - red.dphi) == 0  # (4.24)
+    assert red.weights_residual() == (0, 0)  # (4.16) holds with mu = phi'
+    assert red.mu_family_residual() == 0  # (4.28) solves (4.19)
+
+
+def test_f0_matches_printed_5_19_at_random_points():
+    f0 = red.f0_expression().subs(NUM)
+    pf, pt = red.printed_f0().subs(NUM), red.printed_f0_text().subs(NUM)
+    rng = np.random.default_rng(7)
+    for _ in range(5):
+        pt_ = {red.theta: rng.uniform(-.3, .3), red.phi: rng.uniform(-.3, .3), red.dphi: rng.uniform(-1, 1),
+               red.E0: rng.uniform(1, 8)}
+        v = float(f0.subs(pt_))
+        assert float(pf.subs(pt_)) == pytest.approx(v, rel=1e-10)
+        assert float(pt.subs(pt_)) == pytest.approx(v, rel=1e-10)
+
+
+def test_gait_relations_5_9_and_quadratic_5_14():
+    rel, printed = red.gait_relations(), red.printed_gait_relations()
+    pt = {red.ga: 0.21, red.gb: -1.1, red.gd: -1.4, **NUM}
+    for k in (red.gf, red.gh):
+        assert float(rel[k].subs(pt)) == pytest.approx(float(printed[k].subs(pt)), rel=1e-12)
+    A, B, C = (float(x.subs(pt)) for x in red.printed_quadratic())
+    An, Bn, Cn = Relations(P3).quadratic(0.21, -1.1)
+    assert (An, Bn, Cn) == pytest.approx((A, B, C), rel=1e-10)
+
+
+def test_config_gait_is_fixed_point():
+    cfg = load_config()
+    x = np.array(cfg["stable_gait"]["x_plus"])
+    step = Biped.default().step(x)
+    assert step.ok
+    np.testing.assert_allclose(step.x_plus, x, atol=1e-10)
+    assert step.T == pytest.approx(cfg["stable_gait"]["step_period"], abs=1e-10)
+
+
+def test_problem1_solution_is_periodic_in_full_simulation(stable):
+    B = Biped(*P3)
+    steps = B.walk(stable.x_plus, 3)
+    for s in steps:
+        np.testing.assert_allclose(s.x_plus, stable.x_plus, atol=1e-9)
+        np.testing.assert_allclose(s.x_minus, stable.x_minus, atol=1e-9)
+
+
+def test_problem2_finds_the_same_gait(stable):
+    res = newton(Problem2(P3), [0.20, -1.0, -1.4, 0.73], tol=1e-10)
+    assert res.success
+    assert res.x[:3] == pytest.approx([stable.a, stable.b, stable.d], abs=1e-8)
+
+
+def test_two_stability_methods_agree_to_six_digits(stable):
+    B = Biped(*P3)
+    y = rm.read(stable.x_plus)
+    J_fd = rm.jacobian_fd(B, y)
+    J_var, info = rm.jacobian_variational(B, y)
+    np.testing.assert_allclose(J_var, J_fd, atol=1e-7)
+    Xi, _ = tv.xi_matrix(stable, P3)
+    lam_xi, lam_var, lam_fd = (rm.multipliers(M) for M in (Xi, J_var, J_fd))
+    np.testing.assert_allclose(lam_xi, lam_var, atol=1e-7)
+    np.testing.assert_allclose(lam_fd, lam_var, atol=1e-7)
+    # the 4x4 monodromy with saltation has the extra multiplier 1 (the flow direction)
+    ev4 = np.linalg.eigvals(info["monodromy"])
+    assert np.min(np.abs(ev4 - 1.0)) < 1e-8
+
+
+def test_weighted_abg_6_11_erratum():
+    got = tv.weighted_abg()
+    printed = tv.printed_weighted_abg()
+    assert sp.simplify(got[1] - printed[1]) == 0 and sp.simplify(got[2] - printed[2]) == 0
+    # alpha0 as printed has p2 where p2**2 belongs
+    c = sp.cos(red.theta - red.phi)
+    assert sp.simplify(got[0] - (red.p1 * red.p3 - red.p2**2 * c**2)) == 0
+    assert sp.simplify(got[0] - printed[0]) != 0
+
+
+def test_g_vanishes_on_the_constraint():
+    co = tv.linearization_coefficients()
+    assert sp.simplify(co["g0"]) == 0  # hence g_I = 0 in A(t)
+
+
+def test_printed_projections_6_37_give_the_same_xi(stable):
+    Xi, info = tv.xi_matrix(stable, P3)
+    B = Biped(*P3)
+    xm, xp = np.array(stable.x_minus), np.array(stable.x_plus)
+    Pm, Pp = tv.printed_projections(xm, B.f(xm)[2:], xp, B.f(xp)[2:], P3[-1])
+    np.testing.assert_allclose(Pp, info["P_plus"], atol=1e-10)
+    Xi_printed = Pp @ info["dF"] @ Pm @ info["Phi"]
+    np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(Xi_printed)),
+                               np.sort_complex(np.linalg.eigvals(Xi)), atol=1e-9)
+
+
+def test_selector_out_of_range():
+    with pytest.raises(ValueError, match="selector = 3 is outside its valid range"):
+        Problem1(P3, 3)
