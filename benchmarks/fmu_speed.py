@@ -28,7 +28,7 @@ from gaitlab.core.simulate import Simulator
 from gaitlab.fmi.build import cached_fmu
 from gaitlab.fmi.capi import CModel
 from gaitlab.fmi.crosscheck import start_vectors
-from gaitlab.fmi.fmisim import fmisim_exe
+from gaitlab.fmi.fmisim import fmisim_exe, read_csv
 from gaitlab.fmi.registry import available_models, load_model, scenario
 
 
@@ -77,8 +77,7 @@ def bench(name: str, tol: float, min_time: float) -> dict[str, tuple[float, int]
 
         def run_fs():
             subprocess.run(cmd, check=True, capture_output=True)
-            data = np.genfromtxt(csv, delimiter=",", names=True, deletechars="")
-            return int(data["event_count"][-1])
+            return int(read_csv(csv, ["event_count"])["event_count"][-1])
         out["fmi-sim CS"] = best_time(run_fs, min_time)
         # its process start-up and FMU loading: the same run with a zero-length experiment
         cmd0 = [c if c != repr(stop) else repr(stop * 1e-9) for c in cmd]

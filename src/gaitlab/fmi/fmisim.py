@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from .crosscheck import (EULER_STEP, FMU_TOLERANCE, Comparison, EventSeries, compare, events_from_samples,
-                         output_interval, reference_events)
+                         output_interval, recorded_outputs, reference_events)
 from .registry import load_model, scenario
 
 REPO = Path(__file__).resolve().parents[3]
@@ -30,8 +30,20 @@ def fmisim_exe() -> str:
     raise FileNotFoundError("fmi-sim not found: run scripts/install_fmi_sim.sh (or set $FMI_SIM)")
 
 
+def read_csv(path: Path, columns: list[str] | None = None) -> dict[str, np.ndarray]:
+    """Columns of fmi-sim's CSV (all if ``columns`` is None)."""
+    with open(path) as fh:
+        header = [h.strip().strip('"') for h in fh.readline().split(",")]
+    names = header if columns is None else columns
+    missing = set(names) - set(header)
+    if missing:
+        raise KeyError(f"fmi-sim output {path} lacks columns {sorted(missing)}")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, usecols=[header.index(n) for n in names], ndmin=2)
+    return {n: data[:, k] for k, n in enumerate(names)}
+
+
 def run_fmisim(fmu: Path, interface: str, start_values: dict, stop_time: float, interval: float,
-               tolerance: float | None = None) -> dict[str, np.ndarray]:
+               tolerance: float | None = None, columns: list[str] | None = None) -> dict[str, np.ndarray]:
     """Simulate ``fmu`` in fmi-sim; returns the output columns of its CSV."""
     with tempfile.TemporaryDirectory() as tmp:
         csv = Path(tmp) / "out.csv"
@@ -46,8 +58,7 @@ def run_fmisim(fmu: Path, interface: str, start_values: dict, stop_time: float, 
         if res.returncode != 0 or not csv.exists():
             err = "\n".join(ln for ln in res.stderr.splitlines() if not ln.strip()[:1].isdigit() and "at ./" not in ln)
             raise RuntimeError(f"fmi-sim failed ({' '.join(cmd)}):\n{err[:2000]}")
-        data = np.genfromtxt(csv, delimiter=",", names=True, deletechars="")
-    return {n: np.atleast_1d(data[n]) for n in data.dtype.names}
+        return read_csv(csv, columns)
 
 
 def run_events(name: str, fmu: Path, interface: str, ref: EventSeries) -> EventSeries:
@@ -55,7 +66,7 @@ def run_events(name: str, fmu: Path, interface: str, ref: EventSeries) -> EventS
     stop = float(sc["stop_time"])
     interval = EULER_STEP if interface == "me" else output_interval(ref, stop)
     rows = run_fmisim(fmu, interface, {**sc["start"], **sc["parameters"]}, stop, interval,
-                      FMU_TOLERANCE["cs"] if interface == "cs" else None)
+                      FMU_TOLERANCE["cs"] if interface == "cs" else None, recorded_outputs(model))
     return events_from_samples(model, rows)
 
 
