@@ -99,11 +99,15 @@ def main(argv: list[str] | None = None) -> int:
         print(f"\n{name}: scenario of {n_ref} events, tolerance {args.tol:g}")
         print(f"  {'runner':28s} {'events':>7s} {'wall s':>10s} {'events/s':>12s} {'x reference':>12s}")
         t_start = res.pop("fmi-sim start-up")[0]
-        t_fs, n_fs = res["fmi-sim CS"]
-        res["fmi-sim CS net of start-up"] = (max(t_fs - t_start, 1e-9), n_fs)
         for label, (t, n) in res.items():
             print(f"  {label:28s} {n:7d} {t:10.4f} {n / t:12.1f} {n / t / rate_ref:12.1f}")
-        print(f"  (fmi-sim process start-up and FMU loading: {t_start:.4f} s)")
+        t_fs, n_fs = res["fmi-sim CS"]
+        net = t_fs - t_start
+        if net > 0.2 * t_fs:
+            print(f"  {'fmi-sim CS net of start-up':28s} {n_fs:7d} {net:10.4f} {n_fs / net:12.1f} "
+                  f"{n_fs / net / rate_ref:12.1f}")
+        print(f"  (fmi-sim process start-up and FMU loading alone: {t_start:.4f} s"
+              + ("" if net > 0.2 * t_fs else ", i.e. most of its run: no net rate") + ")")
     return 0
 
 

@@ -122,9 +122,7 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
 {
     PHASE("fmi2GetReal", GL_PH_ANY);
     if (gl_check_vrs(INST, "fmi2GetReal", vr, nvr, value)) return fmi2Error;
-    for (size_t i = 0; i < nvr; i++)
-        if (gl_get_real(INST, "fmi2GetReal", vr[i], &value[i])) return fmi2Error;
-    return fmi2OK;
+    return gl_get_reals(INST, "fmi2GetReal", vr, nvr, value) ? fmi2Error : fmi2OK;
 }
 
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[])

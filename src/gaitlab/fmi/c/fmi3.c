@@ -165,9 +165,7 @@ fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference vr[], 
 {
     PHASE("fmi3GetFloat64", GL_PH_ANY);
     if (check_args(instance, "fmi3GetFloat64", vr, nvr, values, nValues)) return fmi3Error;
-    for (size_t i = 0; i < nvr; i++)
-        if (gl_get_real(INST, "fmi3GetFloat64", vr[i], &values[i])) return fmi3Error;
-    return fmi3OK;
+    return gl_get_reals(INST, "fmi3GetFloat64", vr, nvr, values) ? fmi3Error : fmi3OK;
 }
 
 fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,

@@ -100,7 +100,10 @@ static const gl_var_info *lookup(gl_instance *inst, const char *fn, unsigned int
     return v;
 }
 
-int gl_get_real(gl_instance *inst, const char *fn, unsigned int vr, double *value)
+/* values computed from the state on demand, at most once per batch of gets */
+typedef struct { int have_dx, have_y, have_z, bad_dx; double dx[GL_NX1], y[GL_NOUT1], z[GL_NEV1]; } derived;
+
+static int get_one(gl_instance *inst, const char *fn, unsigned int vr, double *value, derived *c)
 {
     const gl_var_info *v = lookup(inst, fn, vr, GL_REAL);
     gl_state *s = &inst->v.s;
@@ -112,31 +115,38 @@ int gl_get_real(gl_instance *inst, const char *fn, unsigned int vr, double *valu
     case GL_DISCRETE: *value = s->d[v->index]; break;
     case GL_LAST_EVENT_TIME: *value = s->last_event_time; break;
     case GL_X_AFTER_EVENT: *value = s->x_after_event[v->index]; break;
-    case GL_DER: {
-        double dx[GL_NX1];
-        char msg[256];
-        if (gl_derivatives(s, s->t, s->x, dx, msg, sizeof msg)) {
-            gl_log(inst, GL_S_ERROR, "logStatusError", "%s: %s", fn, msg);
-            return GL_S_ERROR;
+    case GL_DER:
+        if (!c->have_dx) {
+            char msg[256];
+            c->have_dx = 1;
+            if (gl_derivatives(s, s->t, s->x, c->dx, msg, sizeof msg)) {
+                gl_log(inst, GL_S_ERROR, "logStatusError", "%s: %s", fn, msg);
+                c->bad_dx = 1;
+            }
         }
-        *value = dx[v->index];
+        if (c->bad_dx) return GL_S_ERROR;
+        *value = c->dx[v->index];
         break;
-    }
-    case GL_OUTPUT: {
-        double y[GL_NOUT1];
-        gl_outputs(s->t, s->x, s->d, s->p, y);
-        *value = y[v->index];
+    case GL_OUTPUT:
+        if (!c->have_y) { gl_outputs(s->t, s->x, s->d, s->p, c->y); c->have_y = 1; }
+        *value = c->y[v->index];
         break;
-    }
-    case GL_INDICATOR: {
-        double z[GL_NEV1];
-        gl_indicators(s->t, s->x, s->d, s->p, z);
-        *value = z[v->index];
+    case GL_INDICATOR:
+        if (!c->have_z) { gl_indicators(s->t, s->x, s->d, s->p, c->z); c->have_z = 1; }
+        *value = c->z[v->index];
         break;
-    }
     default:
         return GL_S_ERROR;
     }
+    return GL_S_OK;
+}
+
+int gl_get_reals(gl_instance *inst, const char *fn, const unsigned int *vr, size_t nvr, double *values)
+{
+    derived c;
+    c.have_dx = c.have_y = c.have_z = c.bad_dx = 0;
+    for (size_t i = 0; i < nvr; i++)
+        if (get_one(inst, fn, vr[i], &values[i], &c)) return GL_S_ERROR;
     return GL_S_OK;
 }
 

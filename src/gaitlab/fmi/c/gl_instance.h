@@ -56,7 +56,8 @@ gl_instance *gl_new(const char *name, gl_iface iface, gl_emit_fn emit, void *wra
 void gl_free(gl_instance *inst);
 void gl_reset_instance(gl_instance *inst);
 
-int gl_get_real(gl_instance *inst, const char *fn, unsigned int vr, double *value);
+/* a batch of Real values; derivatives, outputs and indicators evaluated once per batch */
+int gl_get_reals(gl_instance *inst, const char *fn, const unsigned int *vr, size_t nvr, double *values);
 int gl_set_real(gl_instance *inst, const char *fn, unsigned int vr, double value);
 int gl_get_int(gl_instance *inst, const char *fn, unsigned int vr, long *value);
 int gl_set_int(gl_instance *inst, const char *fn, unsigned int vr, long value);
