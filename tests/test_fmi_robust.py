@@ -185,3 +185,29 @@ def test_reset_restores_start(fmu):
     fmu.fmu.reset()
     fmu.init()
     assert np.array_equal(fmu.get(["n", "dn"]), start)
+
+
+def test_reset_leaving_indicator_at_zero_misses_no_bounce(tmp_path):
+    """A faulty reset (the ball left exactly on the slope, indicator 0) is warned
+    about, and the wrapper still finds every later bounce (closed form)."""
+    import dataclasses
+
+    from gaitlab.fmi.examples import ball_impact_times, build_model, n
+
+    model = build_model()
+    bounce = model.events[model.event_index("bounce")]
+    faulty = dataclasses.replace(bounce, reset={**bounce.reset, n: 0})
+    bad_model = dataclasses.replace(model, events=[faulty if ev is bounce else ev for ev in model.events])
+    f = Opened(cached_fmu(bad_model, 2), 2, tmp_path)
+    f.init()
+    t, h, times = 0.0, 0.01, []
+    while t < 3.0:
+        f.step(t, h)
+        t += h
+        tb, nb = f.get(["t_bounce", "bounces"])
+        if nb > len(times):
+            times.append(tb)
+    f.close()
+    exact = ball_impact_times(1.0, 0.0, 9.81, 0.2, 0.8, len(times))
+    assert len(times) >= 5 and max(abs(a - b) for a, b in zip(times, exact)) < 1e-9
+    assert any("is disarmed until it becomes positive" in m for m in f.messages)

@@ -13,6 +13,7 @@ SOURCES = ("gl_model.c", "gl_solver.c", "gl_instance.c", "gl_api.c")
 LOG_CATEGORIES = {
     "logEvents": "every event (impact) with its time",
     "logStatusError": "errors: bad arguments, calls in the wrong state, values out of range",
+    "logStatusWarning": "warnings: a reset that left an active event indicator <= 0",
     "logStatusDiscard": "calls whose result is discarded",
 }
 _QUANTITY = {"m": "Length", "m/s": "Velocity", "m/s2": "Acceleration", "rad": "Angle", "rad/s": "AngularVelocity",

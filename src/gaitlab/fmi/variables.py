@@ -61,7 +61,8 @@ def fmu_variables(model: HybridModel) -> list[FmuVariable]:
         initial=None, start=None, unit="s", description="simulation time")
     for i, par in enumerate(model.parameters):
         add(name=par.name, type="Real", kind="PARAM", index=i, causality="parameter", variability="fixed",
-            initial="exact", start=par.default, unit=par.unit, description=par.description,
+            initial="exact", start=par.default, unit=par.unit,
+            description=f"{par.description} (valid range {par.range_text()})",
             min=par.min, max=par.max, min_open=par.min_open, max_open=par.max_open)
     state_vr = {}
     for i, st in enumerate(model.states):

@@ -258,6 +258,16 @@ int gl_completed_step(gl_instance *inst, int *enter_event_mode)
     return GL_S_OK;
 }
 
+/* a reset must leave every active indicator > 0, else the next crossing of that
+ * indicator is only seen after it has become positive again: say so */
+static void warn_unarmed(gl_instance *inst, long before)
+{
+    if (inst->v.s.unarmed_resets > before)
+        gl_log(inst, GL_S_WARNING, "logStatusWarning", "after event %s at t=%.17g an active event indicator is <= 0: "
+               "it is disarmed until it becomes positive (the model's reset should leave it > 0)",
+               gl_event_names[inst->v.s.last_event], inst->v.s.last_event_time);
+}
+
 int gl_update_discrete(gl_instance *inst, int *values_changed)
 {
     if (gl_check_phase(inst, "NewDiscreteStates/UpdateDiscreteStates", GL_PH_EVENT)) return GL_S_ERROR;
@@ -266,7 +276,9 @@ int gl_update_discrete(gl_instance *inst, int *values_changed)
     int ev = gl_pending_event(s);
     *values_changed = 0;
     if (ev >= 0) {
+        long before = s->unarmed_resets;
         gl_fire(s, ev, NULL, NULL);
+        warn_unarmed(inst, before);
         *values_changed = 1;
         gl_log(inst, GL_S_OK, "logEvents", "event %s at t=%.17g (event %ld)", gl_event_names[ev], s->t, s->event_count);
     }
@@ -318,7 +330,9 @@ int gl_do_step(gl_instance *inst, const char *fn, double t, double h)
                fn, t, s->t);
         return GL_S_ERROR;
     }
+    long before = s->unarmed_resets;
     int st = gl_advance(s, t + h, -1, NULL, NULL, msg, sizeof msg);
+    warn_unarmed(inst, before);
     if (st == GL_ERROR) {
         gl_log(inst, GL_S_ERROR, "logStatusError", "%s: %s", fn, msg);
         inst->v.phase = GL_PH_ERROR;

@@ -136,6 +136,8 @@ int gl_fire(gl_state *s, int ev, gl_event_fn cb, void *user)
     s->h = 0.0;
     if (gl_event_terminal[ev]) s->terminated = 1;
     gl_update_indicators(s);
+    for (int i = 0; i < GL_NEV && !s->terminated; i++)
+        if (gl_event_active[s->mode][i] && !s->armed[i]) { s->unarmed_resets++; break; }
     if (cb) cb(user, ev, mode_before, xm, dm, s);
     return s->terminated ? GL_TERMINAL : GL_OK;
 }

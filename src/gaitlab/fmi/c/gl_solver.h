@@ -23,6 +23,7 @@ typedef struct {
     double last_event_time;
     double x_after_event[GL_NX1]; /* states just after the last event */
     int last_event;           /* index of the last event, -1: none */
+    long unarmed_resets;      /* resets that left an active indicator <= 0 (a model error) */
     double rtol, atol;        /* integration tolerances */
     double h;                 /* next step size (0: choose) */
     double hmax;              /* largest step (0: unlimited) */
