@@ -2,7 +2,7 @@
 FMU in fmpy ME (CVode), fmpy CS and fmi-sim CS, against the Python reference
 (gaitlab.core.simulate.Simulator) at equal tolerance, side by side in one run.
 
-    python benchmarks/fmu_speed.py [model ...] [--tol 1e-10] [--min-time 1.0]
+    python benchmarks/fmu_speed.py [model ...] [--tol 1e-10] [--min-time 1.0] [--horizon 1]
 
 Each measurement repeats the model's cross-check scenario until at least
 --min-time seconds have passed and reports the best run.  Every importer runs
@@ -43,13 +43,13 @@ def best_time(run, min_time: float) -> tuple[float, int]:
     return best, events
 
 
-def bench(name: str, tol: float, min_time: float) -> dict[str, tuple[float, int]]:
+def bench(name: str, tol: float, min_time: float, horizon: float = 1.0) -> dict[str, tuple[float, int]]:
     import fmpy
     from fmpy import extract, read_model_description
 
     model, sc = load_model(name), scenario(name)
     x0, d0, p = start_vectors(model, sc)
-    stop = float(sc["stop_time"])
+    stop = float(sc["stop_time"]) * horizon
     sim = Simulator(model)
     out = {"Python reference": best_time(
         lambda: len(sim.simulate(x0, p, d0=d0, t_end=stop, rtol=tol, atol=tol).events), min_time)}
@@ -91,12 +91,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("models", nargs="*")
     ap.add_argument("--tol", type=float, default=1e-10)
     ap.add_argument("--min-time", type=float, default=1.0)
+    ap.add_argument("--horizon", type=float, default=1.0,
+                    help="simulate this many times the scenario's stop time (amortizes importer start-up)")
     args = ap.parse_args(argv)
     for name in args.models or available_models():
-        res = bench(name, args.tol, args.min_time)
+        res = bench(name, args.tol, args.min_time, args.horizon)
         t_ref, n_ref = res["Python reference"]
         rate_ref = n_ref / t_ref
-        print(f"\n{name}: scenario of {n_ref} events, tolerance {args.tol:g}")
+        print(f"\n{name}: {args.horizon:g} x its cross-check scenario, {n_ref} events, tolerance {args.tol:g}")
         print(f"  {'runner':28s} {'events':>7s} {'wall s':>10s} {'events/s':>12s} {'x reference':>12s}")
         t_start = res.pop("fmi-sim start-up")[0]
         for label, (t, n) in res.items():
