@@ -107,3 +107,18 @@ def test_units():
     assert base_units("1") == {}
     assert base_units("furlong") is None
     assert derivative_unit("m") == "m/s" and derivative_unit("m/s") == "m/s2" and derivative_unit("rad") == "rad/s"
+
+
+def test_build_cli_and_errors(tmp_path, capsys):
+    from gaitlab.fmi.__main__ import main
+
+    out = tmp_path / "fmu" / "Ball.fmu"
+    assert main(["build", "ball", "--fmi-version", "3", "--out", str(out)]) == 0
+    with zipfile.ZipFile(out) as zf:
+        names = set(zf.namelist())
+    assert {"modelDescription.xml", "binaries/x86_64-linux/Ball.so", "sources/gl_model.c", "sources/fmi3.c",
+            "sources/buildDescription.xml"} <= names
+    with pytest.raises(KeyError, match="unknown model 'nope'; known models"):
+        main(["build", "nope", "--out", str(out)])
+    with pytest.raises(SystemExit):
+        main(["build", "ball", "--fmi-version", "4", "--out", str(out)])
