@@ -32,6 +32,17 @@ hopper:
     fd_step: 1.0e-6            # finite-difference step of the return-map Jacobian
     dt_out: 0.002              # s, sampling of the plotted trajectories
     sensitivity_sigma_s: [0.85, 1.0]   # stance swing fractions for the sensitivity of rho (choice swing_duration)
+  basin:                       # range of convergence of each gait (Sec. 6; choices basin_*)
+    r_min: 0.01                # scaled perturbation amplitudes bracketed by geometric bisection
+    r_max: 1.0
+    steps: 4                   # bisection trials per ray (+1 at r_max if none failed)
+    q: 0.5                     # converged: Lyapunov level V <= q V0 ...
+    horizon_factor: 3.0        # ... within this many times the hops the linearization needs ...
+    max_hops: 24               # ... capped
+    growth: 4.0                # V > growth V0: diverging, the run stops early
+    narrow: 0.1                # narrow: basin radius < 10 % of the state's scale (choice basin_narrow)
+    rtol: 1.0e-8               # integrator tolerances of the full-model sweep
+    atol: 1.0e-10
   choices:
     - id: geometry
       text: "Toe at the origin in stance; the spring d runs from the toe to the lower end of the leg body (length l1, COM at l1/2); the torso COM is on the hip at d + l1, so its orientation th1 + th2 carries only J2.  This is the geometry the appendix's mass matrix (2) and flight inertia (4) imply."
@@ -57,3 +68,9 @@ hopper:
       text: "A hop is a fall (terminal event) when |th1| exceeds 60 deg."
     - id: kf_rule
       text: "K_f by pole placement on the reduced map (15) with K_s fixed: all poles at 0 (dead-beat, the reading of 'cancels out the initial condition'); also tried: discrete LQR (Q = I, R = 1) of Sec. 4.1.1.2.  Evaluated at the fixed point, recursively (Sec. 3.3.1)."
+    - id: basin_scale
+      text: "Range of convergence (Sec. 6): a start is the fixed point plus r s_i along +-e_i of a section coordinate; scales s = [60 deg (the fall angle), dd0/r_c (leg rate giving the toe speed dd0, 2.27 rad/s), 60 deg, dd0 = 1.5 m/s] for [th1, th1d, th2, dd (full model) or xd (paper's map)], dd0 of Table 1.  8 rays per map and gait, geometric bisection of r on [0.01, 1]; the basin radius of a gait is the smallest converging r over its rays."
+    - id: basin_converged
+      text: "A start converges if, without a fall or any other failure status, its Lyapunov level V = e^T P e (J^T P J - P = -I at the fixed point, scaled coordinates) falls to q = 0.5 V0 within 3x the hops the linearization needs from that direction (at most 24); V > 4 V0 stops a run as diverging.  rho(J) >= 1: no basin (radius 0)."
+    - id: basin_narrow
+      text: "'Narrow range of convergence' is read as: the full closed-loop model's basin radius is below 10 % of the state's scale (about 6 deg of leg angle) for every gait; the paper's recursive map (14)-(18) is swept the same way for comparison."

@@ -56,11 +56,30 @@ rule hopper_gait:
         "--out results/hopper/{wildcards.fig}_{wildcards.gait} --figure figures/hopper/{wildcards.fig}_{wildcards.gait} > {log} 2>&1"
 
 
+rule hopper_basin:
+    input:
+        **HOPPER_CFG,
+        data=["results/hopper/table2.json", *[f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()]],
+        code=gaitlab_sources("core", "hopper"),
+    output:
+        json="results/hopper/basin.json",
+        png="figures/hopper/basin.png",
+        svg="figures/hopper/basin.svg",
+    log:
+        "logs/hopper/hopper_basin.log",
+    benchmark:
+        "results/benchmarks/hopper/hopper_basin.tsv"
+    shell:
+        "python -m gaitlab.hopper basin --config {input.config} --schema {input.schema} --results results/hopper "
+        "--out results/hopper/basin --figure figures/hopper/basin > {log} 2>&1"
+
+
 rule hopper_claims_values:
     input:
         **HOPPER_CFG,
         claims="claims/hopper.yaml",
         data=["results/hopper/table2.json", *[f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()]],
+        basin="results/hopper/basin.json",
         code=gaitlab_sources("core", "hopper"),
     output:
         json="results/hopper/claims_values.json",
@@ -97,6 +116,9 @@ HOPPER_TARGETS = [
     "results/hopper/table2.csv",
     "results/hopper/matrices.md",
     *[f"figures/hopper/{fig}_{gait}.{ext}" for gait, fig in HOPPER_FIG.items() for ext in ("png", "svg")],
+    "results/hopper/basin.json",
+    "figures/hopper/basin.png",
+    "figures/hopper/basin.svg",
     "results/hopper/claims_values.json",
     "results/hopper/verdicts.md",
     *notebook_outputs("hopper"),

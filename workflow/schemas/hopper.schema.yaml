@@ -29,7 +29,7 @@ $defs:
     properties:
       K_s: {$ref: "#/$defs/vec4", description: "stance gain on [th1, th1d, th2, dd]"}
       K_f: {$ref: "#/$defs/vec4", description: "flight gain on [th1, th1d, th2, xd]"}
-required: [plant, published_inputs, controller, simulation, choices]
+required: [plant, published_inputs, controller, simulation, basin, choices]
 additionalProperties: false
 properties:
   plant:
@@ -91,6 +91,21 @@ properties:
         items: {type: number, exclusiveMinimum: 0, maximum: 1}
         maxItems: 5
         description: "stance swing fractions in (0, 1] for the sensitivity of the contraction"
+  basin:
+    type: object
+    required: [r_min, r_max, steps, q, horizon_factor, max_hops, growth, narrow, rtol, atol]
+    additionalProperties: false
+    properties:
+      r_min: {type: number, exclusiveMinimum: 0, maximum: 1, description: "smallest scaled perturbation amplitude in (0, 1]"}
+      r_max: {type: number, exclusiveMinimum: 0, maximum: 10, description: "largest scaled perturbation amplitude in (0, 10]"}
+      steps: {type: integer, minimum: 1, maximum: 12, description: "bisection trials per ray, 1-12"}
+      q: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "Lyapunov contraction level of a converged start, in (0, 1)"}
+      horizon_factor: {type: number, minimum: 1, maximum: 20, description: "horizon in multiples of the linearized hops, 1-20"}
+      max_hops: {type: integer, minimum: 1, maximum: 200, description: "cap of the horizon (hops), 1-200"}
+      growth: {type: number, exclusiveMinimum: 1, maximum: 1000, description: "Lyapunov growth that stops a run as diverging, in (1, 1000]"}
+      narrow: {type: number, exclusiveMinimum: 0, maximum: 1, description: "basin radius (fraction of the state's scale) below which it is narrow, in (0, 1]"}
+      rtol: {type: number, exclusiveMinimum: 0, maximum: 0.001, description: "integrator relative tolerance, in (0, 1e-3]"}
+      atol: {type: number, exclusiveMinimum: 0, maximum: 0.001, description: "integrator absolute tolerance, in (0, 1e-3]"}
   choices:
     type: array
     items:

@@ -3,7 +3,7 @@
     python -m gaitlab.hopper <target> --config config/hopper.yaml --schema workflow/schemas/hopper.schema.yaml --out PREFIX
 
 Targets: table2 (needs --claims for the inverse problem), matrices, gait (needs
---gait and --table2), claims (needs --results).
+--gait and --table2), basin (needs --results and --figure), claims (needs --results).
 """
 from __future__ import annotations
 
@@ -16,10 +16,11 @@ import yaml
 from ..core.cli import model_parser, parse
 from ..core.io import markdown_table, read_json, write_json, write_text
 from . import analysis as an
+from . import basin as B
 from . import gaits as G
 from .figures import FIG_OF_GAIT
 
-TARGETS = ("table2", "matrices", "gait", "claims")
+TARGETS = ("table2", "matrices", "gait", "basin", "claims")
 XF = ["th1_lo", "dth1_lo", "th2_lo", "dx_lo", "dy_lo"]
 
 
@@ -139,6 +140,31 @@ def gait_run(cfg, gait, table2_json):
     return res, run
 
 
+def basin_report(cfg, res_dir) -> dict:
+    """Range of convergence of every gait: the paper's recursive map and the full model."""
+    res_dir = Path(res_dir)
+    t2 = read_json(res_dir / "table2.json")
+    per = {g: B.measure_gait(cfg, g, t2[g], read_json(res_dir / f"{FIG_OF_GAIT[g]}_{g}.json")) for g in G.GAITS}
+    summ = B.summarize(per, float(cfg["basin"]["narrow"]), {g: t2[g]["inverse"]["rho_Abar"] for g in G.GAITS})
+    return dict(scale_coords=dict(linear=B.LINEAR_COORDS, full=B.FULL_COORDS), settings=cfg["basin"],
+                gaits=per, summary=summ)
+
+
+def _narrow_claim(basin) -> dict:
+    s = basin["summary"]
+    per = "; ".join(
+        f"{g} {v['full_radius']:.3f}" + (f" along {v['full_narrowest']} (at {v['full_r_out']:.3f}: "
+                                         f"{B.describe(v['full_bound_status'])})" if v["full_narrowest"] else f" ({v['full_note']})")
+        for g, v in s["gaits"].items())
+    lin = ", ".join(f"{g} {v['linear_radius']:.3f}" for g, v in s["gaits"].items())
+    return dict(value=s["narrow_all"],
+                how=f"basin radius in fractions of the state's scale (60 deg, dd0/r_c, 60 deg, dd0), smallest over 8 "
+                    f"coordinate rays, narrow if < {s['threshold']:g} for every gait (choice basin_narrow).  Full "
+                    f"closed-loop model: {per}.  The paper's recursive map (14)-(18) itself converges from: {lin}; "
+                    f"with constant matrices (13) its basin is unbounded (rho(A_fix) < 1 for all gaits: "
+                    + ", ".join(f"{g} {v['rho_Abar']:.3f}" for g, v in s["gaits"].items()) + ")")
+
+
 def claims_values(res_dir) -> dict:
     res_dir = Path(res_dir)
     t2 = read_json(res_dir / "table2.json")
@@ -197,8 +223,7 @@ def claims_values(res_dir) -> dict:
                                      f"{runs[g]['empirical_rate']:.3f}; rho at other stance swing fractions: "
                                      + ", ".join(f"sigma_s {k}: {v['rho']:.3f}" for k, v in runs[g]["sensitivity_sigma_s"].items())
                                      + f"; paper's linear map rho(A_fix) = {runs[g]['rho_linear_Abar']:.3f}")
-    vals["hopper.linear_narrow_convergence"] = dict(
-        not_reproducible="no basin measured; the perturbed starts of Figs. 4-7 (config simulation.perturbation) all converge")
+    vals["hopper.linear_narrow_convergence"] = _narrow_claim(read_json(res_dir / "basin.json"))
     return vals
 
 
@@ -217,6 +242,10 @@ def verdicts_markdown(vals) -> str:
         v = vals[f"hopper.fig{fig}_converges"]
         rows.append([f"Fig. {fig} ({g})", "simulated with the full model", "qualitative only",
                      ("converges; " if v["value"] else "does NOT converge with the published gain; ") + v["how"]])
+    v = vals["hopper.linear_narrow_convergence"]
+    rows.append(["Sec. 6, range of convergence (figures/hopper/basin)", "measured by bisection along the section "
+                 "coordinates", "qualitative only", ("narrow for every gait; " if v["value"] else "not narrow for "
+                                                     "every gait; ") + v["how"]])
     return "## Hopper: verdicts per table and figure\n\n" + markdown_table(["item", "status", "verdict", "why"], rows)
 
 
@@ -225,8 +254,8 @@ def main(argv=None) -> int:
     ap.add_argument("--claims", help="claims/hopper.yaml (table2: the inverse problem's targets)")
     ap.add_argument("--gait", help=f"gait: one of {', '.join(G.GAITS)}")
     ap.add_argument("--table2", help="results/hopper/table2.json (gait)")
-    ap.add_argument("--figure", help="figure stem (gait)")
-    ap.add_argument("--results", help="results/hopper (claims)")
+    ap.add_argument("--figure", help="figure stem (gait, basin)")
+    ap.add_argument("--results", help="results/hopper (basin, claims)")
     args, cfg = parse(ap, "hopper", TARGETS, argv)
     out = Path(args.out)
     if args.target == "table2":
@@ -252,6 +281,11 @@ def main(argv=None) -> int:
         res, run = gait_run(cfg, args.gait, args.table2)
         write_json(out.with_suffix(".json"), res)
         gait_figure(args.gait, run, args.figure)
+    elif args.target == "basin":
+        from .figures import basin_figure  # noqa: PLC0415 (matplotlib only when drawing)
+        res = basin_report(cfg, args.results)
+        write_json(out.with_suffix(".json"), res)
+        basin_figure(res, args.figure)
     elif args.target == "claims":
         vals = claims_values(args.results)
         write_json(out.with_suffix(".json"), vals)

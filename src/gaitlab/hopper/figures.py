@@ -89,3 +89,39 @@ def gait_figure(gait: str, run: dict, stem):
                  f"(full nonlinear closed-loop model, published K_f, inputs of the inverse problem)")
     fig.tight_layout()
     return save(fig, stem)
+
+
+def basin_figure(res: dict, stem):
+    """Basin radius along each ray, paper's recursive map against the full model."""
+    gaits = [g for g in FIG_OF_GAIT if g in res["gaits"]]
+    fig, axs = plt.subplots(2, (len(gaits) + 1) // 2, figsize=(11, 7.5), sharey=True)
+    axs = np.atleast_1d(axs).ravel()
+    thr = res["summary"]["threshold"]
+    for ax, g in zip(axs, gaits):
+        r = res["gaits"][g]
+        labels = [f"{'+' if x['sign'] > 0 else '-'}{'xd|dd' if x['coord'] == 'dx' else x['coord']}"
+                  for x in r["linear"]["rays"]]
+        pos = np.arange(len(labels))
+        for k, (key, off, col) in enumerate((("linear", -0.2, "C0"), ("full", 0.2, "C3"))):
+            rays = r[key]["rays"]
+            if rays:
+                r_in = np.array([x["r_in"] for x in rays])
+                r_out = np.array([np.nan if x["r_out"] is None else x["r_out"] for x in rays])
+                ax.bar(pos + off, np.maximum(r_in, 1e-3), width=0.38, color=col,
+                       label="paper's recursive map (14)-(18)" if key == "linear" else "full closed-loop model")
+                ax.plot(pos + off, r_out, "v", color="k", ms=4, label="first failing amplitude" if k else None)
+            else:
+                ax.text(0.5, 0.25, r[key]["note"].replace(": ", ":\n"), transform=ax.transAxes, ha="center",
+                        va="center", fontsize=8, color=col, bbox=dict(facecolor="white", edgecolor=col))
+        ax.axhline(thr, color="k", ls="--", lw=1, label=f"narrow: {thr:g} of the scale")
+        ax.set_yscale("log")
+        ax.set_ylim(5e-3, 2.0)
+        ax.set_xticks(pos, labels, rotation=45, fontsize=8)
+        ax.set_title(f"{TITLE[g]}: full {r['full']['radius']:.3f}, map {r['linear']['radius']:.3f}", fontsize=9)
+    for ax in axs[::2]:
+        ax.set_ylabel("largest converging perturbation / scale")
+    axs[-1].legend(fontsize=7, loc="lower right")
+    fig.suptitle("Range of convergence along the lift-off section coordinates\n"
+                 "(scales: 60 deg, dd0/r_c, 60 deg, dd0; 4th coordinate xd in the paper's map, dd in the full model)")
+    fig.tight_layout()
+    return save(fig, stem)

@@ -87,10 +87,11 @@ class FullHopper:
         xm = td[0].x_minus
         return np.array([xm[self.names.index(k)] for k in ("th1", "dth1", "th2", "dx", "dy")])
 
-    def simulate_hops(self, z, hops: int, dt_out: float | None = None):
+    def simulate_hops(self, z, hops: int, dt_out: float | None = None, **tol):
+        """``hops`` hops from just before a lift-off at z; ``tol``: rtol/atol of the integrator."""
         x0, d0 = self.start_at_liftoff(z)
         return self.sim.simulate(x0, self.p, d0=d0, mode0=H.FLIGHT_UP, max_events=4 * hops,
-                                 max_interval=2.0, dt_out=dt_out)
+                                 max_interval=2.0, dt_out=dt_out, **tol)
 
     def section_points(self, traj) -> np.ndarray:
         """z at every lift-off of a trajectory."""
