@@ -20,8 +20,8 @@ biped:
     fminsearch: {TolFun: 1.0e-10, TolX: 1.0e-4}  # Sec. 5.4 (TolX: MATLAB's default)
   perturbation: [0.01, 0.01, 0.01, 0.01]  # (7.7), added to q(0) and dq(0)
   simulation:
-    steps: 30            # heel strikes simulated for Figs. 7.2-7.7, 7.10-7.11
-    steps_bifurcation: 60  # Figs. 7.12-7.14
+    steps: 40            # heel strikes simulated for Figs. 7.2-7.7, 7.10-7.11
+    steps_bifurcation: 120  # Figs. 7.12-7.14, from the symmetric gait plus the perturbation (7.7)
     rtol: 1.0e-12
     atol: 1.0e-12
   family:
@@ -47,6 +47,10 @@ biped:
       text: "Nelder-Mead is scipy's with fatol = TolFun = 1e-10 and xatol = 1e-4 (MATLAB's default TolX) and the same 5% initial simplex as fminsearch; the thesis did not state TolX."
     - id: biped.return_map_section
       text: "The return map for method (b) is taken on the post-impact section s = q1 + q2 + 2 psi = 0 with coordinates (q1, dq1, dq2)."
+    - id: biped.psi5_start
+      text: "At psi = 5 deg the run starts from the computed symmetric gait plus the perturbation (7.7) (the thesis started from its rounded gait values, which are an unstated perturbation of the same size order)."
+    - id: biped.convergence
+      text: "A run has converged when every later step period is within 1e-3 s of the fixed point's (period-4 runs: of the period four steps earlier, within 1e-4 s)."
     - id: biped.stall_time
       text: "A walker with no heel strike for 5 s after the last one is reported as stopped (fall flag 2); a hip on the slope is a fall (flag 1)."
     - id: biped.problem2_start

@@ -1,0 +1,89 @@
+# %% [markdown]
+# # Compass-gait biped — 3. Stability: transverse linearization and the return map
+#
+# Worksheets B.5 and B.6 and Chapter 6, redone with sympy and `gaitlab.biped`, and
+# checked against an independent method: the Jacobian of the full impact-to-impact
+# return map (finite differences; variational equations with the saltation matrix).
+
+# %%
+import math
+
+import numpy as np
+import sympy as sp
+
+from gaitlab.biped import reduced as red
+from gaitlab.biped import returnmap as rm
+from gaitlab.biped import transverse as tv
+from gaitlab.biped.fast import Biped
+from gaitlab.biped.gaitrel import Relations
+from gaitlab.biped.search import Problem1, newton
+
+sp.init_printing()
+
+# %% [markdown]
+# ## (6.9)–(6.11): the weighted reduced dynamics
+# $\beta_0, \gamma_0$ are as printed; $\alpha_0 = p_1p_3 - p_2^2\cos^2(\theta-\phi)$: the printed (6.11)
+# lacks the square on $p_2$ (**erratum**; `aby_weighted.m` has it).
+
+# %%
+a0, b0, c0 = tv.weighted_abg()
+pa0, pb0, pc0 = tv.printed_weighted_abg()
+assert sp.simplify(b0 - pb0) == 0 and sp.simplify(c0 - pc0) == 0
+assert sp.simplify(a0 - (red.p1 * red.p3 - red.p2**2 * sp.cos(red.theta - red.phi)**2)) == 0
+sp.simplify(a0 - pa0)
+
+# %% [markdown]
+# ## B.5: $g$ vanishes identically on $y = \dot y = 0$
+# The weights $\mu_1 = p_3$, $\mu_2 = p_2\cos(\theta-\phi)$ cancel $\ddot y$ exactly, so
+# $g(\theta,\dot\theta,0,0) \equiv 0$ and $g_I = 0$ in $A(t)$ (6.21); $h_I$ is the directional derivative (6.18).
+
+# %%
+co = tv.linearization_coefficients()
+assert sp.simplify(co["g0"]) == 0
+sp.count_ops(co["h_I"]), sp.count_ops(co["h_y"])
+
+# %% [markdown]
+# ## $\Xi$ (6.42) for the stable gait at 3°, and the return map's multipliers
+
+# %%
+p3 = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3))
+res = newton(Problem1(p3, 2), [0.20, -1.0], tol=1e-11)
+gait = Relations(p3).gait(res.x[0], res.x[1], res.gait["d"])
+Xi, info = tv.xi_matrix(gait, p3)
+B = Biped(*p3)
+y = rm.read(gait.x_plus)
+J_var, vinfo = rm.jacobian_variational(B, y)
+J_fd = rm.jacobian_fd(B, y)
+lam = {k: rm.multipliers(M) for k, M in (("Xi", Xi), ("variational", J_var), ("finite differences", J_fd))}
+for k, v in lam.items():
+    print(f"{k:20s}", np.round(v, 8))
+assert np.max(np.abs(lam["Xi"] - lam["variational"])) < 1e-7
+assert np.max(np.abs(lam["finite differences"] - lam["variational"])) < 1e-7
+
+# %% [markdown]
+# The reduced dynamics reach $\theta = c$ at the same time as the full simulation's heel strike,
+# and the 4×4 monodromy (saltation included) has the extra multiplier 1 along the flow.
+
+# %%
+print(info["T"], vinfo["T"], info["orbit_end_error"])
+assert abs(info["T"] - vinfo["T"]) < 1e-9
+assert np.min(np.abs(np.linalg.eigvals(vinfo["monodromy"]) - 1)) < 1e-8
+
+# %% [markdown]
+# ## B.6: the projections
+# $P^+$ of (6.36) equals the printed closed form (6.37) and does not depend on $n^+$ (since
+# $L(t)m(t) = 0$).  The printed $P^-$ of (6.37) is a different matrix from (6.35) but gives the same
+# $\Xi$ spectrum.  The worksheet's own `Pn`, with $m m^T$ in place of $m (n^-)^T$, does not:
+
+# %%
+xm, xp = np.array(gait.x_minus), np.array(gait.x_plus)
+Pm, Pp = tv.printed_projections(xm, B.f(xm)[2:], xp, B.f(xp)[2:], p3[-1])
+assert np.max(np.abs(Pp - info["P_plus"])) < 1e-10
+Xi_printed = Pp @ info["dF"] @ Pm @ info["Phi"]
+assert np.allclose(np.sort_complex(np.linalg.eigvals(Xi_printed)), np.sort_complex(np.linalg.eigvals(Xi)), atol=1e-9)
+Xi_maple, _ = tv.xi_matrix(gait, p3, "maple")
+np.linalg.eigvals(Xi_maple)
+
+# %% [markdown]
+# So the stable gait's multipliers are $0.1316$ and $-0.1997 \pm 0.5445i$ by three computations;
+# the thesis prints $0.123$ and $0.127 \pm 0.586i$ (7.6), which none of them reproduces (see the report).

@@ -1,0 +1,284 @@
+"""Figures of the thesis, recomputed: 2.1, 2.2, 4.1, 7.1-7.15 and the walker animation (content of 3.5).
+
+``python -m gaitlab.biped.figures <name> --analysis results/biped/analysis.json --out figures/biped/<name>``
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from ..core.config import load as load_validated
+from ..core.plotting import plt, save
+from .analysis import SCHEMA, params
+from .fast import Biped
+
+STANCE, SWING = "tab:red", "tab:green"
+
+
+def walk_dense(p, x0, n_steps, max_step=0.005):
+    """Dense trajectory of ``n_steps`` steps: time, state, step index, and each physical leg's angle/rate."""
+    B = Biped(*p)
+    ts, xs, ks, t0, x = [], [], [], 0.0, np.asarray(x0, float)
+    for k in range(n_steps):
+        r = B.step(x, dense=True, max_step=max_step)
+        if not r.ok:
+            break
+        keep = r.t <= r.T
+        ts.append(r.t[keep] + t0); xs.append(r.x[keep]); ks.append(np.full(keep.sum(), k))
+        t0 += r.T
+        x = r.x_plus
+    t, X, K = np.concatenate(ts), np.vstack(xs), np.concatenate(ks)
+    even = (K % 2 == 0)
+    legA = np.where(even[:, None], X[:, [0, 2]], X[:, [1, 3]])  # leg A is the stance leg on even steps
+    legB = np.where(even[:, None], X[:, [1, 3]], X[:, [0, 2]])
+    return t, X, K, legA, legB
+
+
+def _segments(ax, t, v, stance_mask, lw=1.2, label=None):
+    """Plot v(t), red where the leg is the stance leg and green where it swings (breaks at switches)."""
+    idx = np.nonzero(np.diff(stance_mask.astype(int)) != 0)[0] + 1
+    for i, (a, b) in enumerate(zip(np.r_[0, idx], np.r_[idx, len(t)])):
+        ax.plot(t[a:b], v[a:b], color=STANCE if stance_mask[a] else SWING, lw=lw,
+                label=label if i < 2 and label else None)
+
+
+def fig_time(p, x0, n_steps, title, stem):
+    t, X, K, A, Bl = walk_dense(p, x0, n_steps)
+    fig, axs = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
+    stanceA = (K % 2 == 0)
+    for ax, j, lab in ((axs[0], 0, "q (rad)"), (axs[1], 1, "dq/dt (rad/s)")):
+        _segments(ax, t, A[:, j], stanceA)
+        _segments(ax, t, Bl[:, j], ~stanceA)
+        ax.set_ylabel(lab)
+    axs[0].plot([], [], color=STANCE, label="stance leg"); axs[0].plot([], [], color=SWING, label="swing leg")
+    axs[0].legend(loc="upper right", fontsize=8)
+    axs[1].set_xlabel("t (s)")
+    axs[0].set_title(title)
+    save(fig, stem)
+
+
+def fig_phase(p, x0, n_steps, title, stem, transient=0):
+    t, X, K, A, Bl = walk_dense(p, x0, n_steps)
+    fig, ax = plt.subplots(figsize=(6, 5))
+    stanceA = (K % 2 == 0)
+    m = K >= transient
+    _segments(ax, A[m, 0], A[m, 1], stanceA[m], lw=0.9)
+    ax.plot(A[0, 0], A[0, 1], "ko", ms=4, label="start")
+    ax.plot([], [], color=STANCE, label="stance"); ax.plot([], [], color=SWING, label="swing")
+    ax.set_xlabel("leg angle (rad)"); ax.set_ylabel("leg angular velocity (rad/s)")
+    ax.legend(fontsize=8); ax.set_title(title)
+    save(fig, stem)
+
+
+def fig_periods(T, T_star, title, stem):
+    fig, ax = plt.subplots(figsize=(7, 3.8))
+    ax.plot(np.arange(1, len(T) + 1), T, "o-", ms=4)
+    if T_star is not None:
+        ax.axhline(T_star, color="0.5", ls="--", lw=1, label=f"fixed point T* = {T_star:.4f} s")
+        ax.legend(fontsize=8)
+    ax.set_xlabel("step"); ax.set_ylabel("time between impacts (s)"); ax.set_title(title)
+    save(fig, stem)
+
+
+def fig_multipliers(entries, title, stem):
+    fig, ax = plt.subplots(figsize=(5, 5))
+    th = np.linspace(0, 2 * np.pi, 400)
+    ax.plot(np.cos(th), np.sin(th), "k-", lw=0.8)
+    markers = ["x", "+", "o", "s"]
+    for (lab, zs), mk in zip(entries, markers):
+        z = np.array([complex(*v) for v in zs])
+        ax.plot(z.real, z.imag, mk, ms=9, mfc="none", label=lab)
+    lim = max(1.2, max(np.max(np.abs(np.array([complex(*v) for v in zs]))) for _, zs in entries) * 1.1)
+    ax.set_xlim(-lim, lim); ax.set_ylim(-lim, lim); ax.set_aspect("equal")
+    ax.set_xlabel("Re"); ax.set_ylabel("Im"); ax.legend(fontsize=7, loc="lower left"); ax.set_title(title, fontsize=9)
+    save(fig, stem)
+
+
+def fig_2_1(stem):
+    fig, ax = plt.subplots(figsize=(5, 5))
+    for r0 in (0.5, 1.0, 1.5):
+        sol = solve_ivp(lambda _t, z: [z[1], -z[0]], (0, 2 * np.pi), [r0, 0.0], rtol=1e-10, atol=1e-12,
+                        dense_output=True)
+        tt = np.linspace(0, 2 * np.pi, 400)
+        z = sol.sol(tt)
+        ax.plot(z[0], z[1]); ax.plot(r0, 0.0, "ko", mfc="none")
+    ax.set_aspect("equal"); ax.set_xlabel("z1"); ax.set_ylabel("z2")
+    ax.set_title("Linear centre (2.17)-(2.18), beta = 1")
+    save(fig, stem)
+
+
+def fig_2_2(stem):
+    fig, ax = plt.subplots(figsize=(5, 5))
+    for z0 in ((0.1, 0.0), (3.0, 3.0), (-3.0, -2.0)):
+        sol = solve_ivp(lambda _t, z: [z[1], -z[0] + (1 - z[0]**2) * z[1]], (0, 30), z0, rtol=1e-10, atol=1e-12,
+                        max_step=0.02)
+        ax.plot(sol.y[0], sol.y[1], lw=0.9); ax.plot(*z0, "ko", mfc="none")
+    ax.set_xlabel("x1"); ax.set_ylabel("x2"); ax.set_title("Van der Pol (2.19): a stable limit cycle")
+    save(fig, stem)
+
+
+def _positions(p, X, K, stance_x):
+    """Global positions (slope frame rotated so gravity is vertical) of the feet and the hip."""
+    a, b = p[2], p[3]
+    l = a + b
+    foot = stance_x[K]
+    hip = foot + l * np.c_[-np.sin(X[:, 0]), np.cos(X[:, 0])]
+    swing = hip + l * np.c_[np.sin(X[:, 1]), -np.cos(X[:, 1])]
+    return foot, hip, swing
+
+
+def _stance_feet(p, x0, n_steps):
+    """x, y of each step's stance foot on the slope."""
+    B = Biped(*p)
+    l = p[2] + p[3]
+    feet = [np.zeros(2)]
+    x = np.asarray(x0, float)
+    for _ in range(n_steps):
+        r = B.step(x)
+        if not r.ok:
+            break
+        q1, q2 = r.x_minus[:2]
+        feet.append(feet[-1] + l * np.array([np.sin(q2) - np.sin(q1), np.cos(q1) - np.cos(q2)]))
+        x = r.x_plus
+    return np.array(feet)
+
+
+def fig_4_1(p, x0, stem, n_frames=9):
+    B = Biped(*p)
+    r = B.step(x0, dense=True, max_step=1e-3)
+    fig, ax = plt.subplots(figsize=(9, 4))
+    l = p[2] + p[3]
+    psi = p[-1]
+    idx = np.linspace(0, len(r.t) - 1, n_frames).astype(int)
+    for j, i in enumerate(idx):
+        q1, q2 = r.x[i, :2]
+        dx = 0.35 * j  # stroboscopic: shift each frame along the slope
+        base = np.array([dx * np.cos(psi), -dx * np.sin(psi)])
+        hip = base + l * np.array([-np.sin(q1), np.cos(q1)])
+        sw = hip + l * np.array([np.sin(q2), -np.cos(q2)])
+        ax.plot([base[0], hip[0]], [base[1], hip[1]], color=STANCE, lw=2)
+        ax.plot([hip[0], sw[0]], [hip[1], sw[1]], color=SWING, lw=2)
+        ax.plot(*hip, "ko", ms=5)
+        ax.text(hip[0], hip[1] + 0.06, f"{math.degrees(q1):.0f}/{math.degrees(q2):.0f}", ha="center", fontsize=7)
+    xs = np.array([-1.0, 0.35 * n_frames + 0.8])
+    ax.plot(xs, -xs * np.tan(psi), "k-", lw=1)
+    ax.set_aspect("equal"); ax.set_title("One step of the stable gait at 3 deg (labels: q1/q2 in deg)")
+    ax.set_xlabel("x (m)"); ax.set_ylabel("y (m)")
+    save(fig, stem)
+
+
+def animation(p, x0, n_steps, path, fps=20):
+    from matplotlib.animation import PillowWriter
+    t, X, K, _, _ = walk_dense(p, x0, n_steps, max_step=0.01)
+    feet = _stance_feet(p, x0, n_steps)
+    foot, hip, swing = _positions(p, X, K, feet)
+    grid = np.arange(0, t[-1], 1.0 / fps)
+    ii = np.searchsorted(t, grid)
+    psi = p[-1]
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    xs = np.array([-1.0, feet[-1][0] + 1.5])
+    ax.plot(xs, -xs * np.tan(psi), "k-", lw=1)
+    st, = ax.plot([], [], color=STANCE, lw=3)
+    sw, = ax.plot([], [], color=SWING, lw=3)
+    hp, = ax.plot([], [], "ko", ms=7)
+    txt = ax.text(0.02, 0.9, "", transform=ax.transAxes, fontsize=8)
+    ax.set_aspect("equal"); ax.set_xlim(xs[0], xs[1]); ax.set_ylim(-xs[1] * np.tan(psi) - 0.1, 1.2)
+    ax.set_title("Passive compass-gait walker, stable gait at 3 deg")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    writer = PillowWriter(fps=fps)
+    with writer.saving(fig, str(path), dpi=60):
+        for i in ii:
+            st.set_data([foot[i, 0], hip[i, 0]], [foot[i, 1], hip[i, 1]])
+            sw.set_data([hip[i, 0], swing[i, 0]], [hip[i, 1], swing[i, 1]])
+            hp.set_data([hip[i, 0]], [hip[i, 1]])
+            txt.set_text(f"t = {t[i]:.2f} s, step {K[i] + 1}")
+            writer.grab_frame()
+    plt.close(fig)
+
+
+FIGURES = ["fig2_1", "fig2_2", "fig4_1"] + [f"fig7_{k}" for k in range(1, 16)]
+
+
+def make(name: str, cfg: dict, res: dict, stem: str) -> None:
+    p3 = params(cfg, cfg["slopes_deg"]["stable"])
+    p5 = params(cfg, cfg["slopes_deg"]["bifurcation"])
+    g = res["gaits"]
+    xs = [g["stable"][k] for k in "aebf"]
+    xu = [g["unstable"][k] for k in "aebf"]
+    x5 = np.array([g["psi5_symmetric"][k] for k in "aebf"]) + np.array(cfg["perturbation"])
+    xp = np.array(xs) + np.array(cfg["perturbation"])
+    n = cfg["simulation"]["steps"]
+    Ts = res["convergence"]["T_star"]
+    st = res["stability"]
+    mult = lambda k: [("Xi, transverse linearization (a)", st[k]["multipliers"]["xi"]),  # noqa: E731
+                      ("return-map Jacobian, variational (b)", st[k]["multipliers"]["variational"]),
+                      ("return-map Jacobian, finite differences (b)", st[k]["multipliers"]["fd"])]
+    if name == "fig2_1":
+        fig_2_1(stem)
+    elif name == "fig2_2":
+        fig_2_2(stem)
+    elif name == "fig4_1":
+        fig_4_1(p3, xs, stem)
+    elif name == "fig7_1":
+        fig_multipliers(mult("stable"), "Multipliers, stable gait at 3 deg", stem)
+    elif name == "fig7_2":
+        fig_time(p3, xs, 8, "Stable gait at 3 deg, unperturbed", stem)
+    elif name == "fig7_3":
+        fig_phase(p3, xs, 4, "Phase portrait, stable gait at 3 deg", stem)
+    elif name == "fig7_4":
+        fig_periods(res["runs"]["stable"]["T"], Ts, "Step periods, stable gait at 3 deg", stem)
+    elif name == "fig7_5":
+        fig_phase(p3, xp, 16, "Phase portrait, stable gait with perturbation (7.7)", stem)
+    elif name == "fig7_6":
+        fig_time(p3, xp, 14, "Stable gait with perturbation (7.7)", stem)
+    elif name == "fig7_7":
+        fig_periods(res["runs"]["perturbed"]["T"], Ts, "Step periods with perturbation (7.7)", stem)
+    elif name == "fig7_8":
+        fig_multipliers(mult("unstable"), "Multipliers, unstable gait at 3 deg", stem)
+    elif name == "fig7_9":
+        fig_phase(p3, xu, n, "Phase portrait, from the unstable gait at 3 deg", stem)
+    elif name == "fig7_10":
+        fig_periods(res["runs"]["unstable"]["T"], Ts, "Step periods from the unstable gait", stem)
+    elif name == "fig7_11":
+        fig_time(p3, xu, n, "From the unstable gait at 3 deg", stem)
+    elif name == "fig7_12":
+        fig_periods(res["runs"]["psi5"]["T"], None, "Step periods at 5 deg (symmetric gait + (7.7))", stem)
+    elif name == "fig7_13":
+        fig_phase(p5, x5, cfg["simulation"]["steps_bifurcation"], "Phase portrait at 5 deg (last 8 steps)", stem,
+                  transient=cfg["simulation"]["steps_bifurcation"] - 8)
+    elif name == "fig7_14":
+        fig_time(p5, x5, 40, "Gait at 5 deg from the symmetric gait + (7.7)", stem)
+    elif name == "fig7_15":
+        entries = [("symmetric gait, Xi (a)", st["psi5_symmetric"]["multipliers"]["xi"]),
+                   ("symmetric gait, variational (b)", st["psi5_symmetric"]["multipliers"]["variational"])]
+        if res.get("psi5_asymmetric"):
+            entries.append((f"asymmetric period-{res['psi5_asymmetric']['period']} gait, P^{res['psi5_asymmetric']['period']}",
+                            res["psi5_asymmetric"]["multipliers"]))
+        fig_multipliers(entries, "Multipliers at 5 deg", stem)
+    elif name == "animation":
+        animation(p3, xs, 8, stem)
+    else:
+        raise ValueError(f"figure {name!r} is not one of {FIGURES + ['animation']}")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("name")
+    ap.add_argument("--config", default="config/biped.yaml")
+    ap.add_argument("--schema", default=SCHEMA)
+    ap.add_argument("--analysis", default="results/biped/analysis.json")
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args(argv)
+    cfg = load_validated(a.config, a.schema, "biped")
+    res = json.loads(Path(a.analysis).read_text())
+    make(a.name, cfg, res, a.out)
+
+
+if __name__ == "__main__":
+    main()
