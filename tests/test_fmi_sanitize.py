@@ -1,8 +1,9 @@
 """Memory safety in CI: ASan+UBSan builds of every FMU run the fmpy cross-check
-suite with no report, and the gl_check driver (instantiate/free cycles, state
+suite and fmi-sim (CS) with no report, and the gl_check driver (instantiate/free cycles, state
 round trips, misuse) leaks nothing.  The sanitizers are shown to be live by a
 planted leak and a planted overflow."""
 import subprocess
+from pathlib import Path
 
 import pytest
 
@@ -10,12 +11,19 @@ from gaitlab.fmi.registry import available_models
 from gaitlab.fmi.sanitize import CHECK_FLAGS, run_check, sanitize
 
 pytestmark = pytest.mark.slow
+REPO = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module", autouse=True)
+def fmisim_installed():
+    subprocess.run([str(REPO / "scripts/install_fmi_sim.sh")], check=True, capture_output=True)
 
 
 @pytest.mark.parametrize("name", ["ball", *available_models()])
 def test_sanitizer_clean(name, tmp_path):
     res = sanitize(name, tmp_path / name, cycles=20)
     assert res["crosscheck"]["reports"] == [] and res["crosscheck"]["crosscheck_passed"], res["crosscheck"]["stderr"]
+    assert res["fmisim_cs"]["passed"] and res["fmisim_cs"]["reports"] == []
     lc = res["leak_check"]
     assert lc["reports"] == [] and lc["returncode"] == 0, lc["stderr"]
     assert "0 failed checks" in lc["stdout"]

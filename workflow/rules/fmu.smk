@@ -112,6 +112,7 @@ rule fmu_fmisim:
 
 rule fmu_sanitizer:
     input:
+        fmisim_version="results/fmu/fmi-sim.version",
         code=FMU_CODE,
         model_code=lambda w: gaitlab_sources(w.model),
     output:

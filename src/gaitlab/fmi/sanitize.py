@@ -4,8 +4,9 @@
 
 1. The FMUs (FMI 2.0 and 3.0) are built with ``-fsanitize=address,undefined``
    and driven through the whole fmpy cross-check suite (ME and CS) in a Python
-   process that preloads the sanitizer runtimes; any report is written to a
-   log file, and any log file is a failure.
+   process that preloads the sanitizer runtimes, and through fmi-sim (CS) with
+   the runtimes preloaded too; any report is written to a log file, and any
+   log file is a failure.
 2. ``c/gl_check.c`` (many instantiate/simulate/free cycles, FMU state round
    trips, misuse) is linked with the same sources under ASan, whose
    LeakSanitizer reports every leaked byte at exit.
@@ -80,6 +81,28 @@ def run_crosscheck(name: str, fmu2: Path, fmu3: Path, log_dir: Path, work: Path)
             "crosscheck_passed": bool(summary.get("passed")), "reports": reports(log_dir)}
 
 
+def run_fmisim_cs(name: str, fmus: dict[int, Path], log_dir: Path, work: Path) -> dict:
+    """fmi-sim (the Rust importer) runs the sanitized FMUs in CS with the sanitizer runtimes preloaded."""
+    from .crosscheck import recorded_outputs
+    from .fmisim import fmisim_exe, read_csv
+
+    model, sc = load_model(name), scenario(name)
+    env = sanitizer_env(log_dir, leaks=False)
+    env["LD_PRELOAD"] = f"{runtime('libasan.so')}:{runtime('libubsan.so')}"
+    runs = {}
+    for v, fmu in sorted(fmus.items()):
+        csv = work / f"fmisim{v}.csv"
+        cmd = [fmisim_exe(), "--model", str(fmu), "-o", str(csv), "-q", "-q", "co-simulation", "--output-interval",
+               repr(float(sc["stop_time"]) / 1000), "-s", "0", "-f", repr(float(sc["stop_time"]))]
+        for k, val in {**sc["start"], **sc["parameters"]}.items():
+            cmd += ["--init-values", f"{k}={float(val)!r}"]
+        res = subprocess.run(cmd, capture_output=True, text=True, env=env)
+        events = int(read_csv(csv, recorded_outputs(model)[:1])["event_count"][-1]) if csv.exists() else -1
+        runs[f"fmi{v}"] = {"returncode": res.returncode, "events": events}
+    return {"runs": runs, "reports": reports(log_dir),
+            "passed": all(r["returncode"] == 0 and r["events"] >= int(sc["min_events"]) for r in runs.values())}
+
+
 def sanitize(name: str, build_dir: Path, cycles: int = 50) -> dict:
     from .modeldescription import model_identifier
     model = load_model(name)
@@ -91,14 +114,17 @@ def sanitize(name: str, build_dir: Path, cycles: int = 50) -> dict:
         logs = Path(tmp) / "logs_cc"
         logs.mkdir()
         result["crosscheck"] = run_crosscheck(name, fmus[2], fmus[3], logs, Path(tmp))
+        logs = Path(tmp) / "logs_fmisim"
+        logs.mkdir()
+        result["fmisim_cs"] = run_fmisim_cs(name, fmus, logs, Path(tmp))
         logs = Path(tmp) / "logs_check"
         logs.mkdir()
         exe = build_check(name, build_dir / f"gl_check_{name}")
         result["leak_check"] = run_check(exe, cycles, min(float(scenario(name)["stop_time"]), 2.0), logs)
         result["leak_check"]["cycles"] = cycles
-    cc, lc = result["crosscheck"], result["leak_check"]
+    cc, lc, fs = result["crosscheck"], result["leak_check"], result["fmisim_cs"]
     result["passed"] = (cc["returncode"] == 0 and cc["crosscheck_passed"] and not cc["reports"]
-                        and lc["returncode"] == 0 and not lc["reports"])
+                        and lc["returncode"] == 0 and not lc["reports"] and fs["passed"] and not fs["reports"])
     return result
 
 
@@ -113,9 +139,10 @@ def main(argv: list[str] | None = None) -> int:
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps(res, indent=2, sort_keys=True) + "\n")
     print(f"{args.model}: cross-check under ASan/UBSan {'clean' if not res['crosscheck']['reports'] else 'REPORTS'} "
-          f"(passed={res['crosscheck']['crosscheck_passed']}); leak check: {res['leak_check']['stdout']} "
+          f"(passed={res['crosscheck']['crosscheck_passed']}); fmi-sim CS {res['fmisim_cs']['runs']} "
+          f"{'clean' if not res['fmisim_cs']['reports'] else 'REPORTS'}; leak check: {res['leak_check']['stdout']} "
           f"{'clean' if not res['leak_check']['reports'] else 'REPORTS'}")
-    for part in ("crosscheck", "leak_check"):
+    for part in ("crosscheck", "fmisim_cs", "leak_check"):
         for rep in res[part]["reports"]:
             print(rep)
     return 0 if res["passed"] else 1
