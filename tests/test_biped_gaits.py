@@ -127,3 +127,27 @@ def test_printed_projections_6_37_give_the_same_xi(stable):
 def test_selector_out_of_range():
     with pytest.raises(ValueError, match="selector = 3 is outside its valid range"):
         Problem1(P3, 3)
+
+
+def test_default_search_meets_the_cost_target():
+    """Newton-Broyden on Problem 1 needs <= 1/5 of Nelder-Mead's RHS evaluations from (7.2)."""
+    from gaitlab.biped.search import nelder_mead
+    nm = nelder_mead(Problem1(P3, 2), [0.20, -1.0])
+    nw = newton(Problem1(P3, 2), [0.20, -1.0], tol=1e-10)
+    assert nw.residual <= 1e-10
+    assert nw.n_rhs <= nm.n_rhs / 5
+    # both land on the same gait (NM only to its TolFun-limited accuracy)
+    assert nm.x == pytest.approx(nw.x, abs=1e-4)
+
+
+def test_unstable_gait_and_its_multipliers():
+    res = newton(Problem1(P3, 1), [0.205, -1.21], tol=1e-10)
+    assert res.success
+    gt = Relations(P3).gait(res.x[0], res.x[1], res.gait["d"])
+    B = Biped(*P3)
+    np.testing.assert_allclose(B.step(gt.x_plus).x_plus, gt.x_plus, atol=1e-9)  # periodic
+    J, _ = rm.jacobian_variational(B, rm.read(gt.x_plus))
+    Xi, _ = tv.xi_matrix(gt, P3)
+    lam_b, lam_a = rm.multipliers(J), rm.multipliers(Xi)
+    np.testing.assert_allclose(lam_a, lam_b, atol=1e-6)
+    assert np.max(np.abs(lam_b)) > 1

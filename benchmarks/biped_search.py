@@ -1,0 +1,61 @@
+"""Benchmark of the biped's gait searches and simulation (prints its figures; not a timed test).
+
+    python benchmarks/biped_search.py
+
+Target (issue 3): our default search (Newton-Broyden on Problem 1's residuals)
+reaches the stable gait at psi = 3 deg to residual <= 1e-10 with at most a fifth
+of the right-hand-side evaluations of the thesis' method (Nelder-Mead on
+Problem 1) from the same start (7.2).
+"""
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from gaitlab.biped.fast import Biped
+from gaitlab.biped.model import build_model
+from gaitlab.biped.search import Problem1, Problem2, nelder_mead, newton
+from gaitlab.core.simulate import Simulator
+
+
+def main() -> None:
+    p3 = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3.0))
+    start = [0.20, -1.0]
+    Problem1(p3, 2).residual(start)  # compile once, outside the timings
+    rows = []
+    for name, fn in (("Nelder-Mead, Problem 1 (thesis)", lambda: nelder_mead(Problem1(p3, 2), start)),
+                     ("Newton-Broyden, Problem 1 (default)", lambda: newton(Problem1(p3, 2), start, tol=1e-10)),
+                     ("Newton (FD Jacobian each step), Problem 1", lambda: newton(Problem1(p3, 2), start, tol=1e-10, broyden=False)),
+                     ("Nelder-Mead, Problem 2", lambda: nelder_mead(Problem2(p3), [*start, -1.4, 0.73])),
+                     ("Newton-Broyden, Problem 2", lambda: newton(Problem2(p3), [*start, -1.4, 0.73], tol=1e-10))):
+        t0 = time.perf_counter()
+        r = fn()
+        rows.append((name, r, time.perf_counter() - t0))
+    print(f"{'search':45s} {'residual':>9s} {'iter':>5s} {'calls':>6s} {'RHS':>8s} {'wall s':>7s}")
+    for name, r, wall in rows:
+        print(f"{name:45s} {r.residual:9.1e} {r.iterations:5d} {r.objective_calls:6d} {r.n_rhs:8d} {wall:7.2f}")
+    nm, nw = rows[0][1], rows[1][1]
+    ratio = nw.n_rhs / nm.n_rhs
+    print(f"\ndefault / thesis RHS evaluations = {ratio:.3f} (target <= 0.2): {'MET' if ratio <= 0.2 and nw.residual <= 1e-10 else 'NOT MET'}")
+    # simulation speed
+    model = build_model()
+    x0 = [s.start for s in model.states]
+    B = Biped.default()
+    B.walk(x0, 2)
+    t0 = time.perf_counter()
+    n = 200
+    B.walk(x0, n)
+    fast = n / (time.perf_counter() - t0)
+    sim = Simulator(model)
+    sim.simulate(x0, max_events=1, max_interval=6.0)
+    t0 = time.perf_counter()
+    tr = sim.simulate(x0, max_events=20, max_interval=6.0)
+    core = len(tr.events) / (time.perf_counter() - t0)
+    print(f"heel strikes per second: fast stepper {fast:.0f}, core reference simulator {core:.1f}")
+    assert np.isfinite(fast)
+
+
+if __name__ == "__main__":
+    main()
