@@ -76,20 +76,9 @@ void fmi2FreeInstance(fmi2Component c)
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
 {
-    PHASE("fmi2SetupExperiment", GL_PH_INSTANTIATED);
-    if (toleranceDefined) {
-        if (!(tolerance > 0.0 && tolerance < 1.0)) {
-            gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2SetupExperiment: tolerance = %g is outside (0, 1)", tolerance);
-            return fmi2Error;
-        }
-        INST->v.s.rtol = tolerance;
-        INST->v.s.atol = tolerance;
-    }
-    INST->v.start_time = startTime;
-    INST->v.s.t = startTime;
-    INST->v.stop_time_defined = stopTimeDefined ? 1 : 0;
-    INST->v.stop_time = stopTime;
-    return fmi2OK;
+    CHECK_INST("fmi2SetupExperiment");
+    return (fmi2Status)gl_setup(INST, "fmi2SetupExperiment", toleranceDefined, tolerance, startTime, stopTimeDefined,
+                                stopTime);
 }
 
 fmi2Status fmi2EnterInitializationMode(fmi2Component c)
@@ -176,62 +165,39 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *state)
 {
     CHECK_INST("fmi2GetFMUstate");
-    if (!state) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2GetFMUstate: null state pointer"); return fmi2Error; }
-    gl_snapshot *snap = *state ? (gl_snapshot *)*state : malloc(sizeof *snap);
-    if (!snap) return fmi2Error;
-    *snap = INST->v;
-    *state = snap;
-    return fmi2OK;
+    return (fmi2Status)gl_fmu_state_get(INST, "fmi2GetFMUstate", state);
 }
 
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state)
 {
     CHECK_INST("fmi2SetFMUstate");
-    if (!state) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2SetFMUstate: null state"); return fmi2Error; }
-    INST->v = *(gl_snapshot *)state;
-    return fmi2OK;
+    return (fmi2Status)gl_fmu_state_set(INST, "fmi2SetFMUstate", state);
 }
 
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *state)
 {
     CHECK_INST("fmi2FreeFMUstate");
-    if (!state) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2FreeFMUstate: null state pointer"); return fmi2Error; }
-    free(*state);
-    *state = NULL;
-    return fmi2OK;
+    return (fmi2Status)gl_fmu_state_free(INST, "fmi2FreeFMUstate", state);
 }
 
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t *size)
 {
     CHECK_INST("fmi2SerializedFMUstateSize");
-    if (!state || !size) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2SerializedFMUstateSize: null pointer"); return fmi2Error; }
-    *size = gl_serialized_size();
-    return fmi2OK;
+    return (fmi2Status)gl_fmu_state_size(INST, "fmi2SerializedFMUstateSize", state, size);
 }
 
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte serializedState[], size_t size)
 {
     CHECK_INST("fmi2SerializeFMUstate");
-    if (!state || !serializedState) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2SerializeFMUstate: null pointer"); return fmi2Error; }
-    if (size < gl_serialized_size()) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2SerializeFMUstate: buffer of %zu bytes, need %zu", size, gl_serialized_size());
-        return fmi2Error;
-    }
-    gl_serialize((gl_snapshot *)state, (unsigned char *)serializedState);
-    return fmi2OK;
+    return (fmi2Status)gl_fmu_state_serialize(INST, "fmi2SerializeFMUstate", state, (unsigned char *)serializedState,
+                                              size);
 }
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size, fmi2FMUstate *state)
 {
     CHECK_INST("fmi2DeSerializeFMUstate");
-    if (!state) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2DeSerializeFMUstate: null state pointer"); return fmi2Error; }
-    gl_snapshot tmp;
-    if (gl_deserialize(INST, (const unsigned char *)serializedState, size, &tmp)) return fmi2Error;
-    gl_snapshot *snap = *state ? (gl_snapshot *)*state : malloc(sizeof *snap);
-    if (!snap) return fmi2Error;
-    *snap = tmp;
-    *state = snap;
-    return fmi2OK;
+    return (fmi2Status)gl_fmu_state_deserialize(INST, "fmi2DeSerializeFMUstate",
+                                                (const unsigned char *)serializedState, size, state);
 }
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
@@ -301,14 +267,8 @@ fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time)
 
 fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t nx)
 {
-    PHASE("fmi2SetContinuousStates", GL_PH_CONTINUOUS);
-    if (!x || nx != GL_NX) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2SetContinuousStates: expected %d states, got %zu%s", GL_NX, nx,
-               x ? "" : " (null pointer)");
-        return fmi2Error;
-    }
-    memcpy(INST->v.s.x, x, nx * sizeof(double));
-    return fmi2OK;
+    CHECK_INST("fmi2SetContinuousStates");
+    return (fmi2Status)gl_set_states(INST, "fmi2SetContinuousStates", x, nx);
 }
 
 fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real derivatives[], size_t nx)
@@ -325,25 +285,14 @@ fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real eventIndicators[], s
 
 fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t nx)
 {
-    PHASE("fmi2GetContinuousStates", GL_PH_ANY);
-    if (!x || nx != GL_NX) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2GetContinuousStates: expected %d states, got %zu%s", GL_NX, nx,
-               x ? "" : " (null pointer)");
-        return fmi2Error;
-    }
-    memcpy(x, INST->v.s.x, nx * sizeof(double));
-    return fmi2OK;
+    CHECK_INST("fmi2GetContinuousStates");
+    return (fmi2Status)gl_get_states(INST, "fmi2GetContinuousStates", x, nx);
 }
 
 fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal[], size_t nx)
 {
     CHECK_INST("fmi2GetNominalsOfContinuousStates");
-    if (!x_nominal || nx != GL_NX) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2GetNominalsOfContinuousStates: expected %d states, got %zu", GL_NX, nx);
-        return fmi2Error;
-    }
-    for (size_t i = 0; i < nx; i++) x_nominal[i] = 1.0;
-    return fmi2OK;
+    return (fmi2Status)gl_get_nominals(INST, "fmi2GetNominalsOfContinuousStates", x_nominal, nx);
 }
 
 /* ---- Co-Simulation ---- */

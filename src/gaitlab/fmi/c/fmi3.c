@@ -102,19 +102,9 @@ void fmi3FreeInstance(fmi3Instance instance)
 fmi3Status fmi3EnterInitializationMode(fmi3Instance instance, fmi3Boolean toleranceDefined, fmi3Float64 tolerance,
                                        fmi3Float64 startTime, fmi3Boolean stopTimeDefined, fmi3Float64 stopTime)
 {
-    PHASE("fmi3EnterInitializationMode", GL_PH_INSTANTIATED);
-    if (toleranceDefined) {
-        if (!(tolerance > 0.0 && tolerance < 1.0)) {
-            gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3EnterInitializationMode: tolerance = %g is outside (0, 1)", tolerance);
-            return fmi3Error;
-        }
-        INST->v.s.rtol = tolerance;
-        INST->v.s.atol = tolerance;
-    }
-    INST->v.start_time = startTime;
-    INST->v.s.t = startTime;
-    INST->v.stop_time_defined = stopTimeDefined ? 1 : 0;
-    INST->v.stop_time = stopTime;
+    CHECK_INST();
+    if (gl_setup(INST, "fmi3EnterInitializationMode", toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime))
+        return fmi3Error;
     return (fmi3Status)gl_enter_init(INST, "fmi3EnterInitializationMode");
 }
 
@@ -262,63 +252,38 @@ fmi3Status fmi3GetVariableDependencies(fmi3Instance instance, fmi3ValueReference
 fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *state)
 {
     CHECK_INST();
-    if (!state) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3GetFMUState: null state pointer"); return fmi3Error; }
-    gl_snapshot *snap = *state ? (gl_snapshot *)*state : malloc(sizeof *snap);
-    if (!snap) return fmi3Error;
-    *snap = INST->v;
-    *state = snap;
-    return fmi3OK;
+    return (fmi3Status)gl_fmu_state_get(INST, "fmi3GetFMUState", state);
 }
 
 fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState state)
 {
     CHECK_INST();
-    if (!state) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3SetFMUState: null state"); return fmi3Error; }
-    INST->v = *(gl_snapshot *)state;
-    return fmi3OK;
+    return (fmi3Status)gl_fmu_state_set(INST, "fmi3SetFMUState", state);
 }
 
 fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *state)
 {
     CHECK_INST();
-    if (!state) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3FreeFMUState: null state pointer"); return fmi3Error; }
-    free(*state);
-    *state = NULL;
-    return fmi3OK;
+    return (fmi3Status)gl_fmu_state_free(INST, "fmi3FreeFMUState", state);
 }
 
 fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState state, size_t *size)
 {
     CHECK_INST();
-    if (!state || !size) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3SerializedFMUStateSize: null pointer"); return fmi3Error; }
-    *size = gl_serialized_size();
-    return fmi3OK;
+    return (fmi3Status)gl_fmu_state_size(INST, "fmi3SerializedFMUStateSize", state, size);
 }
 
 fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState state, fmi3Byte serializedState[], size_t size)
 {
     CHECK_INST();
-    if (!state || !serializedState) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3SerializeFMUState: null pointer"); return fmi3Error; }
-    if (size < gl_serialized_size()) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3SerializeFMUState: buffer of %zu bytes, need %zu", size, gl_serialized_size());
-        return fmi3Error;
-    }
-    gl_serialize((gl_snapshot *)state, (unsigned char *)serializedState);
-    return fmi3OK;
+    return (fmi3Status)gl_fmu_state_serialize(INST, "fmi3SerializeFMUState", state, serializedState, size);
 }
 
 fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte serializedState[], size_t size,
                                    fmi3FMUState *state)
 {
     CHECK_INST();
-    if (!state) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3DeserializeFMUState: null state pointer"); return fmi3Error; }
-    gl_snapshot tmp;
-    if (gl_deserialize(INST, (const unsigned char *)serializedState, size, &tmp)) return fmi3Error;
-    gl_snapshot *snap = *state ? (gl_snapshot *)*state : malloc(sizeof *snap);
-    if (!snap) return fmi3Error;
-    *snap = tmp;
-    *state = snap;
-    return fmi3OK;
+    return (fmi3Status)gl_fmu_state_deserialize(INST, "fmi3DeserializeFMUState", serializedState, size, state);
 }
 
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
@@ -420,14 +385,8 @@ fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time)
 
 fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 x[], size_t nx)
 {
-    PHASE("fmi3SetContinuousStates", GL_PH_CONTINUOUS);
-    if (!x || nx != GL_NX) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3SetContinuousStates: expected %d states, got %zu%s", GL_NX, nx,
-               x ? "" : " (null pointer)");
-        return fmi3Error;
-    }
-    memcpy(INST->v.s.x, x, nx * sizeof(double));
-    return fmi3OK;
+    CHECK_INST();
+    return (fmi3Status)gl_set_states(INST, "fmi3SetContinuousStates", x, nx);
 }
 
 fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 derivatives[], size_t nx)
@@ -444,25 +403,14 @@ fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 eventIndica
 
 fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64 x[], size_t nx)
 {
-    PHASE("fmi3GetContinuousStates", GL_PH_ANY);
-    if (!x || nx != GL_NX) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3GetContinuousStates: expected %d states, got %zu%s", GL_NX, nx,
-               x ? "" : " (null pointer)");
-        return fmi3Error;
-    }
-    memcpy(x, INST->v.s.x, nx * sizeof(double));
-    return fmi3OK;
+    CHECK_INST();
+    return (fmi3Status)gl_get_states(INST, "fmi3GetContinuousStates", x, nx);
 }
 
 fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 nominals[], size_t nx)
 {
     CHECK_INST();
-    if (!nominals || nx != GL_NX) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3GetNominalsOfContinuousStates: expected %d states, got %zu", GL_NX, nx);
-        return fmi3Error;
-    }
-    for (size_t i = 0; i < nx; i++) nominals[i] = 1.0;
-    return fmi3OK;
+    return (fmi3Status)gl_get_nominals(INST, "fmi3GetNominalsOfContinuousStates", nominals, nx);
 }
 
 fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *n)

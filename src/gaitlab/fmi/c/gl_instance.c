@@ -374,3 +374,117 @@ int gl_deserialize(gl_instance *inst, const unsigned char *buf, size_t size, gl_
     memcpy(snap, buf + sizeof head + sizeof(GL_GUID), sizeof *snap);
     return GL_S_OK;
 }
+
+int gl_setup(gl_instance *inst, const char *fn, int tol_defined, double tol, double start, int stop_defined, double stop)
+{
+    if (gl_check_phase(inst, fn, GL_PH_INSTANTIATED)) return GL_S_ERROR;
+    if (tol_defined) {
+        if (!(tol > 0.0 && tol < 1.0)) {
+            gl_log(inst, GL_S_ERROR, "logStatusError", "%s: tolerance = %g is outside (0, 1)", fn, tol);
+            return GL_S_ERROR;
+        }
+        inst->v.s.rtol = tol;
+        inst->v.s.atol = tol;
+    }
+    if (!isfinite(start) || (stop_defined && !(stop >= start))) {
+        gl_log(inst, GL_S_ERROR, "logStatusError", "%s: invalid experiment: start %g, stop %g", fn, start, stop);
+        return GL_S_ERROR;
+    }
+    inst->v.start_time = start;
+    inst->v.s.t = start;
+    inst->v.stop_time_defined = stop_defined ? 1 : 0;
+    inst->v.stop_time = stop;
+    return GL_S_OK;
+}
+
+static int null_arg(gl_instance *inst, const char *fn, const char *what)
+{
+    gl_log(inst, GL_S_ERROR, "logStatusError", "%s: null pointer (%s)", fn, what);
+    return GL_S_ERROR;
+}
+
+int gl_fmu_state_get(gl_instance *inst, const char *fn, void **state)
+{
+    if (!state) return null_arg(inst, fn, "state");
+    gl_snapshot *snap = *state ? (gl_snapshot *)*state : malloc(sizeof *snap);
+    if (!snap) return null_arg(inst, fn, "out of memory");
+    *snap = inst->v;
+    *state = snap;
+    return GL_S_OK;
+}
+
+int gl_fmu_state_set(gl_instance *inst, const char *fn, const void *state)
+{
+    if (!state) return null_arg(inst, fn, "state");
+    inst->v = *(const gl_snapshot *)state;
+    return GL_S_OK;
+}
+
+int gl_fmu_state_free(gl_instance *inst, const char *fn, void **state)
+{
+    if (!state) return null_arg(inst, fn, "state");
+    free(*state);
+    *state = NULL;
+    return GL_S_OK;
+}
+
+int gl_fmu_state_size(gl_instance *inst, const char *fn, const void *state, size_t *size)
+{
+    if (!state || !size) return null_arg(inst, fn, state ? "size" : "state");
+    *size = gl_serialized_size();
+    return GL_S_OK;
+}
+
+int gl_fmu_state_serialize(gl_instance *inst, const char *fn, const void *state, unsigned char *buf, size_t size)
+{
+    if (!state || !buf) return null_arg(inst, fn, state ? "buffer" : "state");
+    if (size < gl_serialized_size()) {
+        gl_log(inst, GL_S_ERROR, "logStatusError", "%s: buffer of %zu bytes, need %zu", fn, size, gl_serialized_size());
+        return GL_S_ERROR;
+    }
+    gl_serialize((const gl_snapshot *)state, buf);
+    return GL_S_OK;
+}
+
+int gl_fmu_state_deserialize(gl_instance *inst, const char *fn, const unsigned char *buf, size_t size, void **state)
+{
+    gl_snapshot tmp;
+    if (!state) return null_arg(inst, fn, "state");
+    if (gl_deserialize(inst, buf, size, &tmp)) return GL_S_ERROR;
+    gl_snapshot *snap = *state ? (gl_snapshot *)*state : malloc(sizeof *snap);
+    if (!snap) return null_arg(inst, fn, "out of memory");
+    *snap = tmp;
+    *state = snap;
+    return GL_S_OK;
+}
+
+static int check_nx(gl_instance *inst, const char *fn, const double *x, size_t nx)
+{
+    if (!x || nx != GL_NX) {
+        gl_log(inst, GL_S_ERROR, "logStatusError", "%s: expected %d states, got %zu%s", fn, GL_NX, nx,
+               x ? "" : " (null pointer)");
+        return GL_S_ERROR;
+    }
+    return GL_S_OK;
+}
+
+int gl_set_states(gl_instance *inst, const char *fn, const double *x, size_t nx)
+{
+    if (gl_check_phase(inst, fn, GL_PH_CONTINUOUS) || check_nx(inst, fn, x, nx)) return GL_S_ERROR;
+    memcpy(inst->v.s.x, x, nx * sizeof(double));
+    return GL_S_OK;
+}
+
+int gl_get_states(gl_instance *inst, const char *fn, double *x, size_t nx)
+{
+    if (check_nx(inst, fn, x, nx)) return GL_S_ERROR;
+    memcpy(x, inst->v.s.x, nx * sizeof(double));
+    return GL_S_OK;
+}
+
+int gl_get_nominals(gl_instance *inst, const char *fn, double *x, size_t nx)
+{
+    if (check_nx(inst, fn, x, nx)) return GL_S_ERROR;
+    for (size_t i = 0; i < nx; i++) x[i] = 1.0;
+    return GL_S_OK;
+}

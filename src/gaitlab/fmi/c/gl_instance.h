@@ -72,6 +72,19 @@ int gl_get_indicators_me(gl_instance *inst, const char *fn, double *z, size_t nz
 /* CS */
 int gl_do_step(gl_instance *inst, const char *fn, double t, double h);
 
+int gl_setup(gl_instance *inst, const char *fn, int tol_defined, double tol, double start, int stop_defined, double stop);
+/* ME continuous states (nx must be the model's) */
+int gl_set_states(gl_instance *inst, const char *fn, const double *x, size_t nx);
+int gl_get_states(gl_instance *inst, const char *fn, double *x, size_t nx);
+int gl_get_nominals(gl_instance *inst, const char *fn, double *x, size_t nx);
+/* FMU state snapshots: get (allocates or reuses *state), set, free, serialize */
+int gl_fmu_state_get(gl_instance *inst, const char *fn, void **state);
+int gl_fmu_state_set(gl_instance *inst, const char *fn, const void *state);
+int gl_fmu_state_free(gl_instance *inst, const char *fn, void **state);
+int gl_fmu_state_size(gl_instance *inst, const char *fn, const void *state, size_t *size);
+int gl_fmu_state_serialize(gl_instance *inst, const char *fn, const void *state, unsigned char *buf, size_t size);
+int gl_fmu_state_deserialize(gl_instance *inst, const char *fn, const unsigned char *buf, size_t size, void **state);
+
 size_t gl_serialized_size(void);
 void gl_serialize(const gl_snapshot *snap, unsigned char *buf);
 int gl_deserialize(gl_instance *inst, const unsigned char *buf, size_t size, gl_snapshot *snap);
