@@ -122,3 +122,23 @@ def test_build_cli_and_errors(tmp_path, capsys):
         main(["build", "nope", "--out", str(out)])
     with pytest.raises(SystemExit):
         main(["build", "ball", "--fmi-version", "4", "--out", str(out)])
+
+
+@pytest.mark.parametrize("version", [2, 3])
+def test_shipped_sources_compile_standalone(ball, version, tmp_path):
+    """An importer can rebuild the binary from sources/ and the FMI headers alone."""
+    import subprocess
+
+    from gaitlab.fmi.build import FMI_HEADERS
+
+    with zipfile.ZipFile(cached_fmu(ball, version)) as zf:
+        zf.extractall(tmp_path)
+        root = ET.fromstring(zf.read("modelDescription.xml"))
+    if version == 2:
+        files = [f.get("name") for f in root.find("CoSimulation").find("SourceFiles")]
+    else:
+        files = [f.get("name") for f in ET.parse(tmp_path / "sources/buildDescription.xml").iter("SourceFile")]
+    src = tmp_path / "sources"
+    subprocess.run(["cc", "-std=c99", "-shared", "-fPIC", f"-I{FMI_HEADERS}", f"-I{src}",
+                    *[str(src / f) for f in files], "-o", str(tmp_path / "rebuilt.so"), "-lm"], check=True)
+    assert (tmp_path / "rebuilt.so").stat().st_size > 0
