@@ -266,3 +266,53 @@ for gait in G.GAITS:
 # predict convergence; this holds for every stance swing duration we tried (sigma_s 0.85-1, printed above;
 # the flight swing duration cannot matter: angular momentum is conserved in flight).  The linear $\rho(\bar A_{fix})$ (the paper's measure) is a poor predictor of the
 # full model's contraction; the Jacobian of the state-dependent hop map is a better one.
+
+# %% [markdown]
+# ## 8. Range of convergence (Sec. 6: "the linear Poincaré map by approximation ... has narrow range of convergence")
+#
+# `gaitlab.hopper.basin` starts each gait at its fixed point plus $r\,s_i$ along $\pm e_i$ of one section
+# coordinate ($s$ = 60 deg for both angles, $\dot d_0/r_c$ for the leg rate, $\dot d_0$ for the velocity: choice
+# `basin_scale`) and bisects the largest converging $r$, for the paper's recursive map (14)-(18) and for the
+# full closed-loop model (a start converges if, without a fall, its Lyapunov level halves within 3x the hops
+# the linearization needs: choice `basin_converged`).  With *constant* matrices (13) the map is linear and,
+# since $\rho(\bar A_{fix}) < 1$, its basin is unbounded; the library's sweep finds exactly that here (every ray
+# converges up to the largest amplitude tried, $10^3$ times the scale):
+
+# %%
+from gaitlab.hopper import analysis as an
+from gaitlab.hopper import basin as B
+
+scale = B.section_scales(pl, cfg["plant"]["dd0"]["value"])
+assert np.isclose(scale[1], cfg["plant"]["dd0"]["value"] / pl.r_c) and np.isclose(scale[0], np.pi / 3)
+inv = T2["double"]["inverse"]
+Ks_d, Kf_d, _, cs_d = an.published_gait(cfg, "double")
+lin = an.linear_analysis(pl, Ks_d, Kf_d, np.array(inv["c_f"]), cs_d, G.Vertical(dy=inv["dy"]), guess=inv["x"])
+A_fix = lin["Abar_fix"][:4, :4]
+const = B.sweep(B.PointMap(lambda x: ("ok", A_fix @ x)), np.zeros(4), A_fix, scale, B.LINEAR_COORDS,
+                dict(cfg["basin"], r_max=1e3))
+print(f"double: rho(A_fix) = {np.max(np.abs(np.linalg.eigvals(A_fix))):.3f}, constant-matrix basin radius >= {const['radius']:g}")
+assert const["radius"] == 1e3
+
+# %% [markdown]
+# The measured basins (pipeline rule `hopper_basin`; radii in fractions of the scale, the smallest over the
+# 8 rays; "narrow" below `basin.narrow` of config, choice `basin_narrow`):
+
+# %%
+BA = read_json("results/hopper/basin.json")["summary"]
+for gait, v in BA["gaits"].items():
+    print(f"{gait:8s} full model {v['full_radius']:.3f} along {v['full_narrowest']} (rho(J) = {v['full_rho']:.3f}; "
+          f"next amplitude: {B.describe(v['full_bound_status'])})  paper's recursive map {v['linear_radius']:.3f}  "
+          f"narrow: {v['narrow']}")
+    assert v["full_radius"] <= v["linear_radius"]  # the full model never converges from farther than the map
+    assert (v["full_rho"] >= 1) == (v["full_radius"] == 0.0)
+print("narrow for every gait:", BA["narrow_all"])
+
+# %% [markdown]
+# ![basin](../../figures/hopper/basin.png)
+#
+# The paper's recursive map converges from every tested start up to 75-100 % of the scale (it fails only
+# where $|\theta_1|$ passes the fall angle); the full model's basin is 3-13 times narrower: about 6 % of the
+# scale for double (3.4 deg of leg angle), none for mirror (its fixed point is unstable in the full model,
+# section 7), but 18 % (upright) and 32 % (hold), bounded by hops that become impossible (the toe below the
+# ground at the apex) or falls.  So the approximation's range of convergence overstates the real one, as
+# Sec. 6 says, but "narrow" (< 10 % of the scale) holds for two of the four gaits only.

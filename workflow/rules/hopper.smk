@@ -99,6 +99,7 @@ rule hopper_notebook:
         table2="results/hopper/table2.json",
         matrices="results/hopper/matrices.json",
         gaits=[f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()],
+        basin="results/hopper/basin.json",
         code=gaitlab_sources("core", "hopper"),
     output:
         ipynb="results/notebooks/hopper.ipynb",

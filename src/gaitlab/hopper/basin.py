@@ -9,7 +9,8 @@ geometric bisection, for two maps:
 * the paper's recursive hop map (14)-(18) on xbar_f = [th1, th1d, th2, xd] (every
   matrix of (13) evaluated at the state it acts on, :func:`gaits.hop_map`);
 * the full nonlinear closed-loop model's lift-off return map on
-  z = [th1, th1d, th2, dd] (:class:`poincare.FullHopper`).
+  z = [th1, th1d, th2, dd] (:class:`poincare.FullHopper`), hop after hop of one
+  continuous simulation (:class:`FullReturnMap`).
 
 A start *converges* if, within a horizon of hops and without a failure (a fall,
 an invalid reset, no lift-off, the stance map's d'_td >= 0), the Lyapunov level
@@ -30,6 +31,7 @@ import numpy as np
 from scipy.linalg import solve_discrete_lyapunov
 
 from . import gaits as G
+from . import model as H
 from .maps import Plant
 from .model import FALL_ANGLE
 
@@ -42,7 +44,10 @@ FULL_COORDS = ["th1", "dth1", "th2", "dd"]
 STATUS_TEXT = {
     "terminal": "falls (|th1| past 60 deg)",
     "fall": "falls (|th1| past 60 deg)",
-    "invalid_reset": "invalid hop (an event indicator <= 0 after a reset, e.g. the toe below the ground at the apex)",
+    "invalid_start": "the start is not a valid lift-off state",
+    "irregular_hop": "a hop without the apex, touch-down, bottom, lift-off sequence",
+    "invalid_reset": "impossible hop (an event indicator <= 0 right after a reset: lift-off without upward speed, "
+                     "or the toe below the ground at the apex)",
     "no_event": "no touch-down or lift-off within 2 s",
     "solver_failed": "integrator failure",
     "stance_invalid": "the approximate stance (9) is undefined (d'_td >= 0)",
@@ -105,18 +110,18 @@ class Lyapunov:
         return cap
 
 
-def converges(step, x_star, dx, lyap: Lyapunov, q: float, hops: int, growth: float) -> dict:
-    """Iterate ``step`` (x -> (status, x_next); status 'ok' or a failure) from x* + dx until the
+def converges(m, x_star, dx, lyap: Lyapunov, q: float, hops: int, growth: float) -> dict:
+    """Run the map ``m`` (start/step/section, see :class:`PointMap`) from x* + dx until the
     Lyapunov level is q V0 (converged), exceeds growth V0 (diverging), or ``hops`` run out."""
     x_star = np.asarray(x_star, float)
     V0 = lyap(dx)
-    x = x_star + np.asarray(dx, float)
+    s = m.start(x_star + np.asarray(dx, float))
     ratio = 1.0
     for k in range(1, hops + 1):
-        status, x = step(x)
+        status, s = m.step(s)
         if status != "ok":
             return dict(converged=False, status=status, hops=k, ratio=None)
-        ratio = lyap(x - x_star) / V0
+        ratio = lyap(m.section(s) - x_star) / V0
         if not np.isfinite(ratio) or ratio > growth:
             return dict(converged=False, status="diverging", hops=k, ratio=ratio if np.isfinite(ratio) else None)
         if ratio <= q:
@@ -151,7 +156,23 @@ def bisect_radius(test, r_min: float, r_max: float, steps: int) -> dict:
     return dict(r_in=r_in, r_out=r_out, trials=trials)
 
 
-def linear_step(pl, Ks, Kf, cf, cs, vertical, sigma_s=1.0):
+class PointMap:
+    """A map whose state is its section point: ``f(x) -> (status, x_next)``, status 'ok' or a failure."""
+
+    def __init__(self, f):
+        self.f = f
+
+    def start(self, x):
+        return np.asarray(x, float)
+
+    def step(self, s):
+        return self.f(s)
+
+    def section(self, s):
+        return s
+
+
+def linear_map(pl, Ks, Kf, cf, cs, vertical, sigma_s=1.0) -> PointMap:
     """One hop of the paper's recursive map, with the same fall rule as the full model."""
     def step(x):
         try:
@@ -163,37 +184,59 @@ def linear_step(pl, Ks, Kf, cf, cs, vertical, sigma_s=1.0):
         if abs(nxt[0]) > FALL_ANGLE:
             return "fall", nxt
         return "ok", nxt
-    return step
+    return PointMap(step)
 
 
-def full_step(fh, rtol: float, atol: float):
-    """One lift-off to lift-off hop of the full model; a fall or bad reset is a status."""
-    def step(z):
+class FullReturnMap:
+    """Hop after hop of ONE continuous simulation of the full model, section z at each lift-off.
+
+    The state carried between hops is the simulator's (x, discretes, mode, t), not z: far from
+    the fixed point a lift-off can come before the upper-body swing of (7) has ended, and then
+    z = [th1, th1d, th2, dd] does not determine the future (th2' and the reference do).
+    """
+
+    def __init__(self, fh, rtol: float, atol: float):
+        self.fh, self.tol = fh, dict(rtol=rtol, atol=atol)
+
+    def start(self, z):
         try:
-            tr = fh.simulate_hops(z, 1, rtol=rtol, atol=atol)
+            x0, d0 = self.fh.start_at_liftoff(z)
         except (ValueError, RuntimeError, FloatingPointError) as exc:
-            return f"invalid_start: {exc}", z
-        pts = fh.section_points(tr)
-        if tr.status != "max_events" or len(pts) != 1:
-            return tr.status, z
-        return "ok", pts[0]
-    return step
+            return ("invalid_start", str(exc))
+        return (x0, d0, H.FLIGHT_UP, 0.0, np.asarray(z, float))
+
+    def step(self, s):
+        if isinstance(s[0], str):  # start() failed
+            return "invalid_start", s
+        x, d, mode, t, _ = s
+        fh = self.fh
+        tr = fh.sim.simulate(x, fh.p, d0=d, mode0=mode, t0=t, max_events=4, max_interval=2.0, **self.tol)
+        if tr.status != "max_events":
+            return tr.status, s
+        if tr.events[-1].name != "liftoff":
+            return "irregular_hop", s
+        xm = tr.events[-1].x_minus
+        z = np.array([xm[fh.names.index(k)] for k in FULL_COORDS])
+        return "ok", (tr.x_final, tr.d_final, tr.mode_final, tr.t_final, z)
+
+    def section(self, s):
+        return s[4]
 
 
-def jacobian(step, x, h: float = 1e-6) -> np.ndarray:
-    """Central finite differences of a step function at x."""
+def jacobian(m, x, h: float = 1e-6) -> np.ndarray:
+    """Central finite differences of one step of the map ``m`` at x."""
     x = np.asarray(x, float)
     cols = []
     for e in np.eye(len(x)) * h:
-        sp, xp = step(x + e)
-        sm, xm = step(x - e)
+        sp, xp = m.step(m.start(x + e))
+        sm, xm = m.step(m.start(x - e))
         if sp != "ok" or sm != "ok":
             raise RuntimeError(f"the map fails next to its fixed point {list(x)}: {sp}, {sm}")
-        cols.append((xp - xm) / (2 * h))
+        cols.append((m.section(xp) - m.section(xm)) / (2 * h))
     return np.column_stack(cols)
 
 
-def sweep(step, x_star, J, scale, coords, opts: dict) -> dict:
+def sweep(m, x_star, J, scale, coords, opts: dict) -> dict:
     """Bisection along every coordinate ray; radius = the smallest r_in over the rays.
 
     Horizon of a ray: ``horizon_factor`` times the hops its linearization needs
@@ -211,12 +254,16 @@ def sweep(step, x_star, J, scale, coords, opts: dict) -> dict:
         e[i] = sgn * scale[i]
         n_lin = lyap.linear_hops(J, e, q, cap)
         hops = int(min(cap, math.ceil(float(opts["horizon_factor"]) * n_lin)))
-        res = bisect_radius(lambda r, e=e, hops=hops: converges(step, x_star, r * e, lyap, q, hops, growth),
+        res = bisect_radius(lambda r, e=e, hops=hops: converges(m, x_star, r * e, lyap, q, hops, growth),
                             float(opts["r_min"]), float(opts["r_max"]), int(opts["steps"]))
         rays.append(dict(coord=coords[i], sign=int(sgn), linear_hops=n_lin, horizon=hops, **res))
     k = int(np.argmin([r["r_in"] for r in rays]))
-    return dict(rho=rho, stable=True, rays=rays, radius=rays[k]["r_in"],
-                narrowest=f"{'+' if rays[k]['sign'] > 0 else '-'}{rays[k]['coord']}", note="")
+    return dict(rho=rho, stable=True, rays=rays, radius=rays[k]["r_in"], narrowest=ray_name(rays[k]), note="")
+
+
+def ray_name(ray: dict) -> str:
+    """'+th1', '-dd', ...: the sign and coordinate of a ray."""
+    return f"{'+' if ray['sign'] > 0 else '-'}{ray['coord']}"
 
 
 def measure_gait(cfg, gait: str, t2_gait: dict, run: dict) -> dict:
@@ -228,11 +275,11 @@ def measure_gait(cfg, gait: str, t2_gait: dict, run: dict) -> dict:
     scale = section_scales(pl, float(cfg["plant"]["dd0"]["value"]))
     Ks, Kf, _, cs = an.published_gait(cfg, gait)
     inv = t2_gait["inverse"]
-    lin = linear_step(pl, Ks, Kf, np.array(inv["c_f"]), cs, G.Vertical(dy=inv["dy"]))
+    lin = linear_map(pl, Ks, Kf, np.array(inv["c_f"]), cs, G.Vertical(dy=inv["dy"]))
     x_star = np.array(inv["x"])
     lin_res = sweep(lin, x_star, jacobian(lin, x_star), scale, LINEAR_COORDS, opts)
     fh = FullHopper(run["params"])
-    full = full_step(fh, float(opts["rtol"]), float(opts["atol"]))
+    full = FullReturnMap(fh, float(opts["rtol"]), float(opts["atol"]))
     full_res = sweep(full, np.array(run["z_star"]), np.array(run["jacobian"]), scale, FULL_COORDS, opts)
     return dict(gait=gait, scale=scale, x_star_linear=x_star, z_star_full=run["z_star"],
                 linear=lin_res, full=full_res)
@@ -244,7 +291,7 @@ def summarize(per_gait: dict, narrow: float, rho_abar: dict) -> dict:
     rows = {}
     for g, r in per_gait.items():
         full, lin = r["full"], r["linear"]
-        ray = next((x for x in full["rays"] if f"{'+' if x['sign'] > 0 else '-'}{x['coord']}" == full["narrowest"]), None)
+        ray = next((x for x in full["rays"] if ray_name(x) == full["narrowest"]), None)
         bound = None
         if ray is not None and ray["r_out"] is not None:
             bound = next(t["status"] for t in ray["trials"] if t["r"] == ray["r_out"])
