@@ -67,6 +67,16 @@ def clearance(gait: Gait, p) -> dict:
             "below_slope_fraction": float(np.mean(c < 0))}
 
 
+def _clearance_x(B: Biped, x, n):
+    """Minimum swing-foot clearance of each of ``n`` steps from ``x``."""
+    out = []
+    for _ in range(n):
+        r = B.step(x, dense=True, max_step=1e-3)
+        out.append(float(min(B.clearance(z) for z in r.x)))
+        x = r.x_plus
+    return out
+
+
 def run(p, x0, n_steps) -> dict:
     B = Biped(*p)
     steps = B.walk(x0, n_steps)
@@ -127,7 +137,8 @@ def _continue(cfg, selector, start, psis, min_step=0.005) -> list[dict]:
             J, info = rm.jacobian_variational(B, rm.read(gt.x_plus))
             lam = rm.multipliers(J)
             row.update(found=True, a=gt.a, b=gt.b, T=info["T"], max_modulus=float(np.max(np.abs(lam))),
-                       multipliers=[[float(v.real), float(v.imag)] for v in lam])
+                       multipliers=[[float(v.real), float(v.imag)] for v in lam],
+                       clearance=clearance(gt, p))
         else:
             row["last_found_deg"] = float(hist[-1][0])
         out.append(row)
@@ -209,7 +220,8 @@ def analyse(cfg: dict) -> dict:
                                   "T": run(p5, rm.embed(y4, p5[-1]), period)["T"],
                                   "multipliers": [[float(v.real), float(v.imag)] for v in lam4],
                                   "max_modulus": float(np.max(np.abs(lam4))),
-                                  "converged_after_steps": steps_to_converge_periodic(r5["T"], period)}
+                                  "converged_after_steps": steps_to_converge_periodic(r5["T"], period),
+                                  "clearance_min": min(_clearance_x(B5, rm.embed(y4, p5[-1]), period))}
     # --- families
     f = cfg["family"]
     psis = np.linspace(f["psi_deg_min"], f["psi_deg_max"], f["n"])
@@ -279,6 +291,16 @@ def tables(res: dict, out: Path) -> None:
     for k, v in res["clearance"].items():
         lines.append(f"- {k}: min {v['min']:.4f} at t = {v['t_min']:.3f} s; after the legs pass: "
                      f"{v['min_after_legs_pass']:.4f}; fraction of the step below the slope {v['below_slope_fraction']:.2f}")
+    for k, rows in res["family"].items():
+        if not isinstance(rows, list):
+            continue
+        c = [r["clearance"]["min"] for r in rows if r.get("found")]
+        ca = [r["clearance"]["min_after_legs_pass"] for r in rows if r.get("found") and r["clearance"]["min_after_legs_pass"] is not None]
+        if c:
+            lines.append(f"- {k} family ({len(c)} slopes): min clearance from {min(c):.4f} to {max(c):.4f} m; "
+                         f"after the legs pass from {min(ca):.4f} to {max(ca):.4f} m")
+    if res.get("psi5_asymmetric"):
+        lines.append(f"- asymmetric gait at 5 deg: min clearance {res['psi5_asymmetric']['clearance_min']:.4f} m")
     (out / "gaits.md").write_text("\n".join(lines) + "\n")
     lines = ["# Stability: multipliers by the two methods", "",
              "| gait | Xi (transverse, 6.42) | Jacobian, variational + saltation | Jacobian, finite differences | max diff | Xi with worksheet B.6's P- |",

@@ -28,8 +28,11 @@ def _compiled():
     x = sp.Matrix(model.x)
     p = [getattr(dyn, n) for n in PARAM_NAMES]
     flow = model.flows[0]
-    f = flow.mass.LUsolve(flow.rhs)  # explicit dx/dt; the 2x2 block solve stays small
-    f = sp.Matrix([sp.simplify(e) for e in f])
+    # explicit dx/dt: the mass matrix is diag(I, M(q)); invert the 2x2 block in closed form
+    M = flow.mass[2:, 2:]
+    det = M[0, 0] * M[1, 1] - M[0, 1] * M[1, 0]
+    Minv = sp.Matrix([[M[1, 1], -M[0, 1]], [-M[1, 0], M[0, 0]]]) / det
+    f = sp.Matrix([*flow.rhs[:2], *(Minv * flow.rhs[2:, 0])])
     J = f.jacobian(x)
     strike = model.events[model.event_index("heel_strike")]
     reset = sp.Matrix([strike.reset[s] for s in model.x])
