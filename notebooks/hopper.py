@@ -313,6 +313,7 @@ print("narrow for every gait:", BA["narrow_all"])
 # The paper's recursive map converges from every tested start up to 75-100 % of the scale (it fails only
 # where $|\theta_1|$ passes the fall angle); the full model's basin is 3-13 times narrower: about 6 % of the
 # scale for double (3.4 deg of leg angle), none for mirror (its fixed point is unstable in the full model,
-# section 7), but 18 % (upright) and 32 % (hold), bounded by hops that become impossible (the toe below the
-# ground at the apex) or falls.  So the approximation's range of convergence overstates the real one, as
+# section 7), but 18 % (upright) and 32 % (hold); every narrowest ray ends in an impossible hop (an event
+# indicator already negative after a reset: lift-off without upward speed, or the toe below the ground at the
+# apex), and other rays in falls.  So the approximation's range of convergence overstates the real one, as
 # Sec. 6 says, but "narrow" (< 10 % of the scale) holds for two of the four gaits only.
