@@ -34,7 +34,8 @@ TOLERANCES = {
     # order and without event location; on an unstable gait its error grows
     # ~2.5x per impact, so only the first EULER_EVENTS events are compared
     # (the rest must still occur: the count is checked against min_events).
-    ("fmi-sim", "me"): (1e-4, 5e-3, 3),
+    # Time tolerance: 20 Euler steps (detection at a step end, plus drift).
+    ("fmi-sim", "me"): (20 * 1e-5, 5e-3, 3),
 }
 EULER_STEP = 1e-5
 #: relative tolerance given to the importer: our CS solver (DOPRI5 + event root
