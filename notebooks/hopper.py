@@ -310,10 +310,11 @@ print("narrow for every gait:", BA["narrow_all"])
 # %% [markdown]
 # ![basin](../../figures/hopper/basin.png)
 #
-# The paper's recursive map converges from every tested start up to 75-100 % of the scale (it fails only
-# where $|\theta_1|$ passes the fall angle); the full model's basin is 3-13 times narrower: about 6 % of the
-# scale for double (3.4 deg of leg angle), none for mirror (its fixed point is unstable in the full model,
-# section 7), but 18 % (upright) and 32 % (hold); every narrowest ray ends in an impossible hop (an event
-# indicator already negative after a reset: lift-off without upward speed, or the toe below the ground at the
-# apex), and other rays in falls.  So the approximation's range of convergence overstates the real one, as
-# Sec. 6 says, but "narrow" (< 10 % of the scale) holds for two of the four gaits only.
+# How much the paper's recursive map overstates the full model's range of convergence, gait by gait
+# (computed from the measurement above; a radius of 0 means the gait's fixed point is unstable in the
+# full model):
+
+# %%
+for gait, v in BA["gaits"].items():
+    ratio = v["linear_radius"] / v["full_radius"] if v["full_radius"] > 0 else float("inf")
+    print(f"{gait:8s} map / full-model radius = {ratio:.1f}; narrow (< {cfg['basin']['narrow']:.0%} of the scale): {v['narrow']}")
