@@ -66,7 +66,7 @@ def build_fmu(model: HybridModel, fmi_version: int, out: Path, sanitize: bool = 
         binary = root / "binaries" / PLATFORM[fmi_version] / f"{ident}.so"
         binary.parent.mkdir(parents=True)
         compile_shared(sources, [root / "sources", FMI_HEADERS], binary, sanitize)
-        tmp_out = out.with_suffix(".fmu.tmp")
+        tmp_out = out.with_name(f".{out.name}.{os.getpid()}.tmp")  # atomic: parallel test workers
         with zipfile.ZipFile(tmp_out, "w", zipfile.ZIP_DEFLATED) as zf:
             for path in sorted(root.rglob("*")):
                 if path.is_file():
@@ -88,7 +88,9 @@ def build_library(model: HybridModel, out: Path, sanitize: bool = False) -> Path
         (src / "gl_model.c").write_text(generate_source(model))
         for name in SHARED:
             shutil.copyfile(C_DIR / name, src / name)
-        compile_shared([src / "gl_model.c", src / "gl_solver.c", src / "gl_api.c"], [src], out, sanitize)
+        tmp_out = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+        compile_shared([src / "gl_model.c", src / "gl_solver.c", src / "gl_api.c"], [src], tmp_out, sanitize)
+        tmp_out.replace(out)
     return out
 
 

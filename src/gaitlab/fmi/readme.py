@@ -40,6 +40,12 @@ or `python -m gaitlab.fmi build <model> --fmi-version 2|3 --out fmu/<Model>.fmu`
 * **Any FMI 2.0/3.0 importer** (OpenModelica, Dymola, Simulink, FMI Toolbox, ...): import the FMU
   and connect its outputs; there are no inputs.
 
+**Without an importer.** The same generated C and solver are callable directly, for fast parameter
+sweeps (bifurcation diagrams, basins of attraction): `gl_simulate()` in `sources/gl_api.h`, or from
+Python `gaitlab.fmi.capi.CModel(get_model("rod")).simulate(x0, p, t_end=3.0, max_events=20)`, which
+returns every event's time, index and pre/post states (about 100-800 times faster than the Python
+reference; `benchmarks/fmu_speed.py`).
+
 **Co-Simulation** uses the FMU's own solver: Dormand–Prince 5(4) with dense output; each impact is
 located by root finding on the dense output to 1e-12 s and the state at the impact is re-integrated
 exactly to that time, independent of the communication step.  The FMU's relative and absolute
