@@ -42,7 +42,9 @@ def stability(gait: Gait, p) -> dict:
     J_var, info = rm.jacobian_variational(B, y)
     Xi, xinfo = tv.xi_matrix(gait, p, "text")
     Xi_maple, _ = tv.xi_matrix(gait, p, "maple")
-    lam = {k: rm.multipliers(M) for k, M in (("xi", Xi), ("fd", J_fd), ("variational", J_var), ("xi_maple", Xi_maple))}
+    Xi_q317, _ = tv.xi_matrix(gait, p, "text", impact_matrix="printed")
+    lam = {k: rm.multipliers(M) for k, M in (("xi", Xi), ("fd", J_fd), ("variational", J_var), ("xi_maple", Xi_maple),
+                                             ("xi_printed_Qminus", Xi_q317))}
     enc = {k: [[float(z.real), float(z.imag)] for z in v] for k, v in lam.items()}
     return {
         "multipliers": enc,

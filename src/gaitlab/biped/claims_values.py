@@ -42,8 +42,11 @@ def values(r: dict) -> dict:
     cplx = [v for v in xi if abs(v[1]) >= 1e-12]
     how_e = (f"Xi (6.42) = {_eig_text(xi)}; the return-map Jacobian (variational + saltation, and finite differences) "
              f"agrees to {max(st['stable']['agreement_xi_variational'], st['stable']['agreement_fd_variational']):.0e}. "
-             "The printed values are not reproduced by any variant tried (worksheet B.6's projection gives "
-             f"{_eig_text(st['stable']['multipliers']['xi_maple'])})")
+             "The printed values are not reproduced by any variant tried: worksheet B.6's projection gives "
+             f"{_eig_text(st['stable']['multipliers']['xi_maple'])}; dF from the printed Q- of (3.17) gives "
+             f"{_eig_text(st['stable']['multipliers']['xi_printed_Qminus'])}; the printed closed forms (6.37) and the "
+             "thesis' rounded gait (7.4) give ours. The thesis' own MATLAB (C.4) samples phi and theta on a grid and "
+             "interpolates by splines; that is the remaining suspect, and it cannot be run here")
     put("biped.eq7_6_lambda1", real[0][0], how_e)
     put("biped.eq7_6_lambda2_re", cplx[0][0], how_e)
     put("biped.eq7_6_lambda2_im", abs(cplx[0][1]), how_e)

@@ -85,6 +85,17 @@ def linearization_coefficients() -> dict[str, sp.Expr]:
 
 
 @lru_cache(maxsize=None)
+def _dF_printed():
+    """dF (6.23) built from the printed (3.17)/(3.34) Q- (the erratum), for the comparison only."""
+    from .impact import printed_momentum_matrices
+    Qp, Qm = printed_momentum_matrices("text")
+    qn = sp.Matrix([dyn.q1, dyn.q2]); dqn = sp.Matrix([dyn.dq1, dyn.dq2])
+    F = sp.Matrix([*(PERM * qn), *(PERM * Qp.inv() * Qm * dqn)])
+    xv = sp.Matrix([dyn.q1, dyn.q2, dyn.dq1, dyn.dq2])
+    return sp.lambdify((*xv, *PARAMS), F.jacobian(xv).tolist(), modules="math", cse=True)
+
+
+@lru_cache(maxsize=None)
 def _compiled():
     co = linearization_coefficients()
     dddphi = sp.Symbol("dddphi", real=True)
@@ -117,12 +128,15 @@ def m_vector(dth, ddth, dph, ddph) -> np.ndarray:
     return np.array([dth, dph * dth, ddth, ddph * dth**2 + dph * ddth])
 
 
-def xi_matrix(gait: Gait, p, variant: str = "text") -> tuple[np.ndarray, dict]:
+def xi_matrix(gait: Gait, p, variant: str = "text", impact_matrix: str = "derived") -> tuple[np.ndarray, dict]:
     """Xi of (6.42) for the symmetric gait ``gait`` at parameters p = (m, mH, a, b, g, psi).
 
     ``variant = "text"`` uses P- of (6.35); ``"maple"`` uses the worksheet B.6's
-    (I - m m^T / (m^T n-)) in its place.
+    (I - m m^T / (m^T n-)) in its place.  ``impact_matrix = "printed"`` builds dF
+    from the printed (3.17) instead of the derived Q- (comparison only).
     """
+    if impact_matrix not in ("derived", "printed"):
+        raise ValueError(f"impact_matrix = {impact_matrix!r} is outside its valid range {{'derived', 'printed'}}")
     from .gaitrel import Relations
     rel = Relations(p)
     names, coeffs, dF = _compiled()
@@ -170,7 +184,7 @@ def xi_matrix(gait: Gait, p, variant: str = "text") -> tuple[np.ndarray, dict]:
         raise ValueError(f"variant = {variant!r} is outside its valid range {{'text', 'maple'}}")
     P_minus = proj @ inv @ sel
     x_minus = np.array([th, ph, dth, dph * dth])
-    dF_num = np.array(dF(*x_minus, *p))
+    dF_num = np.array((dF if impact_matrix == "derived" else _dF_printed())(*x_minus, *p))
     # after the impact: the orbit's start
     th0, dth0, ph0, dph0 = gait.a, gait.b, gait.e, gait.f / gait.b
     ddth0, ddph0, _ = orbit_terms(th0, dth0, ph0, dph0)
