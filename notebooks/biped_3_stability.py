@@ -43,6 +43,19 @@ assert sp.simplify(co["g0"]) == 0
 sp.count_ops(co["h_I"]), sp.count_ops(co["h_y"])
 
 # %% [markdown]
+# $A(t)$ of (6.21) against the printed MATLAB entries `a11`, `a13` (Appendix C.4) at random points:
+
+# %%
+rng = np.random.default_rng(2)
+p_num = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3))
+for _ in range(3):
+    th, dth, ph, dph = rng.uniform(-.3, .3), rng.uniform(-1.5, -.5), rng.uniform(-.3, .3), rng.uniform(-1, 1)
+    A = tv.A_entries(th, dth, 0.3, ph, dph, 0.7, -0.2, p_num)
+    a11, a13 = tv.printed_a11_a13(th, dth, ph, dph, p_num)
+    assert abs(A[0, 0] - a11) < 1e-10 and abs(A[0, 2] - a13) < 1e-10
+    print(A.round(4))
+
+# %% [markdown]
 # ## $\Xi$ (6.42) for the stable gait at 3°, and the return map's multipliers
 
 # %%

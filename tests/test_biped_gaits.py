@@ -151,3 +151,14 @@ def test_unstable_gait_and_its_multipliers():
     lam_b, lam_a = rm.multipliers(J), rm.multipliers(Xi)
     np.testing.assert_allclose(lam_a, lam_b, atol=1e-6)
     assert np.max(np.abs(lam_b)) > 1
+
+
+def test_A_matches_printed_a11_a13():
+    rng = np.random.default_rng(5)
+    for _ in range(5):
+        th, dth, ph, dph = rng.uniform(-.3, .3), rng.uniform(-1.5, -0.5), rng.uniform(-.3, .3), rng.uniform(-1, 1)
+        A = tv.A_entries(th, dth, 0.3, ph, dph, 0.7, -0.2, P3)
+        a11, a13 = tv.printed_a11_a13(th, dth, ph, dph, P3)
+        assert A[0, 0] == pytest.approx(a11, rel=1e-10, abs=1e-12)
+        assert A[0, 2] == pytest.approx(a13, rel=1e-10, abs=1e-12)
+        assert list(A[1]) == [0.0, 0.0, 1.0]

@@ -177,3 +177,15 @@ def test_bad_parameter_is_a_clear_error():
         model.parameter_vector({"psi": -0.1})
     with pytest.raises(ValueError, match=r"m = 0.0 is outside"):
         Biped.default(m=0.0)
+
+
+def test_config_out_of_range_names_key_value_and_range(tmp_path):
+    import yaml
+
+    from gaitlab.core.config import ConfigError, load
+    cfg = yaml.safe_load(open("config/biped.yaml"))
+    cfg["biped"]["parameters"]["psi"]["value"] = 2.0
+    path = tmp_path / "biped.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    with pytest.raises(ConfigError, match=r"biped\.parameters\.psi\.value = 2\.0 is outside its valid range \(0, 1\.5707963267948966\)"):
+        load(path, "workflow/schemas/biped.schema.yaml", "biped")

@@ -214,3 +214,21 @@ def printed_projections(xm, xm_dd, xp, xp_dd, psi) -> tuple[np.ndarray, np.ndarr
         [-e2 / e1, 1, 0, 0],
         [(e2 * f1 - e1 * f2) / e1**2, 0, -e2 / e1, 1]])
     return Pm, Pp
+
+
+def A_entries(th, dth, ddth, ph, dph, ddph, dddph, p) -> np.ndarray:
+    """A(t) of (6.21) at one point of an orbit (for comparisons with the printed code)."""
+    _, coeffs, _ = _compiled()
+    vals = coeffs(th, dth, ddth, ph, dph, ddph, dddph, *p)
+    return _A([*vals, dth])
+
+
+def printed_a11_a13(th, dth, ph, dph, p) -> tuple[float, float]:
+    """a11 and a13 of transverse_linearization_continuous.m (Appendix C.4), as printed."""
+    m, mH, a, b, g, _ = p
+    l = a + b
+    p1, p2, p3 = mH * l**2 + m * b**2 + m * l**2, m * l * a, m * a**2
+    c, s = np.cos(-th + ph), np.sin(-th + ph)
+    a11 = -2 * dth / (p1 * p3 - c**2 * p2**2) * s * p2 * (dph**2 * p3 - p2 * c)
+    a13 = 4 * dth**2 / (-p1 * p3 + c**2 * p2**2) * s * p2 * dph * p3
+    return a11, a13
