@@ -168,6 +168,7 @@ int gl_set_real(gl_instance *inst, const char *fn, unsigned int vr, double value
         gl_log(inst, GL_S_ERROR, "logStatusError", "%s: %s = %g is not finite", fn, v->name, value);
         return GL_S_ERROR;
     }
+    s->k0_valid = 0;
     switch (v->kind) {
     case GL_PARAM: {
         const gl_param_info *q = &gl_params[v->index];
@@ -209,7 +210,7 @@ int gl_set_int(gl_instance *inst, const char *fn, unsigned int vr, long value)
         return GL_S_ERROR;
     }
     for (int m = 0; m < GL_NMODES; m++)
-        if (gl_mode_values[m] == value) { inst->v.s.mode = m; return GL_S_OK; }
+        if (gl_mode_values[m] == value) { inst->v.s.mode = m; inst->v.s.k0_valid = 0; return GL_S_OK; }
     gl_log(inst, GL_S_ERROR, "logStatusError", "%s: mode = %ld is not a mode of model %s", fn, value, GL_MODEL_NAME);
     return GL_S_ERROR;
 }
@@ -233,6 +234,7 @@ int gl_exit_init(gl_instance *inst, const char *fn)
             return GL_S_ERROR;
         }
     memcpy(s->x_after_event, s->x, sizeof s->x);
+    s->k0_valid = 0;
     gl_update_indicators(s);
     inst->v.phase = inst->iface == GL_IF_ME ? GL_PH_EVENT : GL_PH_STEP;
     return GL_S_OK;
@@ -472,6 +474,7 @@ int gl_set_states(gl_instance *inst, const char *fn, const double *x, size_t nx)
 {
     if (gl_check_phase(inst, fn, GL_PH_CONTINUOUS) || check_nx(inst, fn, x, nx)) return GL_S_ERROR;
     memcpy(inst->v.s.x, x, nx * sizeof(double));
+    inst->v.s.k0_valid = 0;
     return GL_S_OK;
 }
 

@@ -134,6 +134,7 @@ int gl_fire(gl_state *s, int ev, gl_event_fn cb, void *user)
     s->last_event = ev;
     memcpy(s->x_after_event, s->x, sizeof s->x);
     s->h = 0.0;
+    s->k0_valid = 0;
     if (gl_event_terminal[ev]) s->terminated = 1;
     gl_update_indicators(s);
     for (int i = 0; i < GL_NEV && !s->terminated; i++)
@@ -253,6 +254,10 @@ int gl_advance(gl_state *s, double t_end, long max_events, gl_event_fn cb, void 
     long events_here = 0;
     if (s->terminated) { if (t_end > s->t) s->t = t_end; return GL_TERMINAL; }
     while (s->t < t_end) {
+        if (!have_k0 && s->k0_valid && s->k0_t == s->t) {
+            memcpy(k[0], s->k0, sizeof k[0]);
+            have_k0 = 1;
+        }
         if (!have_k0) {
             if (gl_derivatives(s, s->t, s->x, k[0], msg, msglen)) return GL_ERROR;
             s->n_rhs++;
@@ -299,6 +304,9 @@ int gl_advance(gl_state *s, double t_end, long max_events, gl_event_fn cb, void 
             memcpy(s->z, zn, sizeof zn);
             for (int i = 0; i < GL_NEV; i++) s->armed[i] = zn[i] > 0.0;
             memcpy(k[0], k[6], sizeof k[0]);
+            memcpy(s->k0, k[6], sizeof s->k0);
+            s->k0_t = s->t;
+            s->k0_valid = 1;
             if (!last) s->h = h_next;
             continue;
         }

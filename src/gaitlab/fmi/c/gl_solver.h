@@ -28,6 +28,9 @@ typedef struct {
     double h;                 /* next step size (0: choose) */
     double hmax;              /* largest step (0: unlimited) */
     double event_tol;         /* width of the bracket an event time is located in, s */
+    double k0[GL_NX1];        /* dx/dt at (t, x), kept between calls of gl_advance (FSAL) */
+    double k0_t;
+    int k0_valid;             /* cleared whenever t, x, d, p or the mode change outside gl_advance */
     long n_steps, n_rejected, n_rhs;
 } gl_state;
 
