@@ -162,3 +162,12 @@ def test_A_matches_printed_a11_a13():
         assert A[0, 0] == pytest.approx(a11, rel=1e-10, abs=1e-12)
         assert A[0, 2] == pytest.approx(a13, rel=1e-10, abs=1e-12)
         assert list(A[1]) == [0.0, 0.0, 1.0]
+
+
+def test_convergence_and_period_detection_helpers():
+    from gaitlab.biped.analysis import detect_period, steps_to_converge, steps_to_converge_periodic
+    T = [0.8, 0.7, 0.74, 0.7345, 0.7343, 0.7343, 0.7343]
+    assert steps_to_converge(T, 0.7343, tol=1e-3) == 4
+    assert detect_period([0.1, 0.2, 0.3, 0.4] * 5) == 4
+    assert detect_period([0.5] * 20) == 1
+    assert steps_to_converge_periodic([0.9] + [0.1, 0.2] * 6, 2) == 4  # step 3 differs from step 1
