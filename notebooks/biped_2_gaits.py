@@ -60,8 +60,10 @@ for _ in range(4):
 # ## B.3 — the gait relations (5.5), (5.6), (5.9) and the quadratic (5.13)–(5.14)
 
 # %%
+pt = {red.ga: 0.21, red.gb: -1.1, red.gd: -1.4, red.gh: -1.7, **num}
+for u, v in zip(red.velocity_map_at_impact(), red.printed_velocity_map()):  # (5.7) vs the printed (5.8)
+    assert abs(float(u.subs(pt)) - float(v.subs(pt))) < 1e-12
 rel, printed = red.gait_relations(), red.printed_gait_relations()
-pt = {red.ga: 0.21, red.gb: -1.1, red.gd: -1.4, **num}
 for k in (red.gf, red.gh):
     assert abs(float(rel[k].subs(pt)) - float(printed[k].subs(pt))) < 1e-12
 A, B, C = red.printed_quadratic()

@@ -60,6 +60,13 @@ def test_gait_relations_5_9_and_quadratic_5_14():
     assert (An, Bn, Cn) == pytest.approx((A, B, C), rel=1e-10)
 
 
+def test_velocity_map_5_8():
+    got, printed = red.velocity_map_at_impact(), red.printed_velocity_map()
+    pt = {red.ga: 0.21, red.gd: -1.4, red.gh: -1.7, **NUM}
+    for u, v in zip(got, printed):
+        assert float(u.subs(pt)) == pytest.approx(float(v.subs(pt)), rel=1e-12)
+
+
 def test_config_gait_is_fixed_point():
     cfg = load_config()
     x = np.array(cfg["stable_gait"]["x_plus"])

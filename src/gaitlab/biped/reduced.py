@@ -182,3 +182,20 @@ def printed_quadratic() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     C = (-p1 * gb**2 / 2 - sp.cos(ga) * p4 + k**2 * gb**2 * p3 / 2 - sp.cos(ga) * p5 + gb**2 * p7 * c2**2 / p8 * p2
          + sp.cos(ga + 2 * dyn.psi) * p4 + sp.cos(ga + 2 * dyn.psi) * p5 - gb**2 * p7**2 * c2**2 / p8**2 * p3 / 2)
     return A, B, C
+
+
+def velocity_map_at_impact() -> tuple[sp.Expr, sp.Expr]:
+    """(5.7): b and f from d, h through P_q(c, g) with c = -a - 2 psi, g = a."""
+    c_ = -ga - 2 * dyn.psi
+    rows = impact_matrix_momentum().subs({dyn.q1: c_, dyn.q2: ga}) * sp.Matrix([gd, gh])
+    return rows[0], rows[1]
+
+
+def printed_velocity_map() -> tuple[sp.Expr, sp.Expr]:
+    """(5.8) as printed."""
+    from .impact import P_IMPACT as Q
+    p6, p7, p8, p9, p10, p11 = (Q[k] for k in ("p6", "p7", "p8", "p9", "p10", "p11"))
+    c2 = sp.cos(2 * ga + 2 * dyn.psi)
+    den = p6 * p8 - p7**2 * c2**2
+    return (((p8 * p10 - p7 * p9) * c2 * gd - p8 * p11 * gh) / den,
+            ((p7 * p10 * c2**2 - p6 * p9) * gd - p7 * p11 * c2 * gh) / den)
