@@ -12,9 +12,9 @@ if [[ -x "$BIN" ]] && [[ "$(version_of)" == *"$VERSION"* ]]; then
 fi
 if ! ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 && ! ldconfig -p | grep -q libclang; then
     if [[ $(id -u) -eq 0 ]]; then
-        apt-get install -y libclang-dev
+        apt-get update -qq && apt-get install -y -qq libclang-dev
     elif command -v sudo >/dev/null; then
-        sudo apt-get install -y libclang-dev
+        sudo apt-get update -qq && sudo apt-get install -y -qq libclang-dev
     else
         echo "error: libclang-dev is missing; install it (apt-get install libclang-dev)" >&2; exit 1
     fi
@@ -22,5 +22,5 @@ fi
 if ! command -v cargo >/dev/null; then
     echo "error: cargo is missing; install Rust from https://rustup.rs" >&2; exit 1
 fi
-cargo install fmi-sim --version "$VERSION" --locked --root "$ROOT"
+cargo install fmi-sim --version "$VERSION" --locked --force --root "$ROOT"
 echo "installed at $BIN"; echo "$(version_of)"
