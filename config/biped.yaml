@@ -54,4 +54,6 @@ biped:
     - id: biped.stall_time
       text: "A walker with no heel strike for 5 s after the last one is reported as stopped (fall flag 2); a hip on the slope is a fall (flag 1)."
     - id: biped.problem2_start
-      text: "Problem 2's start for T is 0.73 s and for d is -1.4 rad/s (the thesis gives no start for Problem 2)."
+      text: "Problem 2's start for T is 0.73 s and for d is -1.4 rad/s (the thesis gives no start for Problem 2). To test 'the unstable cycle can not be found using the conventional search', Problem 2 is also started 1% off the unstable gait in a, b, d and T."
+    - id: biped.stability_tolerance
+      text: "The two stability methods are required to agree to 1e-7 in every multiplier (the issue asks for 6 digits); finite differences use central differences at h = 2e-4 and 1e-4 with Richardson extrapolation."
