@@ -2,7 +2,10 @@
 REPORT_PAPERS = [m for m in ("rod", "biped", "hopper")
                  if os.path.exists(f"claims/{m}.yaml") and os.path.exists(f"workflow/rules/{m}.smk")]
 # a model's own summary tables, appended to its section of the report
-REPORT_SECTIONS = {"hopper": ["results/hopper/verdicts.md"]}
+REPORT_SECTIONS = {
+    "biped": ["results/biped/gaits.md", "results/biped/stability.md", "results/biped/search_cost.md"],
+    "hopper": ["results/hopper/verdicts.md"],
+}
 REPORT_EXTRA = [(m, f) for m in REPORT_PAPERS for f in REPORT_SECTIONS.get(m, [])]
 
 
