@@ -33,3 +33,9 @@ def snakemake(cwd: Path, *args, check=True):
 @pytest.fixture(scope="session")
 def repo_copy(tmp_path_factory):
     return clean_copy(tmp_path_factory.mktemp("clone"))
+
+
+@pytest.fixture(scope="session")
+def fmisim_installed():
+    """The independent importer fmi-sim (built once; a no-op when it is installed)."""
+    subprocess.run([str(ROOT / "scripts/install_fmi_sim.sh")], check=True, capture_output=True)

@@ -2,8 +2,6 @@
 ME and CS, and matches the Python reference within the stated tolerances.
 fmi-sim is installed by scripts/install_fmi_sim.sh (idempotent; a cargo build
 the first time)."""
-import subprocess
-from pathlib import Path
 
 import pytest
 
@@ -11,13 +9,7 @@ from gaitlab.fmi.build import cached_fmu
 from gaitlab.fmi.fmisim import crosscheck_fmisim
 from gaitlab.fmi.registry import available_models, load_model, scenario
 
-pytestmark = pytest.mark.slow
-REPO = Path(__file__).resolve().parents[1]
-
-
-@pytest.fixture(scope="module", autouse=True)
-def fmisim_installed():
-    subprocess.run([str(REPO / "scripts/install_fmi_sim.sh")], check=True, capture_output=True)
+pytestmark = [pytest.mark.slow, pytest.mark.usefixtures("fmisim_installed")]
 
 
 @pytest.mark.parametrize("name", ["ball", *available_models()])

@@ -10,13 +10,7 @@ import pytest
 from gaitlab.fmi.registry import available_models
 from gaitlab.fmi.sanitize import CHECK_FLAGS, run_check, sanitize
 
-pytestmark = pytest.mark.slow
-REPO = Path(__file__).resolve().parents[1]
-
-
-@pytest.fixture(scope="module", autouse=True)
-def fmisim_installed():
-    subprocess.run([str(REPO / "scripts/install_fmi_sim.sh")], check=True, capture_output=True)
+pytestmark = [pytest.mark.slow, pytest.mark.usefixtures("fmisim_installed")]
 
 
 @pytest.mark.parametrize("name", ["ball", *available_models()])
