@@ -134,13 +134,14 @@ rule fmu_artefacts:
         artefact_paths("{Model}"),
     params:
         name=lambda w: FMU_NAME_OF[w.Model],
+        root=FMU_XCHECK,
     log:
         "logs/fmu/fmu_artefacts_{Model}.log",
     benchmark:
         "results/benchmarks/fmu/fmu_artefacts_{Model}.tsv"
     shell:
         "python -m gaitlab.fmi artefacts {params.name} --fmu2 {input.fmu2} --fmu3 {input.fmu3}"
-        " --root {FMU_XCHECK} > {log} 2>&1"
+        " --root {params.root} > {log} 2>&1"
 
 
 rule fmu_readme:
@@ -149,12 +150,14 @@ rule fmu_readme:
         model_code=[gaitlab_sources(m) for m in FMU_MODELS],
     output:
         "results/fmu/README.md",
+    params:
+        models=" ".join(FMU_MODELS),
     log:
         "logs/fmu/fmu_readme.log",
     benchmark:
         "results/benchmarks/fmu/fmu_readme.tsv"
     shell:
-        "python -m gaitlab.fmi readme {FMU_MODELS} --out {output} > {log} 2>&1"
+        "python -m gaitlab.fmi readme {params.models} --out {output} > {log} 2>&1"
 
 
 FMU_TARGETS = [
