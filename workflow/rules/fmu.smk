@@ -134,7 +134,7 @@ rule fmu_artefacts:
         artefact_paths("{Model}"),
     params:
         name=lambda w: FMU_NAME_OF[w.Model],
-        root=FMU_XCHECK,
+        root=lambda w: FMU_XCHECK,
     log:
         "logs/fmu/fmu_artefacts_{Model}.log",
     benchmark:
