@@ -6,6 +6,10 @@ from snakemake.utils import min_version
 
 min_version("9.0")
 
+# same inputs, same bytes: every job (and every notebook kernel) hashes strings alike
+os.environ["PYTHONHASHSEED"] = "0"
+os.environ.setdefault("MPLBACKEND", "Agg")
+
 
 report: "workflow/report/workflow.rst"
 

@@ -9,6 +9,7 @@ so that the same inputs give the same bytes.
 """
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -35,6 +36,7 @@ def _scrub(nb) -> None:
 
 
 def execute(source: str | Path, ipynb: str | Path, html: str | Path, timeout: int = 1800) -> None:
+    os.environ["PYTHONHASHSEED"] = "0"  # the kernel inherits it: set and dict orders are reproducible
     nb = jupytext.read(source)
     nb.metadata.pop("jupytext", None)
     client = NotebookClient(nb, timeout=timeout, kernel_name="python3",
