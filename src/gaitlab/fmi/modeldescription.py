@@ -87,6 +87,15 @@ def _tostring(root: ET.Element) -> str:
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
 
+def _categories_experiment_variables(root, model: HybridModel, stop_time: float | None):
+    """LogCategories and DefaultExperiment (the same in FMI 2 and 3); returns the empty ModelVariables."""
+    cats = ET.SubElement(root, "LogCategories")
+    for name, text in LOG_CATEGORIES.items():
+        ET.SubElement(cats, "Category", name=name, description=text)
+    ET.SubElement(root, "DefaultExperiment", _experiment(model, stop_time))
+    return ET.SubElement(root, "ModelVariables")
+
+
 def fmi2_xml(model: HybridModel, stop_time: float | None = None) -> str:
     variables = fmu_variables(model)
     ident = model_identifier(model)
@@ -108,11 +117,7 @@ def fmi2_xml(model: HybridModel, stop_time: float | None = None) -> str:
     for u in units:
         st = ET.SubElement(types, "SimpleType", name=type_name(u))
         ET.SubElement(st, "Real", {"quantity": type_name(u), "unit": u})
-    cats = ET.SubElement(root, "LogCategories")
-    for name, text in LOG_CATEGORIES.items():
-        ET.SubElement(cats, "Category", name=name, description=text)
-    ET.SubElement(root, "DefaultExperiment", _experiment(model, stop_time))
-    mv = ET.SubElement(root, "ModelVariables")
+    mv = _categories_experiment_variables(root, model, stop_time)
     for v in variables:
         sv = ET.SubElement(mv, "ScalarVariable", _attrs(v))
         ta = _type_attrs(v, state_vrs)
@@ -146,11 +151,7 @@ def fmi3_xml(model: HybridModel, stop_time: float | None = None) -> str:
     types = ET.SubElement(root, "TypeDefinitions")
     for u in units:
         ET.SubElement(types, "Float64Type", {"name": type_name(u), "quantity": type_name(u), "unit": u})
-    cats = ET.SubElement(root, "LogCategories")
-    for name, text in LOG_CATEGORIES.items():
-        ET.SubElement(cats, "Category", name=name, description=text)
-    ET.SubElement(root, "DefaultExperiment", _experiment(model, stop_time))
-    mv = ET.SubElement(root, "ModelVariables")
+    mv = _categories_experiment_variables(root, model, stop_time)
     for v in variables:
         a = {**_attrs(v), **_type_attrs(v, state_vrs)}
         if v.kind == "TIME":
