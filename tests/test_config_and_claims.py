@@ -41,3 +41,12 @@ def test_verdicts():
     assert claims.judge(b, {"value": False}).verdict == claims.DIFFERS
     r = dict(c, tol={"rounding": 1})
     assert claims.judge(r, {"value": 10.04}).verdict == claims.REPRODUCED
+
+
+def test_report_demands_an_entry_for_every_claim():
+    data = {"paper": {"key": "x"}, "claims": [
+        {"id": "a", "statement": "s", "source": "src", "kind": "bool", "value": True},
+        {"id": "b", "statement": "s", "source": "src", "kind": "bool", "value": True}]}
+    assert len(claims.judge_all(data, {"a": {"value": True}})) == 2
+    with pytest.raises(KeyError, match=r"no computed entry for claims \['b'\]"):
+        claims.judge_all(data, {"a": {"value": True}}, require_all=True)

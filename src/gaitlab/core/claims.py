@@ -114,9 +114,16 @@ def judge(c: dict, measured: dict | None) -> Verdict:
     raise ValueError(f"claim {c['id']}: unknown kind {kind!r}")
 
 
-def judge_all(data: dict, values: dict) -> list[Verdict]:
-    """Verdicts for every comparable claim of a paper (overlays are not claims to judge)."""
+def judge_all(data: dict, values: dict, require_all: bool = False) -> list[Verdict]:
+    """Verdicts for every comparable claim of a paper (overlays are not claims to judge).
+
+    With ``require_all``, a claim without a computed entry is an error (the
+    report demands one per claim: a value, or why none can be computed).
+    """
     unknown = set(values) - {c["id"] for c in data["claims"]}
     if unknown:
         raise KeyError(f"values for unknown claims {sorted(unknown)}")
+    missing = [c["id"] for c in data["claims"] if c["kind"] != "overlay" and c["id"] not in values]
+    if require_all and missing:
+        raise KeyError(f"{data['paper']['key']}: no computed entry for claims {missing}")
     return [judge(c, values.get(c["id"])) for c in data["claims"] if c["kind"] != "overlay"]

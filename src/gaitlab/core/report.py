@@ -35,7 +35,7 @@ def paper_section(claims_path: str, values_path: str, config_path: str,
                   extra: list[str] = ()) -> tuple[str, Counter]:
     data = load(claims_path)
     values = read_json(values_path)
-    verdicts = judge_all(data, values)
+    verdicts = judge_all(data, values, require_all=True)
     paper = data["paper"]
     key = paper["key"]
     cfg = (yaml.safe_load(open(config_path)) or {}).get(key, {})
