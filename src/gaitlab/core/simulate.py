@@ -154,7 +154,7 @@ class Simulator:
                     events.append(EventRecord(tt, index, ev.name + ":guarded", mode, mode, x_minus, x_minus, d, d))
                 # the crossing is not an event: step past it and go on
                 x = x_minus.copy()
-                x, tt = self._step_past(index, tt, x, d, p, mode, seg_end, rtol, atol)
+                x, tt = self._step_past(tt, x, d, p, mode, seg_end, rtol, atol)
                 continue
             x_plus, d_plus = num.reset(index, tt, x_minus, d, p)
             mode_after = mode if ev.next_mode is None else ev.next_mode
@@ -179,7 +179,7 @@ class Simulator:
             message=message, d=np.concatenate(ds),
         )
 
-    def _step_past(self, index, tt, x, d, p, mode, seg_end, rtol, atol):
+    def _step_past(self, tt, x, d, p, mode, seg_end, rtol, atol):
         """Integrate a short while without events, past a guarded crossing."""
         h = min(1e-6, max(seg_end - tt, 0.0))
         sol = solve_ivp(lambda tq, xq: self.num.rhs(mode, tq, xq, d, p), (tt, tt + h), x,

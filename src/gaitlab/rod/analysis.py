@@ -12,6 +12,7 @@ from ..core.simulate import Simulator
 from . import fixed_point as fp
 from . import model as rm
 from .returnmap import SimulatedMap, symbolic_jacobian
+from .simplified import partials_at_fixed_point
 
 
 def bar_params(cfg: dict, bar: str, gamma_deg: float | None = None) -> dict[str, float]:
@@ -50,6 +51,11 @@ def hinged_movement(params, theta_minus, vy, w, vx, collision_time, duration, dt
     return sim.simulate(start, p, t_end=duration, dt_out=dt)
 
 
+def _h_max(x_plus, g) -> float:
+    """Greatest height of the centre of mass in the ballistic flight after a collision."""
+    return x_plus[1] + max(x_plus[4], 0.0) ** 2 / (2 * g)
+
+
 def jump(params, theta_minus, vx, vy, w):
     """Fig. 4: (S_opposite, S_same, H_max) after a collision of end A with posture theta_minus."""
     sim = _simulator()
@@ -57,9 +63,7 @@ def jump(params, theta_minus, vx, vy, w):
     x_minus = _pre_collision_state(params, theta_minus, vx, vy, w)
     d0 = np.array([0.0, 0.0, 1.0, 0.0])
     x_plus, _ = sim.num.reset(0, 0.0, x_minus, d0, p)
-    g = params["g"]
-    h_max = x_plus[1] + max(x_plus[4], 0.0) ** 2 / (2 * g)
-    out = [h_max]
+    out = [_h_max(x_plus, params["g"])]
     for end, sign in (("impact_B", +1), ("impact_A", -1)):
         tr = _simulator(end).simulate(x_plus, p, d0=d0, max_events=1, max_interval=10.0)
         if not tr.events:
@@ -82,10 +86,8 @@ def hmax_argmax(params, thetas, vx, vy, w) -> float:
     sim = _simulator()
     p = sim.model.parameter_vector(params)
     d0 = np.array([0.0, 0.0, 1.0, 0.0])
-    h = []
-    for th in thetas:
-        xp, _ = sim.num.reset(0, 0.0, _pre_collision_state(params, th, vx, vy, w), d0, p)
-        h.append(xp[1] + max(xp[4], 0.0) ** 2 / (2 * params["g"]))
+    h = [_h_max(sim.num.reset(0, 0.0, _pre_collision_state(params, th, vx, vy, w), d0, p)[0], params["g"])
+         for th in thetas]
     return float(thetas[int(np.argmax(h))])
 
 
@@ -99,8 +101,7 @@ def fixed_point_analysis(params) -> dict:
     J_fd = smap.jacobian_fd(x_newton)
     J_sym = symbolic_jacobian(x_newton, smap.step(x_newton).flight_time, params)
     lam = np.linalg.eigvals(J_fd)
-    D = params["M"] * (params["L"] / 2) ** 2 + params["I"]
-    a_f = params["M"] * (params["L"] / 2) * math.pi * params["g"] / (D * xf[1])  # from the derivative of (38)
+    a_f = fp.evaluate(partials_at_fixed_point()["a_f"], params)  # d(38)/d(theta_{k+1}) at the fixed point
     A, B = J_fd[0, 0], J_fd[0, 1]
     J2 = np.array([[A, B], [a_f * A, a_f * B + 1]])  # (29)
     return {

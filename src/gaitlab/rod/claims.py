@@ -9,6 +9,7 @@ import sympy as sp
 from ..core.claims import formulas_equal, printed_formula
 from . import fixed_point as fp
 from . import model as rm
+from .simplified import partials_at_fixed_point
 
 SYMBOLS = {"M": rm.M, "I": rm.I, "l": rm.l, "L": rm.L, "e": rm.e, "gamma": rm.gamma, "g": rm.g, "pi": sp.pi}
 
@@ -20,8 +21,7 @@ SAMPLE_RANGES = {rm.M: (0.1, 5.0), rm.I: (0.001, 1.0), rm.L: (0.1, 3.0), rm.e: (
 
 def _derived(claim_id: str) -> sp.Expr:
     cf = fp.derive()
-    theta_dot = cf.dtheta
-    a_f = rm.M * rm.l * sp.pi * rm.g / ((rm.M * rm.l**2 + rm.I) * theta_dot)  # from (38), see the notebook
+    a_f = partials_at_fixed_point()["a_f"]  # d(38)/d(theta_{k+1}) at the fixed point
     return {"rod.eq19_theta_f": cf.theta, "rod.eq20_dtheta_f": cf.dtheta, "rod.eq21_Ldot_f": cf.Ldot,
             "rod.eq22_mean_speed": cf.mean_speed, "rod.a_f": a_f}[claim_id]
 
