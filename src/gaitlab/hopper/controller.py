@@ -4,8 +4,11 @@
   held at D + Delta after tau = T; tracked by a computed-torque law
   th2dd = th2dd_ref + kd (th2d_ref - th2d) + kp (th2_ref - th2)  (the joint torque
   that realizes it is an output);
-* energy regulation (8): at the bottom of stance a constant thrust f is chosen
-  that restores the design energy E_ref over the remaining extension;
+* energy regulation (8): from the bottom of stance to lift-off the thrust is
+  re-solved at every instant as the constant force that would bring the energy
+  E to E_ref at d = l0 over the remaining stroke, f = (E_ref - E)/(l0 - d), so
+  the joint's work during extension is compensated as it is done and the
+  lift-off energy is E_ref (see :func:`regulated_thrust`);
 * per-hop discrete feedback (Sec. 4): at lift-off Delta_f = K_f (xbar_f + c_f),
   at touch-down Delta_s = K_s (x_s^- + c_s).
 """
@@ -17,7 +20,7 @@ from . import dynamics as D
 
 # discrete variables of the controller
 t_ph, th2_D, th2_amp, T_ph = sp.symbols("t_phase th2_start th2_delta T_phase", real=True)
-f_thr = sp.Symbol("f_thrust", real=True)
+extending = sp.Symbol("extending", real=True)  # 1 from the bottom of stance to lift-off
 kp, kd = sp.symbols("kp kd", positive=True)
 sigma_f, sigma_s = sp.symbols("sigma_f sigma_s", positive=True)
 dd0 = sp.Symbol("dd0", positive=True)
@@ -65,9 +68,29 @@ def flight_energy():
     return D.flight().energy
 
 
-def bottom_thrust():
-    """Constant thrust over the extension that restores E_ref at lift-off (8)."""
-    return (design_energy() - stance_energy()) / (D.l0 - D.d)
+#: m: the remaining stroke l0 - d is floored here in the thrust law (a guard, not physics).  Over the
+#: last STROKE_FLOOR of stroke the thrust falls linearly to zero, so the lift-off energy misses E_ref by
+#: at most f STROKE_FLOOR / 2 (< 1e-7 J at f < 2 kN); it keeps the law finite if the integrator
+#: evaluates it at, or just past, d = l0.
+STROKE_FLOOR = 1e-10
+
+
+def regulated_thrust():
+    """Thrust of the energy regulation (8) in extension, re-solved continuously.
+
+    f = (E_ref - E)/(l0 - d) is the constant thrust that, with no further joint
+    work, restores E_ref exactly at lift-off (E includes the spring, so the
+    spring's remaining work is in it).  Applied at every instant it is exact
+    with joint work too: with e = E_ref - E and u = l0 - d, dE/dt = f d' + P
+    (P = tau2 th2', the joint power) gives d(e/u)/dt = -P/u, so f stays
+    constant while the joint is at rest, changes only by the joint's work, and
+    e = f u -> 0 as u -> 0.  (Set once at the bottom and held, it misses E_ref by
+    the joint's work over the extension.)"""
+    u = D.l0 - D.d
+    # u itself, or STROKE_FLOOR within STROKE_FLOOR of lift-off; written as u + correction so that the
+    # branches hold no division (numpy evaluates every branch of a Piecewise)
+    stroke = u + sp.Piecewise((0, sp.Abs(u) >= STROKE_FLOOR), (STROKE_FLOOR - u, True))
+    return (design_energy() - stance_energy()) / stroke
 
 
 def flight_feedback(xbar):

@@ -5,16 +5,17 @@ Modes (one common state vector; a state a mode does not use has zero derivative)
 * 0 ``flight_up``   ballistic, before the apex (touch-down not yet armed)
 * 1 ``flight_down`` ballistic, after the apex
 * 2 ``compression`` stance, spring shortening, no thrust
-* 3 ``extension``   stance, spring lengthening, constant thrust (8)
+* 3 ``extension``   stance, spring lengthening, thrust of the energy regulation (8)
 
 Events: ``apex`` (ydot = 0), ``touchdown`` (toe height 0, plastic, angular
-momentum about the toe conserved, Eq. (5)), ``bottom`` (d' = 0, thrust set),
+momentum about the toe conserved, Eq. (5)), ``bottom`` (d' = 0, thrust on),
 ``liftoff`` (d = l0, Eq. (3)) and a terminal ``fall`` (|th1| past 60 deg).
 Splitting flight and stance at the apex and the bottom keeps every armed
 indicator strictly positive right after every reset.
 """
 from __future__ import annotations
 
+from dataclasses import replace
 from functools import lru_cache
 
 import sympy as sp
@@ -123,7 +124,7 @@ def liftoff_reset() -> dict:
     return {
         D.x: x_lo, D.y: y_lo, D.dx: dx_lo, D.dy: dy_lo, D.d: D.l0, D.dd: 0,
         C.t_ph: t, C.th2_D: D.th2, C.th2_amp: C.flight_feedback(xbar),
-        C.T_ph: C.sigma_f * 2 * dy_lo / D.g, C.f_thr: 0, in_stance: 0, hops: hops + 1,
+        C.T_ph: C.sigma_f * 2 * dy_lo / D.g, C.extending: 0, in_stance: 0, hops: hops + 1,
     }
 
 
@@ -136,7 +137,7 @@ def touchdown_reset() -> dict:
     return {
         D.d: D.l0, D.dth1: dth1_p, D.dd: dd_p, toe_x: D.x - D.r_c0 * sp.sin(D.th1),
         C.t_ph: t, C.th2_D: D.th2, C.th2_amp: C.stance_feedback(xs),
-        C.T_ph: C.sigma_s * C.stance_duration(dd_p), C.f_thr: 0, in_stance: 1,
+        C.T_ph: C.sigma_s * C.stance_duration(dd_p), C.extending: 0, in_stance: 1,
     }
 
 
@@ -149,26 +150,25 @@ def toe_height_flight():
 def build_model() -> HybridModel:
     accel = C.joint_acceleration(t)
     st, fl = D.stance(), D.flight()
-    st_f = st.rhs.subs(D.f, C.f_thr)
-    st_thr = type(st)(st.q, st.dq, st.mass, st_f, st.kinetic, st.potential, st.generalized_force)
-    st_free = type(st)(st.q, st.dq, st.mass, st.rhs.subs(D.f, 0), st.kinetic, st.potential, st.generalized_force)
+    thrust = C.regulated_thrust()
     flows = {FLIGHT_UP: _flow(fl, accel), FLIGHT_DOWN: _flow(fl, accel),
-             COMPRESSION: _flow(st_free, accel), EXTENSION: _flow(st_thr, accel)}
+             COMPRESSION: _flow(replace(st, rhs=st.rhs.subs(D.f, 0)), accel),
+             EXTENSION: _flow(replace(st, rhs=st.rhs.subs(D.f, thrust)), accel)}
     fall_ind = sp.cos(D.th1) - sp.cos(FALL_ANGLE)
     events = [
         Event("apex", D.dy, modes=(FLIGHT_UP,), next_mode=FLIGHT_DOWN, description="top of flight: arms touch-down"),
         Event("touchdown", toe_height_flight(), touchdown_reset(), modes=(FLIGHT_DOWN,), next_mode=COMPRESSION,
               description="toe reaches the ground, Eq. (5)"),
-        Event("bottom", -D.dd, {C.f_thr: C.bottom_thrust()}, modes=(COMPRESSION,), next_mode=EXTENSION,
-              description="maximum compression: thrust of the energy regulation (8) set"),
+        Event("bottom", -D.dd, {C.extending: 1}, modes=(COMPRESSION,), next_mode=EXTENSION,
+              description="maximum compression: the thrust of the energy regulation (8) starts"),
         Event("liftoff", D.l0 - D.d, liftoff_reset(), modes=(EXTENSION,), next_mode=FLIGHT_UP,
               description="spring back at its limit l0, Eq. (3)"),
         Event("fall", fall_ind, {fallen: 1}, terminal=True, description="|th1| past 60 deg"),
     ]
-    # outputs: COM, energy, joint torque, reference
+    # outputs: COM, energy, joint torque, thrust, reference
     pos_s, _ = D.com_from_stance()
     s = in_stance
-    tau_s = _joint_torque(st_thr, accel)
+    tau_s = _joint_torque(st, accel)  # f left free: zero in compression, the law in extension
     tau_f = _joint_torque(fl, accel)
     outputs = [
         Output("com_x", sp.Symbol("com_x"), "m", "COM x", s * (toe_x + pos_s[0]) + (1 - s) * D.x),
@@ -176,7 +176,9 @@ def build_model() -> HybridModel:
         Output("energy", sp.Symbol("energy"), "J", "mechanical energy (kinetic + gravity + spring)",
                s * C.stance_energy() + (1 - s) * C.flight_energy()),
         Output("tau2", sp.Symbol("tau2_out"), "N m", "joint torque of the computed-torque law",
-               s * tau_s.subs(D.f, C.f_thr) + (1 - s) * tau_f),
+               s * tau_s.subs(D.f, C.extending * thrust) + (1 - s) * tau_f),
+        Output("thrust", sp.Symbol("thrust_out"), "N", "leg thrust of the energy regulation (8), zero outside extension",
+               C.extending * thrust),
         Output("th2_ref", sp.Symbol("th2_ref"), "rad", "upper-body reference (7)", C.th2_reference(t)[0]),
     ]
     states = [
@@ -198,7 +200,7 @@ def build_model() -> HybridModel:
         Discrete("th2_start", C.th2_D, "rad", "D of (7): th2 at the start of the phase", 0.0),
         Discrete("th2_delta", C.th2_amp, "rad", "Delta theta_2 of the current phase (Sec. 4 feedback)", 0.0),
         Discrete("T_phase", C.T_ph, "s", "duration of the swing of (7)", 0.1),
-        Discrete("f_thrust", C.f_thr, "N", "leg thrust of the energy regulation (8)", 0.0),
+        Discrete("extending", C.extending, "", "1 from the bottom of stance to lift-off (thrust of (8) on)", 0.0),
         Discrete("hops", hops, "", "number of lift-offs", 0.0),
         Discrete("fallen", fallen, "", "1 after a fall", 0.0),
     ]
