@@ -112,8 +112,8 @@ print("lift-off COM velocity (3):", list(D.liftoff_com_velocity()))
 # Four modes share one state vector $[x, y, \theta_1, \theta_2, d, \dot x, \dot y, \dot\theta_1, \dot\theta_2, \dot d]$
 # (unused states have zero derivative).  Flight and stance are split at the apex and at maximum
 # compression so that every armed indicator is strictly positive after each reset.  The controller's
-# memory (phase start time, $D$ and $\Delta\theta_2$ of (7), the swing duration, the thrust) are discrete
-# variables updated in the resets.
+# memory (phase start time, $D$ and $\Delta\theta_2$ of (7), the swing duration, whether the thrust is on)
+# are discrete variables updated in the resets.
 
 # %%
 model = H.build_model()
@@ -121,7 +121,28 @@ print(model.modes)
 for ev in model.events:
     print(f"{ev.name:10s} modes {ev.modes} -> {ev.next_mode}: indicator {ev.indicator}")
 print("upper-body reference (7):", C.th2_reference(sp.Symbol("t"))[0])
-print("thrust of (8) at the bottom:", sp.Symbol("f"), "= (E_ref - E)/(l0 - d)")
+
+# %% [markdown]
+# **The energy regulation (8).**  The paper compensates "the energy loss during stance phase", and
+# "the vertical velocity is constrained by total energy control".  We regulate the full mechanical energy
+# at lift-off to $E_{ref} = M g r_c + M\dot d_0^2/2$ (choice `energy_regulation`, which also says why
+# lift-off and not the apex).  From maximum compression on, the thrust is re-solved at every instant as
+# the constant force that would restore $E_{ref}$ over the remaining stroke $u = l_0 - d$:
+# $f = (E_{ref} - E)/u$.  With $e = E_{ref} - E$, the energy balance above gives $\dot e = -f\dot d - P$
+# ($P = \tau_2\dot\theta_2$, the joint power) and $\dot u = -\dot d$, so the thrust changes only by the
+# joint's work, $\dot f = -P/u$: it is constant while the torso is at rest (and then equal to the thrust
+# one would set once at the bottom), and $e = f u \to 0$ at lift-off whatever the torso does.  A thrust set
+# once at the bottom and held misses $E_{ref}$ by the joint's work during extension.
+
+# %%
+tt, P = sp.symbols("t P")
+e_, u_ = sp.Function("e")(tt), sp.Function("u")(tt)
+f_law = e_ / u_
+df = sp.diff(f_law, tt).subs(e_.diff(tt), -f_law * (-u_.diff(tt)) - P)  # e' = -f d' - P, d' = -u'
+assert sp.simplify(df + P / u_) == 0
+u_test = sp.Rational(1, 100)  # away from lift-off the model's law is (E_ref - E)/(l0 - d) exactly
+assert sp.simplify((C.regulated_thrust() * u_test - (C.design_energy() - C.stance_energy())).subs(D.d, D.l0 - u_test)) == 0
+print("thrust of (8) in extension: f = (E_ref - E)/(l0 - d), df/dt = -P/(l0 - d)")
 
 # %% [markdown]
 # ## 4. Mapping matrices (9)-(13)
@@ -251,6 +272,29 @@ for gait in G.GAITS:
     assert abs(r["empirical_rate"] - r["rho"]) < 0.1  # the perturbed run contracts at the Jacobian's rate
     print("          sensitivity of rho to sigma_s (choice swing_duration):",
           {k: round(v["rho"], 3) for k, v in r["sensitivity_sigma_s"].items()})
+
+# %% [markdown]
+# The energy regulation reaches its target in every gait: the energy just before each lift-off of a
+# perturbed run, against $E_{ref}$, and the largest joint power during extension, whose work the thrust
+# compensated as it was done (tests/test_hopper_energy.py checks the same with the energy computed by hand):
+
+# %%
+from gaitlab.hopper.poincare import FullHopper
+
+for gait in G.GAITS:
+    r = read_json(f"results/hopper/{FIG_OF_GAIT[gait]}_{gait}.json")
+    fh = FullHopper(r["params"])
+    pv = dict(zip(fh.model.p, fh.p))
+    E_ref = float(C.design_energy().subs(pv))
+    tr = fh.simulate_hops(np.array(r["z_star"]) + np.array(cfg["simulation"]["perturbation"]), 6, dt_out=1e-4)
+    onames = [o.name for o in fh.model.outputs]
+    out = lambda t_, x_, d_, name: fh.sim.num.outputs(t_, x_, d_, fh.p)[onames.index(name)]  # noqa: E731
+    miss = [out(e.t, e.x_minus, e.d_minus, "energy") - E_ref for e in tr.events if e.name == "liftoff"]
+    ext = np.nonzero(tr.mode == H.EXTENSION)[0]
+    power = [out(tr.t[i], tr.x[i], tr.d[i], "tau2") * tr.x[i, fh.names.index("dth2")] for i in ext]
+    print(f"{gait:8s} max |E_lo - E_ref| = {max(map(abs, miss)):.1e} J over {len(miss)} lift-offs; "
+          f"largest joint power during extension {max(map(abs, power)):.2f} W")
+    assert max(map(abs, miss)) < 1e-5
 
 # %% [markdown]
 # ![Fig. 4](../../figures/hopper/fig4_hold.png)
