@@ -4,11 +4,12 @@
   held at D + Delta after tau = T; tracked by a computed-torque law
   th2dd = th2dd_ref + kd (th2d_ref - th2d) + kp (th2_ref - th2)  (the joint torque
   that realizes it is an output);
-* energy regulation (8): from the bottom of stance to lift-off the thrust is
-  re-solved at every instant as the constant force that would bring the energy
-  E to E_ref at d = l0 over the remaining stroke, f = (E_ref - E)/(l0 - d), so
-  the joint's work during extension is compensated as it is done and the
-  lift-off energy is E_ref (see :func:`regulated_thrust`);
+* energy regulation (8): from the bottom of stance to lift-off the thrust is the
+  constant force that would bring the energy E to E_ref at d = l0 over the
+  remaining stroke, f = (E_ref - E)/(l0 - d), re-solved continuously: set so
+  at the bottom, then carried as a state with f' = -P/(l0 - d) (P the joint
+  power), so the joint's work during extension is compensated as it is done
+  and the lift-off energy is E_ref (see :func:`thrust_rate`);
 * per-hop discrete feedback (Sec. 4): at lift-off Delta_f = K_f (xbar_f + c_f),
   at touch-down Delta_s = K_s (x_s^- + c_s).
 """
@@ -20,7 +21,6 @@ from . import dynamics as D
 
 # discrete variables of the controller
 t_ph, th2_D, th2_amp, T_ph = sp.symbols("t_phase th2_start th2_delta T_phase", real=True)
-extending = sp.Symbol("extending", real=True)  # 1 from the bottom of stance to lift-off
 kp, kd = sp.symbols("kp kd", positive=True)
 sigma_f, sigma_s = sp.symbols("sigma_f sigma_s", positive=True)
 dd0 = sp.Symbol("dd0", positive=True)
@@ -68,29 +68,37 @@ def flight_energy():
     return D.flight().energy
 
 
-#: m: the remaining stroke l0 - d is floored here in the thrust law (a guard, not physics).  Over the
-#: last STROKE_FLOOR of stroke the thrust falls linearly to zero, so the lift-off energy misses E_ref by
-#: at most f STROKE_FLOOR / 2 (< 1e-7 J at f < 2 kN); it keeps the law finite if the integrator
-#: evaluates it at, or just past, d = l0.
+def bottom_thrust():
+    """The thrust at maximum compression: the constant force over the remaining stroke that restores
+    E_ref at lift-off (E includes the spring, so the spring's remaining work is in it)."""
+    return (design_energy() - stance_energy()) / (D.l0 - D.d)
+
+
+#: m: the remaining stroke l0 - d is floored here in the thrust rate (a guard, not physics): it keeps
+#: f' finite if the integrator evaluates it at, or just past, d = l0; the energy it can cost is the
+#: joint's work over the last STROKE_FLOOR of stroke, i.e. nothing measurable (the joint is at rest
+#: at lift-off, choice swing_duration).
 STROKE_FLOOR = 1e-10
 
 
-def regulated_thrust():
-    """Thrust of the energy regulation (8) in extension, re-solved continuously.
+def thrust_rate(joint_power):
+    """f' in extension that keeps f = (E_ref - E)/(l0 - d) at every instant.
 
-    f = (E_ref - E)/(l0 - d) is the constant thrust that, with no further joint
-    work, restores E_ref exactly at lift-off (E includes the spring, so the
-    spring's remaining work is in it).  Applied at every instant it is exact
-    with joint work too: with e = E_ref - E and u = l0 - d, dE/dt = f d' + P
-    (P = tau2 th2', the joint power) gives d(e/u)/dt = -P/u, so f stays
-    constant while the joint is at rest, changes only by the joint's work, and
-    e = f u -> 0 as u -> 0.  (Set once at the bottom and held, it misses E_ref by
-    the joint's work over the extension.)"""
+    With e = E_ref - E and u = l0 - d: dE/dt = f d' + P (P = tau2 th2', the
+    joint power; the spring and gravity are in E) and u' = -d', so
+    d(e/u)/dt = (-(f d' + P) u + e d')/u^2 = -P/u when f = e/u.  Integrating
+    f' = -P/u from the bottom thrust therefore keeps f = e/u, and the lift-off
+    energy is E_ref exactly: integrating the thrust work by parts,
+    int f d' dt = f_b u_b - int P dt, which cancels the joint's work.  The
+    thrust is constant while the joint is at rest (then it is the thrust one
+    would set once at the bottom) and changes only by the joint's work.  Carried
+    as a state rather than evaluated as (E_ref - E)/(l0 - d), whose dependence
+    on d' would make the flow stiff (a gain ~ d'/(l0 - d)) as the stroke closes."""
     u = D.l0 - D.d
     # u itself, or STROKE_FLOOR within STROKE_FLOOR of lift-off; written as u + correction so that the
     # branches hold no division (numpy evaluates every branch of a Piecewise)
     stroke = u + sp.Piecewise((0, sp.Abs(u) >= STROKE_FLOOR), (STROKE_FLOOR - u, True))
-    return (design_energy() - stance_energy()) / stroke
+    return -joint_power / stroke
 
 
 def flight_feedback(xbar):

@@ -83,14 +83,16 @@ def _implicit_rows(lag, joint_row, accel):
     return mass, rhs
 
 
-def _flow(lag, accel) -> Flow:
-    """10x10 implicit flow: identity for positions, the phase's Lagrange rows
-    for its own velocities, zero derivative for the states it does not use."""
+def _flow(lag, accel, thrust_rate=0) -> Flow:
+    """11x11 implicit flow: identity for positions, the phase's Lagrange rows
+    for its own velocities, zero derivative for the states it does not use,
+    and the thrust's rate (the energy regulation, nonzero in extension only)."""
     n = len(Q)
     joint_row = lag.q.index(D.th2)
     mass_p, rhs_p = _implicit_rows(lag, joint_row, accel)
-    mass = sp.eye(2 * n)
-    rhs = sp.zeros(2 * n, 1)
+    mass = sp.eye(2 * n + 1)
+    rhs = sp.zeros(2 * n + 1, 1)
+    rhs[2 * n] = thrust_rate
     used = [Q.index(q) for q in lag.q]
     for k in range(n):
         rhs[k] = DQ[k] if k in used else 0
@@ -124,7 +126,7 @@ def liftoff_reset() -> dict:
     return {
         D.x: x_lo, D.y: y_lo, D.dx: dx_lo, D.dy: dy_lo, D.d: D.l0, D.dd: 0,
         C.t_ph: t, C.th2_D: D.th2, C.th2_amp: C.flight_feedback(xbar),
-        C.T_ph: C.sigma_f * 2 * dy_lo / D.g, C.extending: 0, in_stance: 0, hops: hops + 1,
+        C.T_ph: C.sigma_f * 2 * dy_lo / D.g, D.f: 0, in_stance: 0, hops: hops + 1,
     }
 
 
@@ -137,7 +139,7 @@ def touchdown_reset() -> dict:
     return {
         D.d: D.l0, D.dth1: dth1_p, D.dd: dd_p, toe_x: D.x - D.r_c0 * sp.sin(D.th1),
         C.t_ph: t, C.th2_D: D.th2, C.th2_amp: C.stance_feedback(xs),
-        C.T_ph: C.sigma_s * C.stance_duration(dd_p), C.extending: 0, in_stance: 1,
+        C.T_ph: C.sigma_s * C.stance_duration(dd_p), D.f: 0, in_stance: 1,
     }
 
 
@@ -150,16 +152,18 @@ def toe_height_flight():
 def build_model() -> HybridModel:
     accel = C.joint_acceleration(t)
     st, fl = D.stance(), D.flight()
-    thrust = C.regulated_thrust()
+    # the thrust f is a state: zero outside extension (reset at touch-down and lift-off), set at the
+    # bottom, then f' = -P/(l0 - d) with P the power of the computed joint torque (energy regulation (8))
+    tau_s = _joint_torque(st, accel)
     flows = {FLIGHT_UP: _flow(fl, accel), FLIGHT_DOWN: _flow(fl, accel),
              COMPRESSION: _flow(replace(st, rhs=st.rhs.subs(D.f, 0)), accel),
-             EXTENSION: _flow(replace(st, rhs=st.rhs.subs(D.f, thrust)), accel)}
+             EXTENSION: _flow(st, accel, C.thrust_rate(tau_s * D.dth2))}
     fall_ind = sp.cos(D.th1) - sp.cos(FALL_ANGLE)
     events = [
         Event("apex", D.dy, modes=(FLIGHT_UP,), next_mode=FLIGHT_DOWN, description="top of flight: arms touch-down"),
         Event("touchdown", toe_height_flight(), touchdown_reset(), modes=(FLIGHT_DOWN,), next_mode=COMPRESSION,
               description="toe reaches the ground, Eq. (5)"),
-        Event("bottom", -D.dd, {C.extending: 1}, modes=(COMPRESSION,), next_mode=EXTENSION,
+        Event("bottom", -D.dd, {D.f: C.bottom_thrust()}, modes=(COMPRESSION,), next_mode=EXTENSION,
               description="maximum compression: the thrust of the energy regulation (8) starts"),
         Event("liftoff", D.l0 - D.d, liftoff_reset(), modes=(EXTENSION,), next_mode=FLIGHT_UP,
               description="spring back at its limit l0, Eq. (3)"),
@@ -168,7 +172,6 @@ def build_model() -> HybridModel:
     # outputs: COM, energy, joint torque, thrust, reference
     pos_s, _ = D.com_from_stance()
     s = in_stance
-    tau_s = _joint_torque(st, accel)  # f left free: zero in compression, the law in extension
     tau_f = _joint_torque(fl, accel)
     outputs = [
         Output("com_x", sp.Symbol("com_x"), "m", "COM x", s * (toe_x + pos_s[0]) + (1 - s) * D.x),
@@ -176,9 +179,7 @@ def build_model() -> HybridModel:
         Output("energy", sp.Symbol("energy"), "J", "mechanical energy (kinetic + gravity + spring)",
                s * C.stance_energy() + (1 - s) * C.flight_energy()),
         Output("tau2", sp.Symbol("tau2_out"), "N m", "joint torque of the computed-torque law",
-               s * tau_s.subs(D.f, C.extending * thrust) + (1 - s) * tau_f),
-        Output("thrust", sp.Symbol("thrust_out"), "N", "leg thrust of the energy regulation (8), zero outside extension",
-               C.extending * thrust),
+               s * tau_s + (1 - s) * tau_f),
         Output("th2_ref", sp.Symbol("th2_ref"), "rad", "upper-body reference (7)", C.th2_reference(t)[0]),
     ]
     states = [
@@ -192,6 +193,7 @@ def build_model() -> HybridModel:
         State("dth1", D.dth1, "rad/s", "leg angular velocity", 0.0),
         State("dth2", D.dth2, "rad/s", "joint angular velocity", 0.0),
         State("dd", D.dd, "m/s", "spring length rate", 0.0),
+        State("f", D.f, "N", "leg thrust of the energy regulation (8): zero outside extension", 0.0),
     ]
     discretes = [
         Discrete("toe_x", toe_x, "m", "toe position of the current stance", 0.0),
@@ -200,7 +202,6 @@ def build_model() -> HybridModel:
         Discrete("th2_start", C.th2_D, "rad", "D of (7): th2 at the start of the phase", 0.0),
         Discrete("th2_delta", C.th2_amp, "rad", "Delta theta_2 of the current phase (Sec. 4 feedback)", 0.0),
         Discrete("T_phase", C.T_ph, "s", "duration of the swing of (7)", 0.1),
-        Discrete("extending", C.extending, "", "1 from the bottom of stance to lift-off (thrust of (8) on)", 0.0),
         Discrete("hops", hops, "", "number of lift-offs", 0.0),
         Discrete("fallen", fallen, "", "1 after a fall", 0.0),
     ]
