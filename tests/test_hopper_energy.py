@@ -13,9 +13,9 @@ from gaitlab.hopper import model as H
 from gaitlab.hopper.analysis import full_params, published_gait
 from gaitlab.hopper.gaits import GAITS
 
-#: J: the regulation's stated tolerance at the simulator's default tolerances (rtol 1e-11); the
-#: thrust's stroke floor contributes < 1e-7 J (controller.STROKE_FLOOR)
-TOL_ENERGY = 1e-5
+#: J: the regulation's stated tolerance (choice energy_regulation) at the simulator's default
+#: tolerances (rtol 1e-11, about 1e-10 J measured); a thrust set once at the bottom misses by up to 2 J here
+TOL_ENERGY = 1e-8
 DD0 = 0.9  # m/s: a design speed near those of the gaits' fixed points (Table 2 / inverse problem)
 HOPS = 8
 DT = 2e-5  # s: sampling of the trajectory for the work integrals
@@ -77,8 +77,8 @@ def _extensions(tr):
 
 
 def _work(model, sim, p, tr, i0, i1):
-    """Joint work and thrust work over samples i0..i1 (trapezoid), with the outputs tau2 and thrust
-    evaluated with the extension's discretes (the bottom sample belongs to compression)."""
+    """Joint work and thrust work over samples i0..i1 (trapezoid), with the output tau2 evaluated with
+    the extension's discretes (the bottom sample belongs to compression); the thrust is the state f."""
     on = [o.name for o in model.outputs]
     d = tr.d[i0 + 1]
     o = np.array([sim.num.outputs(tr.t[i], tr.x[i], d, p) for i in range(i0, i1 + 1)])
@@ -86,8 +86,10 @@ def _work(model, sim, p, tr, i0, i1):
     names = [s.name for s in model.states]
     t = tr.t[i0:i1 + 1]
     joint = np.trapezoid(o[:, on.index("tau2")] * xs[:, names.index("dth2")], t)
-    thrust = np.trapezoid(o[:, on.index("thrust")] * xs[:, names.index("dd")], t)
-    return joint, thrust, o[:, on.index("thrust")], o[:, on.index("energy")]
+    f = xs[:, names.index("f")].copy()
+    f[0] = tr.x[i0 + 1, names.index("f")]  # at the bottom sample f is still 0: the reset sets it
+    thrust = np.trapezoid(f * xs[:, names.index("dd")], t)
+    return joint, thrust, f, o[:, on.index("energy")]
 
 
 @pytest.mark.parametrize("gait", GAITS)
@@ -111,8 +113,7 @@ def test_joint_work_in_extension_is_compensated(cfg, gait):
     model, sim, p, tr = _run(cfg, gait)
     worst_joint = 0.0
     for i0, i1 in _extensions(tr):
-        # up to the sample before lift-off: at lift-off the stroke is within the floor of the law
-        joint, thrust, _, E = _work(model, sim, p, tr, i0, i1 - 1)
+        joint, thrust, _, E = _work(model, sim, p, tr, i0, i1)
         worst_joint = max(worst_joint, abs(joint))
         assert E[-1] - E[0] == pytest.approx(joint + thrust, abs=2e-3)
     assert worst_joint > 0.05  # J: far above the regulation's tolerance
@@ -132,9 +133,6 @@ def test_thrust_is_constant_while_the_joint_is_at_rest(cfg):
         joint, _, f, E = _work(model, sim, p, tr, i0, i1)
         assert abs(joint) < 1e-12
         f_bottom = (E_ref - E[0]) / (pl["l0"] - tr.x[i0, names.index("d")])
-        # the law divides E_ref - E by the stroke: in the last millimetre it magnifies the integrator's
-        # energy error (1e-9 J / 1e-7 m = 0.01 N) and at lift-off it is floored; compare before that
-        stroke = pl["l0"] - tr.x[i0:i1 + 1, names.index("d")]
-        assert np.max(np.abs(f[stroke > 1e-3] - f_bottom)) < 1e-6 * max(abs(f_bottom), 1.0)
+        assert np.max(np.abs(f - f_bottom)) < 1e-9 * max(abs(f_bottom), 1.0)
         f_bottoms.append(f_bottom)
     assert max(np.abs(f_bottoms)) > 10.0  # N: a real correction (the start's energy, the touch-down loss)

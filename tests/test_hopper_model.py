@@ -65,7 +65,7 @@ def test_touchdown_conserves_angular_momentum_about_toe():
     for _ in range(5):
         th1 = rng.uniform(-0.3, 0.3)
         x = np.array([0.3, RC0 * np.cos(th1), th1, rng.uniform(-0.4, 0.4), 0.291,
-                      rng.uniform(-1, 1), -rng.uniform(0.5, 2), rng.uniform(-2, 2), rng.uniform(-1, 1), 0.0])
+                      rng.uniform(-1, 1), -rng.uniform(0.5, 2), rng.uniform(-2, 2), rng.uniform(-1, 1), 0.0, 0.0])
         d = np.array([v.start for v in model.discretes])
         xp, dp = num.reset(i, 1.0, x, d, p)
         toe = dp[[v.name for v in model.discretes].index("toe_x")]
@@ -83,7 +83,7 @@ def test_touchdown_loses_energy_and_liftoff_keeps_it():
     names = [o.name for o in model.outputs]
     iE = names.index("energy")
     d0 = np.array([v.start for v in model.discretes])
-    x = np.array([0.0, RC0 * np.cos(0.1), 0.1, 0.2, 0.291, 0.6, -1.4, -0.5, 0.0, 0.0])
+    x = np.array([0.0, RC0 * np.cos(0.1), 0.1, 0.2, 0.291, 0.6, -1.4, -0.5, 0.0, 0.0, 0.0])
     xp, dp = num.reset(model.event_index("touchdown"), 0.0, x, d0, p)
     E_before = num.outputs(0.0, x, d0, p)[iE]
     E_after = num.outputs(0.0, xp, dp, p)[iE]
