@@ -7,9 +7,10 @@
 * energy regulation (8): from the bottom of stance to lift-off the thrust is the
   constant force that would bring the energy E to E_ref at d = l0 over the
   remaining stroke, f = (E_ref - E)/(l0 - d), re-solved continuously: set so
-  at the bottom, then carried as a state with f' = -P/(l0 - d) (P the joint
-  power), so the joint's work during extension is compensated as it is done
-  and the lift-off energy is E_ref (see :func:`thrust_rate`);
+  at the bottom (f_b), then corrected by the state c = int P/(l0 - d) dt (P the
+  joint power), f = f_b - c, so the joint's work during extension is
+  compensated as it is done and the lift-off energy is E_ref (see
+  :func:`correction_rate`);
 * per-hop discrete feedback (Sec. 4): at lift-off Delta_f = K_f (xbar_f + c_f),
   at touch-down Delta_s = K_s (x_s^- + c_s).
 """
@@ -21,6 +22,9 @@ from . import dynamics as D
 
 # discrete variables of the controller
 t_ph, th2_D, th2_amp, T_ph = sp.symbols("t_phase th2_start th2_delta T_phase", real=True)
+f_thr = sp.Symbol("f_thrust", real=True)  # f_b: the thrust set at the bottom
+# state: the thrust's correction for the joint's work since the bottom
+f_corr = sp.Symbol("thrust_correction", real=True)
 kp, kd = sp.symbols("kp kd", positive=True)
 sigma_f, sigma_s = sp.symbols("sigma_f sigma_s", positive=True)
 dd0 = sp.Symbol("dd0", positive=True)
@@ -81,8 +85,13 @@ def bottom_thrust():
 STROKE_FLOOR = 1e-10
 
 
-def thrust_rate(joint_power):
-    """f' in extension that keeps f = (E_ref - E)/(l0 - d) at every instant.
+def thrust():
+    """The thrust in extension: the bottom's f_b less the correction c (both zero outside extension)."""
+    return f_thr - f_corr
+
+
+def correction_rate(joint_power):
+    """c' = -f' in extension, the rate that keeps f = f_b - c = (E_ref - E)/(l0 - d) at every instant.
 
     With e = E_ref - E and u = l0 - d: dE/dt = f d' + P (P = tau2 th2', the
     joint power; the spring and gravity are in E) and u' = -d', so
@@ -91,14 +100,17 @@ def thrust_rate(joint_power):
     energy is E_ref exactly: integrating the thrust work by parts,
     int f d' dt = f_b u_b - int P dt, which cancels the joint's work.  The
     thrust is constant while the joint is at rest (then it is the thrust one
-    would set once at the bottom) and changes only by the joint's work.  Carried
-    as a state rather than evaluated as (E_ref - E)/(l0 - d), whose dependence
-    on d' would make the flow stiff (a gain ~ d'/(l0 - d)) as the stroke closes."""
+    would set once at the bottom) and changes only by the joint's work.  The
+    correction is integrated rather than f evaluated as (E_ref - E)/(l0 - d),
+    whose dependence on d' would make the flow stiff (a gain ~ d'/(l0 - d)) as
+    the stroke closes; and it is a state of its own, zero at the bottom, so that
+    it carries only its own integration error (f_b, like any (E_ref - E)/(l0 - d),
+    magnifies the error of E by 1/(l0 - d))."""
     u = D.l0 - D.d
     # u itself, or STROKE_FLOOR within STROKE_FLOOR of lift-off; written as u + correction so that the
     # branches hold no division (numpy evaluates every branch of a Piecewise)
     stroke = u + sp.Piecewise((0, sp.Abs(u) >= STROKE_FLOOR), (STROKE_FLOOR - u, True))
-    return -joint_power / stroke
+    return joint_power / stroke
 
 
 def flight_feedback(xbar):

@@ -83,16 +83,16 @@ def _implicit_rows(lag, joint_row, accel):
     return mass, rhs
 
 
-def _flow(lag, accel, thrust_rate=0) -> Flow:
+def _flow(lag, accel, correction_rate=0) -> Flow:
     """11x11 implicit flow: identity for positions, the phase's Lagrange rows
     for its own velocities, zero derivative for the states it does not use,
-    and the thrust's rate (the energy regulation, nonzero in extension only)."""
+    and the rate of the thrust's correction (energy regulation, extension only)."""
     n = len(Q)
     joint_row = lag.q.index(D.th2)
     mass_p, rhs_p = _implicit_rows(lag, joint_row, accel)
     mass = sp.eye(2 * n + 1)
     rhs = sp.zeros(2 * n + 1, 1)
-    rhs[2 * n] = thrust_rate
+    rhs[2 * n] = correction_rate
     used = [Q.index(q) for q in lag.q]
     for k in range(n):
         rhs[k] = DQ[k] if k in used else 0
@@ -126,7 +126,7 @@ def liftoff_reset() -> dict:
     return {
         D.x: x_lo, D.y: y_lo, D.dx: dx_lo, D.dy: dy_lo, D.d: D.l0, D.dd: 0,
         C.t_ph: t, C.th2_D: D.th2, C.th2_amp: C.flight_feedback(xbar),
-        C.T_ph: C.sigma_f * 2 * dy_lo / D.g, D.f: 0, in_stance: 0, hops: hops + 1,
+        C.T_ph: C.sigma_f * 2 * dy_lo / D.g, C.f_thr: 0, C.f_corr: 0, in_stance: 0, hops: hops + 1,
     }
 
 
@@ -139,7 +139,7 @@ def touchdown_reset() -> dict:
     return {
         D.d: D.l0, D.dth1: dth1_p, D.dd: dd_p, toe_x: D.x - D.r_c0 * sp.sin(D.th1),
         C.t_ph: t, C.th2_D: D.th2, C.th2_amp: C.stance_feedback(xs),
-        C.T_ph: C.sigma_s * C.stance_duration(dd_p), D.f: 0, in_stance: 1,
+        C.T_ph: C.sigma_s * C.stance_duration(dd_p), C.f_thr: 0, C.f_corr: 0, in_stance: 1,
     }
 
 
@@ -152,18 +152,19 @@ def toe_height_flight():
 def build_model() -> HybridModel:
     accel = C.joint_acceleration(t)
     st, fl = D.stance(), D.flight()
-    # the thrust f is a state: zero outside extension (reset at touch-down and lift-off), set at the
-    # bottom, then f' = -P/(l0 - d) with P the power of the computed joint torque (energy regulation (8))
-    tau_s = _joint_torque(st, accel)
+    # energy regulation (8): the thrust f_b - c, f_b set at the bottom, the state c integrating
+    # P/(l0 - d) with P the power of the computed joint torque; both zero outside extension
+    thrust = C.thrust()
+    tau_s = _joint_torque(st, accel).subs(D.f, thrust)
     flows = {FLIGHT_UP: _flow(fl, accel), FLIGHT_DOWN: _flow(fl, accel),
              COMPRESSION: _flow(replace(st, rhs=st.rhs.subs(D.f, 0)), accel),
-             EXTENSION: _flow(st, accel, C.thrust_rate(tau_s * D.dth2))}
+             EXTENSION: _flow(replace(st, rhs=st.rhs.subs(D.f, thrust)), accel, C.correction_rate(tau_s * D.dth2))}
     fall_ind = sp.cos(D.th1) - sp.cos(FALL_ANGLE)
     events = [
         Event("apex", D.dy, modes=(FLIGHT_UP,), next_mode=FLIGHT_DOWN, description="top of flight: arms touch-down"),
         Event("touchdown", toe_height_flight(), touchdown_reset(), modes=(FLIGHT_DOWN,), next_mode=COMPRESSION,
               description="toe reaches the ground, Eq. (5)"),
-        Event("bottom", -D.dd, {D.f: C.bottom_thrust()}, modes=(COMPRESSION,), next_mode=EXTENSION,
+        Event("bottom", -D.dd, {C.f_thr: C.bottom_thrust(), C.f_corr: 0}, modes=(COMPRESSION,), next_mode=EXTENSION,
               description="maximum compression: the thrust of the energy regulation (8) starts"),
         Event("liftoff", D.l0 - D.d, liftoff_reset(), modes=(EXTENSION,), next_mode=FLIGHT_UP,
               description="spring back at its limit l0, Eq. (3)"),
@@ -180,6 +181,8 @@ def build_model() -> HybridModel:
                s * C.stance_energy() + (1 - s) * C.flight_energy()),
         Output("tau2", sp.Symbol("tau2_out"), "N m", "joint torque of the computed-torque law",
                s * tau_s + (1 - s) * tau_f),
+        Output("thrust", sp.Symbol("thrust_out"), "N", "leg thrust of the energy regulation (8), f_thrust - "
+               "thrust_correction; zero outside extension", thrust),
         Output("th2_ref", sp.Symbol("th2_ref"), "rad", "upper-body reference (7)", C.th2_reference(t)[0]),
     ]
     states = [
@@ -193,7 +196,8 @@ def build_model() -> HybridModel:
         State("dth1", D.dth1, "rad/s", "leg angular velocity", 0.0),
         State("dth2", D.dth2, "rad/s", "joint angular velocity", 0.0),
         State("dd", D.dd, "m/s", "spring length rate", 0.0),
-        State("f", D.f, "N", "leg thrust of the energy regulation (8): zero outside extension", 0.0),
+        State("thrust_correction", C.f_corr, "N", "the thrust's correction for the joint's work since the bottom, "
+              "int P/(l0 - d) dt (energy regulation (8)); zero outside extension", 0.0),
     ]
     discretes = [
         Discrete("toe_x", toe_x, "m", "toe position of the current stance", 0.0),
@@ -202,6 +206,7 @@ def build_model() -> HybridModel:
         Discrete("th2_start", C.th2_D, "rad", "D of (7): th2 at the start of the phase", 0.0),
         Discrete("th2_delta", C.th2_amp, "rad", "Delta theta_2 of the current phase (Sec. 4 feedback)", 0.0),
         Discrete("T_phase", C.T_ph, "s", "duration of the swing of (7)", 0.1),
+        Discrete("f_thrust", C.f_thr, "N", "thrust set at the bottom, (E_ref - E)/(l0 - d) there (8); zero outside extension", 0.0),
         Discrete("hops", hops, "", "number of lift-offs", 0.0),
         Discrete("fallen", fallen, "", "1 after a fall", 0.0),
     ]
