@@ -109,11 +109,12 @@ print("lift-off COM velocity (3):", list(D.liftoff_com_velocity()))
 # %% [markdown]
 # ## 3. The closed loop as one HybridModel
 #
-# Four modes share one state vector $[x, y, \theta_1, \theta_2, d, \dot x, \dot y, \dot\theta_1, \dot\theta_2, \dot d, f]$
+# Four modes share one state vector $[x, y, \theta_1, \theta_2, d, \dot x, \dot y, \dot\theta_1, \dot\theta_2, \dot d, c]$
 # (unused states have zero derivative).  Flight and stance are split at the apex and at maximum
 # compression so that every armed indicator is strictly positive after each reset.  The controller's
 # memory (phase start time, $D$ and $\Delta\theta_2$ of (7), the swing duration) are discrete variables
-# updated in the resets; the thrust $f$ of the energy regulation is an eleventh, first-order state.
+# updated in the resets, with the thrust set at the bottom; the thrust's correction $c$ (below) is an
+# eleventh, first-order state.
 
 # %%
 model = H.build_model()
@@ -132,9 +133,10 @@ print("upper-body reference (7):", C.th2_reference(sp.Symbol("t"))[0])
 # ($P = \tau_2\dot\theta_2$, the joint power) and $\dot u = -\dot d$, so the thrust changes only by the
 # joint's work, $\dot f = -P/u$: it is constant while the torso is at rest (and then equal to the thrust
 # one would set once at the bottom), and $e = f u \to 0$ at lift-off whatever the torso does.  The model
-# therefore sets $f$ at the bottom and integrates it as a state with $\dot f = -P/u$ (evaluating
-# $(E_{ref} - E)/u$ instead would make the flow stiff as $u \to 0$: $E$ depends on $\dot d$).  A thrust set
-# once at the bottom and held misses $E_{ref}$ by the joint's work during extension.
+# therefore sets $f_b = (E_{ref} - E)/u$ at the bottom and applies $f = f_b - c$, the correction $c$ a state
+# with $c = 0$ at the bottom and $\dot c = P/u$ (evaluating $(E_{ref} - E)/u$ all along instead would make the
+# flow stiff as $u \to 0$: $E$ depends on $\dot d$).  A thrust set once at the bottom and held (the correction
+# left out) misses $E_{ref}$ by the joint's work during extension.
 
 # %%
 tt, P = sp.symbols("t P")
@@ -142,9 +144,9 @@ e_, u_ = sp.Function("e")(tt), sp.Function("u")(tt)
 f_law = e_ / u_
 df = sp.diff(f_law, tt).subs(e_.diff(tt), -f_law * (-u_.diff(tt)) - P)  # e' = -f d' - P, d' = -u'
 assert sp.simplify(df + P / u_) == 0
-u_test = sp.Rational(1, 100)  # the model's f' = -P/(l0 - d) (away from its floor at lift-off)
-assert sp.simplify(C.thrust_rate(P).subs(D.d, D.l0 - u_test) + P / u_test) == 0
-print("thrust of (8): f =", C.bottom_thrust(), "at the bottom, then df/dt = -P/(l0 - d)")
+u_test = sp.Rational(1, 100)  # the model's c' = P/(l0 - d) (away from its floor at lift-off)
+assert sp.simplify(C.correction_rate(P).subs(D.d, D.l0 - u_test) - P / u_test) == 0
+print("thrust of (8): f =", C.thrust(), "with f_thrust = (E_ref - E)/(l0 - d) at the bottom and dc/dt = P/(l0 - d)")
 
 # %% [markdown]
 # ## 4. Mapping matrices (9)-(13)

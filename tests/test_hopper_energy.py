@@ -77,8 +77,8 @@ def _extensions(tr):
 
 
 def _work(model, sim, p, tr, i0, i1):
-    """Joint work and thrust work over samples i0..i1 (trapezoid), with the output tau2 evaluated with
-    the extension's discretes (the bottom sample belongs to compression); the thrust is the state f."""
+    """Joint work and thrust work over samples i0..i1 (trapezoid), with the outputs tau2 and thrust
+    evaluated with the extension's discretes (the bottom sample belongs to compression)."""
     on = [o.name for o in model.outputs]
     d = tr.d[i0 + 1]
     o = np.array([sim.num.outputs(tr.t[i], tr.x[i], d, p) for i in range(i0, i1 + 1)])
@@ -86,8 +86,7 @@ def _work(model, sim, p, tr, i0, i1):
     names = [s.name for s in model.states]
     t = tr.t[i0:i1 + 1]
     joint = np.trapezoid(o[:, on.index("tau2")] * xs[:, names.index("dth2")], t)
-    f = xs[:, names.index("f")].copy()
-    f[0] = tr.x[i0 + 1, names.index("f")]  # at the bottom sample f is still 0: the reset sets it
+    f = o[:, on.index("thrust")]
     thrust = np.trapezoid(f * xs[:, names.index("dd")], t)
     return joint, thrust, f, o[:, on.index("energy")]
 
