@@ -53,8 +53,10 @@ def test_full_model_inside_the_measured_basin_converges_and_outside_fails():
     assert np.allclose(fh.return_map(z_star), z_star, atol=1e-8)
     scale = B.section_scales(Plant(), 1.5)
     full = B.FullReturnMap(fh, 1e-8, 1e-10)
-    J = B.jacobian(full, z_star)
-    assert np.allclose(J, fh.jacobian(z_star), atol=1e-4)  # the restarted return map, at the fixed point
+    # the restarted return map, at the fixed point, against FullHopper's (both at the simulator's
+    # default tolerances: at the sweep's rtol 1e-8 the differences h = 1e-6 carry ~1e-4 of noise)
+    J = B.jacobian(B.FullReturnMap(fh, 1e-11, 1e-12), z_star)
+    assert np.allclose(J, fh.jacobian(z_star), atol=1e-6)
     lyap = B.Lyapunov.of(J, scale)
     assert lyap is not None
     e = np.array([scale[0], 0.0, 0.0, 0.0])

@@ -23,7 +23,7 @@ def test_gamma_sf_factorizes_the_liftoff_map():
     d0 = np.array([v.start for v in model.discretes])
     for _ in range(5):
         th1, dth1, th2, dd = rng.uniform([-0.3, -1, -0.5, 0.5], [0.3, 1, 0.5, 2])
-        x = np.zeros(10)
+        x = np.zeros(len(model.states))
         x[[2, 3, 4, 7, 9]] = th1, th2, PL.l0, dth1, dd
         xp, _ = num.reset(model.event_index("liftoff"), 0.0, x, d0, p)
         ours = xp[[2, 7, 3, 5, 6]]
@@ -37,7 +37,7 @@ def test_gamma_fs_against_touchdown_map():
     d0 = np.array([v.start for v in model.discretes])
     for _ in range(5):
         th1, dth1, th2, dx, dy = rng.uniform([-0.3, -1, -0.5, -1, -2], [0.3, 1, 0.5, 1, -0.5])
-        x = np.zeros(10)
+        x = np.zeros(len(model.states))
         x[[1, 2, 3, 4, 5, 6, 7]] = PL.r_c * np.cos(th1), th1, th2, PL.l0, dx, dy, dth1
         xp, _ = num.reset(model.event_index("touchdown"), 0.0, x, d0, p)
         assert np.allclose(gamma_fs(PL, th1) @ [th1, dth1, th2, dx, dy], xp[[2, 7, 3, 9]], atol=1e-13)

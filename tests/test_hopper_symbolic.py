@@ -75,7 +75,7 @@ def test_registry_and_invalid_parameter():
 def test_unused_states_have_zero_derivative():
     model = H.build_model()
     num = NumericModel(model)
-    x = np.array([0.1, 0.7, 0.1, 0.2, 0.28, 0.3, -1.0, 0.5, 0.1, -0.5])
+    x = np.array([0.1, 0.7, 0.1, 0.2, 0.28, 0.3, -1.0, 0.5, 0.1, -0.5, 0.0])
     d = np.array([v.start for v in model.discretes])
     p = np.array(model.parameter_vector())
     names = [s.name for s in model.states]
@@ -85,6 +85,8 @@ def test_unused_states_have_zero_derivative():
     for mode in H.FLIGHT_MODES:
         f = num.rhs(mode, 0.0, x, d, p)
         assert f[names.index("d")] == 0 and f[names.index("dd")] == 0
+    for mode in (*H.FLIGHT_MODES, H.COMPRESSION):  # the thrust's correction integrates in extension only
+        assert num.rhs(mode, 0.0, x, d, p)[names.index("thrust_correction")] == 0
 
 
 def test_config_error_names_key_and_range(tmp_path):
