@@ -300,6 +300,12 @@ for gait in G.GAITS:
           f"largest joint power during extension {max(map(abs, power)):.2f} W")
     assert max(map(abs, miss)) < 1e-8  # J (choice energy_regulation)
 
+# %%
+rho = {g: read_json(f"results/hopper/{FIG_OF_GAIT[g]}_{g}.json")["rho"] for g in G.GAITS}
+print("rho(J):", {g: round(v, 3) for g, v in rho.items()}, " slowest:", max(rho, key=rho.get),
+      " every gait converges:", all(v < 1 for v in rho.values()))
+assert max(rho, key=rho.get) == "mirror" and all(v < 1 for v in rho.values())  # the verdicts below
+
 # %% [markdown]
 # ![Fig. 4](../../figures/hopper/fig4_hold.png)
 # ![Fig. 5](../../figures/hopper/fig5_mirror.png)
@@ -308,12 +314,14 @@ for gait in G.GAITS:
 #
 # **Verdicts.**  Hold hops in place with the torso inclined at the fixed $\theta_2$ and converges fast;
 # double and upright hop forward, non-symmetrically (torso), and converge; upright converges faster
-# than mirror and double (the paper's "fast").  Mirror hops forward symmetrically ($\theta_2^{lo} = -\theta_2^{td}$),
-# and is the slowest of the four as the paper says, but with the published gain it does not converge
-# in the full model: $\rho(J)$ is slightly above 1 (a slowly growing oscillation), although the linear maps
-# predict convergence; this holds for every stance swing duration we tried (sigma_s 0.85-1, printed above;
-# the flight swing duration cannot matter: angular momentum is conserved in flight).  The linear $\rho(\bar A_{fix})$ (the paper's measure) is a poor predictor of the
-# full model's contraction; the Jacobian of the state-dependent hop map is a better one.
+# than mirror and double (the paper's "fast").  Mirror hops forward symmetrically ($\theta_2^{lo} = -\theta_2^{td}$)
+# and converges with the published gain, the slowest of the four as the paper says ($\rho(J)$ close to 1);
+# this holds for every stance swing duration we tried (sigma_s 0.85-1, printed above; the flight swing
+# duration cannot matter: angular momentum is conserved in flight).  Being so close to 1, the mirror verdict
+# is the one that depends on the energy regulation reaching its target: with a thrust set once at the
+# bottom (the rejected reading of choice `energy_regulation`) the lift-off energy falls short by the torso's
+# work in extension and the mirror gait does not converge.  The linear $\rho(\bar A_{fix})$ (the paper's measure)
+# is a poor predictor of the full model's contraction; the Jacobian of the state-dependent hop map is a better one.
 
 # %% [markdown]
 # ## 8. Range of convergence (Sec. 6: "the linear Poincaré map by approximation ... has narrow range of convergence")
