@@ -1,13 +1,9 @@
 # Compass-gait biped (Anstensrud, "2-D Passive Compass Biped Walker", NTNU 2013).
-# Physical parameters: Table 1 (Sec. 7.1); slopes and searches: Secs. 7.2-7.5.
+# Slopes, searches and simulations: Secs. 7.2-7.5.  The physical parameters (Table 1), the
+# stable-gait start and the perturbation (7.7) are the model's, declared once with units,
+# ranges and sources in src/gaitlab/biped/parameters.yaml; a run that changes one writes it
+# here, e.g. `parameters: {m: {value: 5.5, unit: kg}}` or `perturbation: [...]`.
 biped:
-  parameters:
-    m:   {value: 5.0,  unit: kg,   source: "Table 1 (m1 = m2 = 5.0)"}
-    mH:  {value: 10.0, unit: kg,   source: "Table 1"}
-    a:   {value: 0.5,  unit: m,    source: "Table 1 (hip to leg centre of mass)"}
-    b:   {value: 0.5,  unit: m,    source: "Table 1 (leg centre of mass to foot)"}
-    g:   {value: 9.81, unit: m/s2, source: "Table 1"}
-    psi: {value: 0.05235987755982988, unit: rad, source: "Sec. 7.2: 3.00 deg"}
   slopes_deg:
     stable: 3.0        # Sec. 7.2
     bifurcation: 5.0   # Sec. 7.4
@@ -18,7 +14,6 @@ biped:
     unstable_selector: 1                  # (7.8)
     tolerance: 1.0e-10                    # target residual of our default search
     fminsearch: {TolFun: 1.0e-10, TolX: 1.0e-4}  # Sec. 5.4 (TolX: MATLAB's default)
-  perturbation: [0.01, 0.01, 0.01, 0.01]  # (7.7), added to q(0) and dq(0)
   simulation:
     steps: 40            # heel strikes simulated for Figs. 7.2-7.7, 7.10-7.11
     steps_bifurcation: 120  # Figs. 7.12-7.14, from the symmetric gait plus the perturbation (7.7)
@@ -28,14 +23,6 @@ biped:
     psi_deg_min: 0.25
     psi_deg_max: 6.0
     n: 24
-  # the stable gait at psi = 3 deg: computed once by our default search
-  # (Newton on Problem 1's residuals from (7.2), selector 2, residual 2.8e-14);
-  # tests/test_biped_gaits.py::test_config_gait_is_fixed_point re-checks it.
-  stable_gait:
-    provenance: "gaitlab.biped.search.newton(Problem1(Table 1, psi = 3 deg, selector 2), [0.20, -1.0], tol=1e-13, broyden=False)"
-    psi: 0.05235987755982988
-    x_plus: [0.21866880293900814, -0.32338855805866795, -1.092383589883602, -0.37737394890716597]
-    step_period: 0.7343463911586997
   choices:
     - id: biped.heel_strike_indicator
       text: "The heel-strike event's indicator is max(q1 + q2 + 2 psi, q1 - q2) instead of H of (3.31): the same downward crossings on the non-trivial root with the swing foot in front, but strictly positive (2(a + psi)) right after the relabelling, so FMI importers see the next strike; the guard (q2 - q1) - |q1 + q2 + 2 psi| > 0 rejects the legs passing."

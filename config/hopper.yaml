@@ -1,18 +1,11 @@
 # SLIP hopper with an upper body: H. Lee and J. Oh, "Hopping system control with
 # an approximated dynamics model and upper-body motion", JMST 29(11) 4891-4900, 2015.
-# Table 1 and the published inputs of Table 2 / Sec. 5.1, with units and sources;
-# every input the paper leaves unspecified is listed under `choices`.
+# The published inputs of Table 2 / Sec. 5.1 and the simulation inputs; every input the
+# paper leaves unspecified is listed under `choices`.  The plant (Table 1) and controller
+# parameters are the model's, declared once with units, ranges and sources in
+# src/gaitlab/hopper/parameters.yaml; a run overrides one here, e.g.
+# `plant: {K: {value: 9000, unit: N/m}}` or `controller: {kp: {value: 300, unit: 1/s^2}}`.
 hopper:
-  plant:
-    m1: {value: 4.09, unit: kg, source: "Table 1 (leg mass)"}
-    m2: {value: 12.3, unit: kg, source: "Table 1 (torso mass)"}
-    J1: {value: 0.103, unit: kg m^2, source: "Table 1 (leg inertia)"}
-    J2: {value: 0.101, unit: kg m^2, source: "Table 1 (torso inertia)"}
-    l0: {value: 0.291, unit: m, source: "Table 1 (spring length; OCR '0.29 lm')"}
-    l1: {value: 0.424, unit: m, source: "Table 1 (leg length)"}
-    K: {value: 8000.0, unit: N/m, source: "Table 1 (spring constant)"}
-    g: {value: 9.8, unit: m/s^2, source: "Table 1"}
-    dd0: {value: 1.5, unit: m/s, source: "Table 1 (radial velocity at touch-down)"}
   published_inputs:            # the gains of Sec. 5.1 and Table 2 (inputs of the table)
     c_f: {value: [0.0, 0.0, -0.1, 0.0], source: "Sec. 5.1 'c_f = [0 0 -0.1]' (4th entry 0: choice c_f_length)"}
     c_s: {value: [0.0, 0.0, 0.0, 0.0], source: "Sec. 5.1"}
@@ -21,11 +14,6 @@ hopper:
       mirror: {K_s: [0.0, 0.0, -2.0, 0.0], K_f: [2.74, 0.55, -0.19, 1.55]}
       double: {K_s: [0.0, 0.0, -3.0, 0.0], K_f: [2.18, 0.95, -0.24, 0.74]}
       upright: {K_s: [0.0, 0.0, -1.0, 0.0], K_f: [2.85, 0.60, 0.0, 1.02]}
-  controller:
-    kp: {value: 400.0, unit: 1/s^2, source: "choice joint_tracking"}
-    kd: {value: 40.0, unit: 1/s, source: "choice joint_tracking"}
-    sigma_f: {value: 0.9, unit: "1", source: "choice swing_duration"}
-    sigma_s: {value: 0.95, unit: "1", source: "choice swing_duration"}
   simulation:
     hops: 30                   # hops simulated per gait (Figs. 4-7)
     perturbation: [0.005, 0.0, 0.02, 0.0]   # added to the fixed point z* = [th1, th1d, th2, dd] at lift-off

@@ -1,20 +1,17 @@
 # Bouncing rod: Miyamoto, Sano, Ikemata, Maruyama, Fujimoto,
 # "A Study of Bouncing Rod Dynamics Aiming at Passive Running".
 # Every physical value with its unit and source; every input the paper leaves
-# unspecified is listed under `choices` and reported.
+# unspecified is listed under `choices` and reported.  The running bar of the
+# treadmill experiment (Sec. III-A, e = 0.001 of Sec. IV-C) and g are the model's
+# defaults, declared once in src/gaitlab/rod/parameters.yaml; a run overrides them
+# here (`running_bar: {e: {value: 0.01, unit: "1"}}`, `g: {value: 9.8, unit: m/s^2}`).
 rod:
   experimental_bar:            # the glass-fibre pole-vault bar of the basic experiment
     M: {value: 0.78, unit: kg, source: "Sec. II-A"}
     I: {value: 0.2424, unit: kg m^2, source: "Sec. II-A (about the centre of gravity)"}
     L: {value: 1.93, unit: m, source: "Sec. II-A"}
     e: {value: 0.44, unit: "1", source: "Sec. II-C (simple collision experiment)"}
-  running_bar:                 # the shortened, weighted bar of the treadmill experiment
-    M: {value: 0.46, unit: kg, source: "Sec. III-A"}
-    I: {value: 0.0125, unit: kg m^2, source: "Sec. III-A"}
-    L: {value: 0.57, unit: m, source: "Sec. III-A"}
-    e: {value: 0.001, unit: "1", source: "Sec. IV-C (assumed for Fig. 7; rebound 'very small', Sec. III-A)"}
   slope: {value: 18.5, unit: deg, source: "Sec. III-B (best slope angle of the experiment)"}
-  g: {value: 9.81, unit: m/s^2, source: "choice: not stated in the paper"}
   fig2:                        # one hinged movement of the experimental bar on level ground
     theta_minus_deg: -30.0     # posture before the collision (backward inclining, Sec. II-A)
     vertical_speed: -1.0       # m/s before the collision

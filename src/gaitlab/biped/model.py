@@ -24,12 +24,11 @@ rocks has stopped walking).  Both are terminal and set ``fallen``.
 """
 from __future__ import annotations
 
-from pathlib import Path
-
 import sympy as sp
-import yaml
 
-from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, Parameter, State, t
+from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, State, t
+from ..core.params import build as declared_parameters
+from ..core.params import data as model_data
 from . import dynamics as dyn
 from .impact import impact_matrix_momentum
 
@@ -39,35 +38,14 @@ n_steps, t_strike, step_period, fallen = sp.symbols("n_steps t_last_strike step_
 #: a walker with no heel strike for this long (s) has stopped: the ``stall`` event
 MAX_STEP_TIME = 5.0
 
-CONFIG_PATH = Path(__file__).resolve().parents[3] / "config" / "biped.yaml"
-
-#: Table 1 of the thesis, with the valid range of each parameter
-#: name -> (unit, description, valid range); the values come from config/biped.yaml
-PARAMETERS = {
-    "m": ("kg", "mass of each leg, m1 = m2 (Table 1)", dict(min=0.0, min_open=True, max=1e4)),
-    "mH": ("kg", "hip mass (Table 1)", dict(min=0.0, min_open=True, max=1e4)),
-    "a": ("m", "hip to the leg's centre of mass (Table 1)", dict(min=0.0, min_open=True, max=100.0)),
-    "b": ("m", "leg's centre of mass to its foot (Table 1)", dict(min=0.0, min_open=True, max=100.0)),
-    "psi": ("rad", "slope angle (Sec. 7.2: 3 deg)", dict(min=0.0, min_open=True, max=1.5707963267948966, max_open=True)),
-    "g": ("m/s2", "gravitational acceleration (Table 1)", dict(min=0.0, min_open=True, max=1e3)),
-}
-
-
-def load_config(path: Path | str | None = None) -> dict:
-    """The ``biped`` section of config/biped.yaml."""
-    path = Path(path) if path is not None else CONFIG_PATH
-    with open(path) as fh:
-        return yaml.safe_load(fh)["biped"]
-
-
-def stable_gait_start(cfg: dict | None = None) -> list[float]:
+def stable_gait_start() -> list[float]:
     """Post-impact state [q1, q2, dq1, dq2] of the stable gait at the default slope.
 
-    Computed by :mod:`gaitlab.biped.search` and stored in config with its
-    provenance (``stable_gait``); tests check that it is a fixed point.
+    Computed by :mod:`gaitlab.biped.search` and stored with its provenance in
+    the package data (biped/parameters.yaml, ``data.stable_gait``); tests check
+    that it is a fixed point.
     """
-    cfg = cfg if cfg is not None else load_config()
-    return [float(v) for v in cfg["stable_gait"]["x_plus"]]
+    return [float(v) for v in model_data(__package__)["stable_gait"]["x_plus"]]
 
 
 def heel_strike_indicator() -> sp.Expr:
@@ -97,10 +75,8 @@ def build_model() -> HybridModel:
                  description="the hip reaches the slope: the walker has fallen; the model freezes")
     stall = Event(name="stall", indicator=t_strike + MAX_STEP_TIME - t, reset={fallen: 2}, terminal=True,
                   description=f"no heel strike within {MAX_STEP_TIME} s of the last: the walker has stopped")
-    cfg = load_config()
-    start = stable_gait_start(cfg)
-    params = [Parameter(name, getattr(dyn, name), unit, desc, float(cfg["parameters"][name]["value"]), **rng)
-              for name, (unit, desc, rng) in PARAMETERS.items()]
+    start = stable_gait_start()
+    params = declared_parameters(__package__, {name: getattr(dyn, name) for name in ("m", "mH", "a", "b", "psi", "g")})
     return HybridModel(
         name="Biped",
         description="Passive compass-gait biped on a slope (Anstensrud 2013, NTNU)",
@@ -136,7 +112,7 @@ def fmu_scenario(perturbed: bool = False) -> dict:
     model = build_model()
     start = {s.name: s.start for s in model.states}
     if perturbed:
-        eps = load_config()["perturbation"]
+        eps = model_data(__package__)["perturbation"]
         start = {k: v + e for (k, v), e in zip(start.items(), eps)}
     return dict(
         start=start,

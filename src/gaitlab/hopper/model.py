@@ -20,6 +20,8 @@ from functools import lru_cache
 import sympy as sp
 
 from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, Parameter, State, t
+from ..core.params import build as declared_parameters
+from ..core.params import defaults as declared_defaults
 from . import controller as C
 from . import dynamics as D
 
@@ -36,40 +38,16 @@ in_stance = sp.Symbol("in_stance", real=True)
 hops = sp.Symbol("hops", real=True)
 fallen = sp.Symbol("fallen", real=True)
 
-#: physical parameters: name -> (default, unit, min, description); Table 1
-PHYSICAL = {
-    "m1": (4.09, "kg", "leg mass"),
-    "m2": (12.3, "kg", "torso mass"),
-    "J1": (0.103, "kg m2", "leg inertia about its COM"),
-    "J2": (0.101, "kg m2", "torso inertia about its COM (the hip)"),
-    "l0": (0.291, "m", "spring rest length = leg length limit"),
-    "l1": (0.424, "m", "leg body length"),
-    "K": (8000.0, "N/m", "spring constant"),
-    "g": (9.8, "m/s2", "gravity"),
-    "dd0": (1.5, "m/s", "design radial touch-down speed of a vertical hop (sets E_ref, Eq. (8))"),
-}
+#: default parameter values, declared (with units, ranges and sources) in hopper/parameters.yaml
+DEFAULTS = declared_defaults(__package__)
 FALL_ANGLE = 1.0471975511965976  # 60 deg: |th1| beyond it is a fall
 
 
 def _parameters() -> list[Parameter]:
-    syms = {"m1": D.m1, "m2": D.m2, "J1": D.J1, "J2": D.J2, "l0": D.l0, "l1": D.l1, "K": D.K, "g": D.g, "dd0": C.dd0}
-    out = [Parameter(n, syms[n], unit=u, description=desc, default=v, min=0.0, min_open=True)
-           for n, (v, u, desc) in PHYSICAL.items()]
-    gains = [(C.K_f, "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd]", "rad per unit"),
-             (C.c_f, "flight reference c_f (14)", ""),
-             (C.K_s, "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd]", "rad per unit"),
-             (C.c_s, "stance reference c_s (14)", "")]
-    for syms_, text, unit in gains:
-        for i, s in enumerate(syms_):
-            out.append(Parameter(str(s), s, unit=unit, description=f"{text}, entry {i + 1}", default=0.0,
-                                 min=-100.0, max=100.0))
-    out += [
-        Parameter("kp", C.kp, "1/s2", "joint tracking stiffness of the computed-torque law", 400.0, 0.0, 1e6, True),
-        Parameter("kd", C.kd, "1/s", "joint tracking damping of the computed-torque law", 40.0, 0.0, 1e4, True),
-        Parameter("sigma_f", C.sigma_f, "", "flight swing duration as a fraction of 2 ydot_lo / g", 0.9, 0.0, 1.0, True),
-        Parameter("sigma_s", C.sigma_s, "", "stance swing duration as a fraction of t_s of (9)", 0.95, 0.0, 1.0, True),
-    ]
-    return out
+    syms = {"m1": D.m1, "m2": D.m2, "J1": D.J1, "J2": D.J2, "l0": D.l0, "l1": D.l1, "K": D.K, "g": D.g, "dd0": C.dd0,
+            "kp": C.kp, "kd": C.kd, "sigma_f": C.sigma_f, "sigma_s": C.sigma_s}
+    syms.update({str(s): s for s in (*C.K_f, *C.c_f, *C.K_s, *C.c_s)})
+    return declared_parameters(__package__, syms)
 
 
 def _implicit_rows(lag, joint_row, accel):
@@ -184,7 +162,7 @@ def build_model() -> HybridModel:
         State("y", D.y, "m", "COM height in flight (frozen in stance)", float(default_apex_height())),
         State("th1", D.th1, "rad", "leg angle from the vertical, clockwise", 0.0),
         State("th2", D.th2, "rad", "joint angle torso-leg, clockwise", 0.0),
-        State("d", D.d, "m", "spring length (locked at l0 in flight)", PHYSICAL["l0"][0]),
+        State("d", D.d, "m", "spring length (locked at l0 in flight)", DEFAULTS["l0"]),
         State("dx", D.dx, "m/s", "COM x velocity in flight", 0.0),
         State("dy", D.dy, "m/s", "COM vertical velocity in flight", 0.0),
         State("dth1", D.dth1, "rad/s", "leg angular velocity", 0.0),
@@ -211,11 +189,11 @@ def build_model() -> HybridModel:
     )
 
 
-def default_apex_height(dd0: float = PHYSICAL["dd0"][0]) -> float:
+def default_apex_height(dd0: float = DEFAULTS["dd0"]) -> float:
     """COM height at the apex of a vertical hop with touch-down speed dd0 (Table 1)."""
-    g = PHYSICAL["g"][0]
-    rc = float(D.r_c0.subs({D.m1: PHYSICAL["m1"][0], D.m2: PHYSICAL["m2"][0], D.l0: PHYSICAL["l0"][0],
-                            D.l1: PHYSICAL["l1"][0]}))
+    g = DEFAULTS["g"]
+    rc = float(D.r_c0.subs({D.m1: DEFAULTS["m1"], D.m2: DEFAULTS["m2"], D.l0: DEFAULTS["l0"],
+                            D.l1: DEFAULTS["l1"]}))
     return rc + dd0**2 / (2 * g)
 
 

@@ -24,6 +24,7 @@ from functools import lru_cache
 import sympy as sp
 
 from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, Parameter, State, t
+from ..core.params import build as declared_parameters
 
 # coordinates and velocities
 x, y, theta = sp.symbols("x y theta", real=True)
@@ -155,16 +156,8 @@ def potential_energy() -> sp.Expr:
 
 
 def parameters() -> list[Parameter]:
-    """Defaults: the treadmill bar of Sec. III-A, e = 0.001 (Sec. IV-C), the 18.5 deg slope."""
-    return [
-        Parameter("M", M, "kg", "mass of the bar", 0.46, min=0.0, min_open=True, max=1e3),
-        Parameter("I", I, "kg.m2", "moment of inertia about the centre of mass", 0.0125, min=0.0, min_open=True, max=1e3),
-        Parameter("L", L, "m", "length of the bar (centre of mass at its middle)", 0.57, min=0.0, min_open=True, max=100.0),
-        Parameter("e", e, "1", "coefficient of restitution along the axis", 0.001, min=0.0, min_open=True, max=1.0, max_open=True),
-        Parameter("gamma", gamma, "rad", "slope angle (0: level ground)", 0.3228859116189522, min=0.0,
-                  max=1.5707963267948966, max_open=True),
-        Parameter("g", g, "m/s2", "gravitational acceleration", 9.81, min=0.0, min_open=True, max=100.0),
-    ]
+    """Declared in rod/parameters.yaml; defaults: the treadmill bar of Sec. III-A, e = 0.001 (Sec. IV-C), 18.5 deg."""
+    return declared_parameters(__package__, {"M": M, "I": I, "L": L, "e": e, "gamma": gamma, "g": g})
 
 
 _STATES = [
