@@ -16,6 +16,8 @@ import sympy as sp
 
 from gaitlab.biped import dynamics as dyn
 from gaitlab.biped import impact
+from gaitlab.biped.fast import PARAM_NAMES
+from gaitlab.models import spec
 
 sp.init_printing()
 pts = dyn.points()
@@ -88,7 +90,7 @@ Mx, E
 # impulse pushes out of the slope, and kinetic energy is lost.
 
 # %%
-p_num = (5.0, 10.0, 0.5, 0.5, 9.81, np.radians(3.0))
+p_num = spec("biped").parameter_values(PARAM_NAMES)  # Table 1, psi = 3 deg (biped/parameters.yaml)
 rng = np.random.default_rng(0)
 normal = np.array([np.sin(p_num[-1]), np.cos(p_num[-1])])
 for _ in range(5):

@@ -6,16 +6,15 @@
 # (3.7) become $\alpha_i\ddot\theta + \beta_i\dot\theta^2 + \gamma_i = 0$ (4.4)–(4.5).
 
 # %%
-import math
-
 import numpy as np
 import sympy as sp
 
 from gaitlab.biped import dynamics as dyn
 from gaitlab.biped import reduced as red
-from gaitlab.biped.fast import Biped
+from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.gaitrel import Relations
 from gaitlab.biped.search import Problem1, Problem2, nelder_mead, newton
+from gaitlab.models import spec
 
 sp.init_printing()
 (a1, b1, g1), (a2, b2, g2) = red.alpha_beta_gamma()
@@ -46,7 +45,8 @@ mu
 # (linear in it).  The derived $f_0$ matches both the printed (5.19) and `f0.m` (C.3) at random points.
 
 # %%
-num = dict(zip((dyn.m, dyn.mH, dyn.a, dyn.b, dyn.g, dyn.psi), (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3))))
+p3 = spec("biped").parameter_values(PARAM_NAMES)  # Table 1, psi = 3 deg (biped/parameters.yaml)
+num = {getattr(dyn, name): v for name, v in zip(PARAM_NAMES, p3)}
 f0 = red.f0_expression().subs(num)
 rng = np.random.default_rng(1)
 for _ in range(4):
@@ -67,7 +67,7 @@ rel, printed = red.gait_relations(), red.printed_gait_relations()
 for k in (red.gf, red.gh):
     assert abs(float(rel[k].subs(pt)) - float(printed[k].subs(pt))) < 1e-12
 A, B, C = red.printed_quadratic()
-An, Bn, Cn = Relations(tuple(num.values())).quadratic(0.21, -1.1)
+An, Bn, Cn = Relations(p3).quadratic(0.21, -1.1)
 assert np.allclose([An, Bn, Cn], [float(x.subs(pt)) for x in (A, B, C)], rtol=1e-10)
 An, Bn, Cn
 
@@ -75,7 +75,6 @@ An, Bn, Cn
 # ## Problem 1: Nelder–Mead (the thesis' method) and Newton on the same residuals
 
 # %%
-p3 = tuple(num.values())
 nm = nelder_mead(Problem1(p3, 2), [0.20, -1.0])
 nw = newton(Problem1(p3, 2), [0.20, -1.0], tol=1e-10)
 for r in (nm, nw):

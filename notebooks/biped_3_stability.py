@@ -6,17 +6,16 @@
 # return map (finite differences; variational equations with the saltation matrix).
 
 # %%
-import math
-
 import numpy as np
 import sympy as sp
 
 from gaitlab.biped import reduced as red
 from gaitlab.biped import returnmap as rm
 from gaitlab.biped import transverse as tv
-from gaitlab.biped.fast import Biped
+from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.gaitrel import Relations
 from gaitlab.biped.search import Problem1, newton
+from gaitlab.models import spec
 
 sp.init_printing()
 
@@ -47,7 +46,7 @@ sp.count_ops(co["h_I"]), sp.count_ops(co["h_y"])
 
 # %%
 rng = np.random.default_rng(2)
-p_num = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3))
+p_num = spec("biped").parameter_values(PARAM_NAMES)  # Table 1, psi = 3 deg (biped/parameters.yaml)
 for _ in range(3):
     th, dth, ph, dph = rng.uniform(-.3, .3), rng.uniform(-1.5, -.5), rng.uniform(-.3, .3), rng.uniform(-1, 1)
     A = tv.A_entries(th, dth, 0.3, ph, dph, 0.7, -0.2, p_num)
@@ -59,7 +58,7 @@ for _ in range(3):
 # ## $\Xi$ (6.42) for the stable gait at 3°, and the return map's multipliers
 
 # %%
-p3 = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3))
+p3 = p_num
 res = newton(Problem1(p3, 2), [0.20, -1.0], tol=1e-11)
 gait = Relations(p3).gait(res.x[0], res.x[1], res.gait["d"])
 Xi, info = tv.xi_matrix(gait, p3)

@@ -129,9 +129,9 @@ for eq, (ours, theirs) in printed.items():
 # closed form; the difference is the $10^{-10}$ m contact clearance of the resets.
 
 # %%
-import yaml
+from gaitlab.core.config import load
 
-cfg = yaml.safe_load(open("config/rod.yaml"))["rod"]
+cfg = load("config/rod.yaml", "workflow/schemas/rod.schema.yaml", "rod")  # validated; the running bar is the model's default
 params = analysis.bar_params(cfg, "running_bar")
 res = analysis.fixed_point_analysis(params)
 print("closed form", res["closed_form"])

@@ -1,8 +1,6 @@
 """Biped: VHC relations (B.3-B.4), gait searches, periodicity, two stability methods (B.5-B.6)."""
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 import sympy as sp
@@ -11,13 +9,13 @@ from gaitlab.biped import dynamics as dyn
 from gaitlab.biped import reduced as red
 from gaitlab.biped import returnmap as rm
 from gaitlab.biped import transverse as tv
-from gaitlab.biped.fast import Biped
+from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.gaitrel import Relations
-from gaitlab.biped.model import load_config
 from gaitlab.biped.search import Problem1, Problem2, newton
+from gaitlab.models import spec
 
-P3 = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3.0))
-NUM = dict(zip((dyn.m, dyn.mH, dyn.a, dyn.b, dyn.g, dyn.psi), P3))
+P3 = spec("biped").parameter_values(PARAM_NAMES)  # Table 1 at psi = 3 deg, declared in biped/parameters.yaml
+NUM = {getattr(dyn, name): v for name, v in zip(PARAM_NAMES, P3)}
 
 
 @pytest.fixture(scope="module")
@@ -68,12 +66,12 @@ def test_velocity_map_5_8():
 
 
 def test_config_gait_is_fixed_point():
-    cfg = load_config()
-    x = np.array(cfg["stable_gait"]["x_plus"])
+    gait = spec("biped").data()["stable_gait"]
+    x = np.array(gait["x_plus"])
     step = Biped.default().step(x)
     assert step.ok
     np.testing.assert_allclose(step.x_plus, x, atol=1e-10)
-    assert step.T == pytest.approx(cfg["stable_gait"]["step_period"], abs=1e-10)
+    assert step.T == pytest.approx(gait["step_period"], abs=1e-10)
 
 
 def test_problem1_solution_is_periodic_in_full_simulation(stable):

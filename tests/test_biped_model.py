@@ -9,12 +9,13 @@ import sympy as sp
 
 from gaitlab.biped import dynamics as dyn
 from gaitlab.biped import impact
-from gaitlab.biped.fast import Biped
+from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.model import build_model, fmu_scenario, heel_strike_guard, heel_strike_indicator
 from gaitlab.core.simulate import Simulator
+from gaitlab.models import spec
 
-P_NUM = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3.0))
-SUBS = dict(zip((dyn.m, dyn.mH, dyn.a, dyn.b, dyn.g, dyn.psi), P_NUM))
+P_NUM = spec("biped").parameter_values(PARAM_NAMES)  # Table 1 at psi = 3 deg, declared in biped/parameters.yaml
+SUBS = {getattr(dyn, name): v for name, v in zip(PARAM_NAMES, P_NUM)}
 
 
 def _random_states(n, seed=1):
@@ -184,8 +185,8 @@ def test_config_out_of_range_names_key_value_and_range(tmp_path):
 
     from gaitlab.core.config import ConfigError, load
     cfg = yaml.safe_load(open("config/biped.yaml"))
-    cfg["biped"]["parameters"]["psi"]["value"] = 2.0
+    cfg["biped"]["parameters"] = {"psi": {"value": 2.0, "unit": "rad"}}
     path = tmp_path / "biped.yaml"
     path.write_text(yaml.safe_dump(cfg))
-    with pytest.raises(ConfigError, match=r"biped\.parameters\.psi\.value = 2\.0 is outside its valid range \(0, 1\.5707963267948966\)"):
+    with pytest.raises(ConfigError, match=r"biped\.parameters\.psi\.value = 2\.0 is outside its valid range \(0, 1\.5707963267948966\) rad"):
         load(path, "workflow/schemas/biped.schema.yaml", "biped")

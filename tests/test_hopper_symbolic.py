@@ -88,8 +88,8 @@ def test_unused_states_have_zero_derivative():
 
 
 def test_config_error_names_key_and_range(tmp_path):
-    text = open("config/hopper.yaml").read().replace("K: {value: 8000.0", "K: {value: -5.0")
+    text = open("config/hopper.yaml").read().replace("hopper:\n", "hopper:\n  plant: {K: {value: -5.0, unit: N/m}}\n", 1)
     bad = tmp_path / "hopper.yaml"
     bad.write_text(text)
-    with pytest.raises(ConfigError, match=r"hopper.plant.K.value = -5.0 is outside its valid range \(0, inf\)"):
+    with pytest.raises(ConfigError, match=r"hopper.plant.K.value = -5.0 is outside its valid range \(0, inf\) N/m"):
         load(bad, "workflow/schemas/hopper.schema.yaml", "hopper")

@@ -40,7 +40,7 @@ def test_bad_config_stops_the_pipeline_before_any_work(tmp_path):
     copy = clean_copy(tmp_path)
     cfg_path = copy / "config/rod.yaml"
     cfg = yaml.safe_load(cfg_path.read_text())
-    cfg["rod"]["running_bar"]["e"]["value"] = 1.2
+    cfg["rod"]["running_bar"] = {"e": {"value": 1.2, "unit": "1"}}
     cfg_path.write_text(yaml.safe_dump(cfg))
     proc = snakemake(copy, "--cores", "1", "rod_all", check=False)
     assert proc.returncode != 0

@@ -62,6 +62,10 @@ class ModelSpec:
     def parameter_defaults(self) -> dict[str, float]:
         return params.defaults(self.package)
 
+    def data(self) -> dict:
+        """The model's package data besides its parameters (``data:`` of parameters.yaml)."""
+        return params.data(self.package)
+
     def parameter_values(self, names, **overrides) -> tuple[float, ...]:
         """Default values ordered as ``names``, with range-checked overrides."""
         return params.vector(self.package, names, **overrides)

@@ -4,30 +4,35 @@ from __future__ import annotations
 import glob
 import os
 
-import yaml
+from .core.config import ConfigError, read, validate
+from .models import REGISTRY
 
-from .core.config import ConfigError, validate
+
+def workflow_models() -> list[str]:
+    """Registered models whose rules file exists (the Snakefile includes those)."""
+    return [name for name, spec in REGISTRY.items() if spec.rules_file().exists()]
+
+
+def report_papers() -> list[str]:
+    """Models in the report: registered, with rules and a claims file."""
+    return [name for name in workflow_models() if REGISTRY[name].claims_file().exists()]
 
 
 def load_model_configs(config: dict, snakemake_validate) -> dict:
-    """Every config/<model>.yaml whose rules are included, validated against
-    workflow/schemas/<model>.schema.yaml, first by gaitlab (messages that name
-    the key, the value and the valid range), then by Snakemake's ``validate``.
-    Runs before any rule: a value out of range stops the pipeline at once.
+    """Every registered model's config/<model>.yaml (models whose rules are included),
+    validated against workflow/schemas/<model>.schema.yaml, first by gaitlab
+    (messages that name the key, the value and the valid range; units converted,
+    declared defaults filled), then by Snakemake's ``validate``.  Runs before any
+    rule: a bad value stops the pipeline at once.
     """
-    for path in sorted(glob.glob("config/*.yaml")):
-        name = os.path.splitext(os.path.basename(path))[0]
-        if not os.path.exists(f"workflow/rules/{name}.smk"):
-            continue  # a model whose rules are not part of the workflow (yet)
-        schema = f"workflow/schemas/{name}.schema.yaml"
-        if not os.path.exists(schema):
+    for name in workflow_models():
+        spec = REGISTRY[name]
+        path, schema = spec.config_file(), spec.schema_file()
+        if not schema.exists():
             raise ConfigError(f"{path} has no schema {schema}")
-        data = yaml.safe_load(open(path)) or {}
-        if name not in data:
-            raise ConfigError(f"config file {path} has no top-level key {name!r}")
-        config.setdefault(name, data[name])
+        section = config[name] if name in config else read(path, name)
         try:
-            validate(config[name], schema, name)
+            config[name] = validate(section, schema, name)
         except ConfigError as exc:
             raise ConfigError(f"{path}: {exc}") from None
         snakemake_validate(config[name], os.path.abspath(schema))

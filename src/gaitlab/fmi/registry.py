@@ -1,52 +1,39 @@
 """Which models get FMUs, and their cross-check scenarios.
 
-A model name is a key of :data:`gaitlab.models.REGISTRY` (its module defines
-``fmu_scenario()``), or ``"ball"``, the FMU machinery's own test model
-(:mod:`gaitlab.fmi.examples`).
+Every model of :data:`gaitlab.models.REGISTRY` gets an FMU (its ``model.py``
+defines ``fmu_scenario()``); ``"ball"`` is the FMU machinery's own test model
+(:mod:`gaitlab.fmi.examples`), not a paper's.
 """
 from __future__ import annotations
 
-from importlib import import_module, util
+from importlib import import_module
 
 from ..core.hybrid import HybridModel
-from ..models import REGISTRY, get_model
+from ..models import REGISTRY, spec
 
-EXAMPLES = {"ball": "gaitlab.fmi.examples:build_model"}
-
-
-def _module(name: str) -> str:
-    table = {**REGISTRY, **EXAMPLES}
-    if name not in table:
-        raise KeyError(f"unknown model {name!r}; known models: {sorted(table)}")
-    return table[name].split(":")[0]
+EXAMPLES = {"ball": "gaitlab.fmi.examples"}
 
 
 def available_models() -> list[str]:
-    """Registered models that are ready for FMUs: their module exists and
-    defines ``fmu_scenario()`` (the biped and hopper arrive later)."""
-    out = []
-    for name, target in REGISTRY.items():
-        mod = target.split(":")[0]
-        try:
-            if util.find_spec(mod) is None:
-                continue
-        except ModuleNotFoundError:
-            continue
-        if hasattr(import_module(mod), "fmu_scenario"):
-            out.append(name)
-    return out
+    """The registered models, in registry order (each one is exported as an FMU)."""
+    return list(REGISTRY)
+
+
+def _module(name: str):
+    if name in EXAMPLES:
+        return import_module(EXAMPLES[name])
+    if name not in REGISTRY:
+        raise KeyError(f"unknown model {name!r}; known models: {', '.join([*EXAMPLES, *REGISTRY])}")
+    return spec(name).module()
 
 
 def load_model(name: str) -> HybridModel:
-    if name in EXAMPLES:
-        mod, func = EXAMPLES[name].split(":")
-        return getattr(import_module(mod), func)()
-    return get_model(name)
+    return _module(name).build_model()
 
 
 def scenario(name: str) -> dict:
     """dict(start=..., parameters=..., stop_time=..., min_events=...) of model ``name``."""
-    mod = import_module(_module(name))
+    mod = _module(name)
     if not hasattr(mod, "fmu_scenario"):
         raise AttributeError(f"model module {mod.__name__} defines no fmu_scenario()")
     sc = dict(mod.fmu_scenario())
