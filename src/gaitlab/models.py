@@ -32,6 +32,7 @@ class ModelSpec:
     title: str  #: the paper, one line (for --help and listings)
     notebooks: tuple[str, ...] = ()  #: stems of notebooks/<stem>.py, in reading order
     package: str = ""  #: the model's Python package; default ``gaitlab.<name>``
+    gait: str = ""  #: "module:function" finding its gait at parameter overrides (``gaitlab gait``)
 
     def __post_init__(self) -> None:
         if not self.name.isidentifier() or self.name != self.name.lower():
@@ -100,14 +101,22 @@ class ModelSpec:
     def fmu_scenario(self) -> dict:
         return self.module().fmu_scenario()
 
+    def find_gait(self, overrides: dict[str, float] | None = None):
+        """The model's gait (a :class:`gaitlab.gaits.Gait`) at its defaults with ``overrides``."""
+        if not self.gait:
+            raise NotImplementedError(f"model {self.name!r} declares no gait finder")
+        module, func = self.gait.split(":")
+        return getattr(import_module(module), func)(dict(overrides or {}))
+
 
 #: name -> ModelSpec, in the order the report and listings show them
 REGISTRY: dict[str, ModelSpec] = {spec.name: spec for spec in (
-    ModelSpec("rod", "Miyamoto et al., A Study of Bouncing Rod Dynamics Aiming at Passive Running", ("rod",)),
+    ModelSpec("rod", "Miyamoto et al., A Study of Bouncing Rod Dynamics Aiming at Passive Running", ("rod",),
+              gait="gaitlab.gaits:rod"),
     ModelSpec("biped", "Anstensrud, 2-D Passive Compass Biped Walker (NTNU MSc thesis 2013)",
-              ("biped_1_model", "biped_2_gaits", "biped_3_stability")),
+              ("biped_1_model", "biped_2_gaits", "biped_3_stability"), gait="gaitlab.gaits:biped"),
     ModelSpec("hopper", "Lee & Oh, Hopping system control with an approximated dynamics model and upper-body "
-              "motion (JMST 2015)", ("hopper",)),
+              "motion (JMST 2015)", ("hopper",), gait="gaitlab.gaits:hopper"),
 )}
 
 

@@ -1,0 +1,6 @@
+"""``python -m gaitlab`` is the ``gaitlab`` command (:mod:`gaitlab.cli`)."""
+import sys
+
+from .cli import main
+
+sys.exit(main())
