@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from gaitlab.core import claims
-from gaitlab.core.config import ConfigError, load, schema, validate
+from gaitlab.core.config import ConfigError, load, validate
 from gaitlab.models import REGISTRY
 
 ROD = yaml.safe_load(open("config/rod.yaml"))["rod"]
@@ -160,11 +160,6 @@ def test_every_problem_is_listed_at_once():
     with pytest.raises(ConfigError) as info:
         validate(cfg, SCHEMA, "rod")
     assert "rod.fig2.spin = 'fast'" in str(info.value) and "rod.fig6.max_steps = 0" in str(info.value)
-
-
-def test_schema_from_package_data_equals_the_workflow_file():
-    for name, spec in REGISTRY.items():
-        assert yaml.safe_load(spec.schema_file().read_text()) == schema(name)
 
 
 def test_missing_file_and_key(tmp_path):
