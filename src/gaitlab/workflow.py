@@ -40,10 +40,14 @@ def load_model_configs(config: dict, snakemake_validate) -> dict:
 
 
 def gaitlab_sources(*packages: str) -> list[str]:
-    """The .py files of gaitlab's sub-packages, so a rule reruns when its code changes."""
+    """The .py files and package data (parameters.yaml, config.schema.yaml) of gaitlab's
+    sub-packages, so a rule reruns when its code or a declared parameter changes."""
     files = ["src/gaitlab/__init__.py"]
     for pkg in packages:
-        files += ["src/gaitlab/models.py"] if pkg == "models" else sorted(glob.glob(f"src/gaitlab/{pkg}/*.py"))
+        if pkg == "models":
+            files += ["src/gaitlab/models.py"]
+        else:
+            files += sorted(glob.glob(f"src/gaitlab/{pkg}/*.py") + glob.glob(f"src/gaitlab/{pkg}/*.yaml"))
     return files
 
 
