@@ -12,7 +12,7 @@ without a checkout (the biped's stable-gait start and the perturbation (7.7)).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from importlib import resources
 from typing import Mapping, Sequence
@@ -34,27 +34,19 @@ class DeclarationError(ValueError):
 
 @dataclass(frozen=True)
 class Declaration:
-    """One declared parameter (the fields of :class:`Parameter` without the symbol, plus its source)."""
+    """One declared parameter: its :class:`Parameter` (with a placeholder symbol of its name)
+    and its source in the paper.  The Parameter's fields read through (``decl.unit``, ...)."""
 
-    name: str
-    description: str
-    unit: str
-    default: float
+    base: Parameter
     source: str
-    min: float | None = None
-    max: float | None = None
-    min_open: bool = False
-    max_open: bool = False
+
+    def __getattr__(self, attr: str):  # only for names the dataclass lacks: name, unit, default, range_text, ...
+        if attr == "base":
+            raise AttributeError(attr)
+        return getattr(self.base, attr)
 
     def parameter(self, symbol: sp.Symbol) -> Parameter:
-        return Parameter(self.name, symbol, self.unit, self.description, self.default,
-                         min=self.min, max=self.max, min_open=self.min_open, max_open=self.max_open)
-
-    def range_text(self) -> str:
-        return self.parameter(sp.Symbol(self.name)).range_text()
-
-    def contains(self, value: float) -> bool:
-        return self.parameter(sp.Symbol(self.name)).contains(value)
+        return replace(self.base, symbol=symbol)
 
 
 def _declaration(entry: dict, where: str) -> Declaration:
@@ -69,8 +61,10 @@ def _declaration(entry: dict, where: str) -> Declaration:
     num = {k: (None if entry.get(k) is None else float(entry[k])) for k in ("default", "min", "max")}
     if not all(v is None or math.isfinite(v) for v in num.values()):
         raise DeclarationError(f"{where} {entry['name']}: default and bounds must be finite numbers")
-    decl = Declaration(entry["name"], entry["description"], entry["unit"], num["default"], entry["source"],
-                       num["min"], num["max"], bool(entry.get("min_open", False)), bool(entry.get("max_open", False)))
+    base = Parameter(entry["name"], sp.Symbol(entry["name"]), entry["unit"], entry["description"], num["default"],
+                     min=num["min"], max=num["max"], min_open=bool(entry.get("min_open", False)),
+                     max_open=bool(entry.get("max_open", False)))
+    decl = Declaration(base, entry["source"])
     if not decl.contains(decl.default):
         raise DeclarationError(f"{where} {decl.name}: default {decl.default!r} outside its range {decl.range_text()}")
     return decl
