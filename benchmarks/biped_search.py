@@ -9,19 +9,19 @@ Problem 1) from the same start (7.2).
 """
 from __future__ import annotations
 
-import math
 import time
 
 import numpy as np
 
-from gaitlab.biped.fast import Biped
+from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.model import build_model
 from gaitlab.biped.search import Problem1, Problem2, nelder_mead, newton
 from gaitlab.core.simulate import Simulator
+from gaitlab.models import spec
 
 
 def main() -> None:
-    p3 = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3.0))
+    p3 = spec("biped").parameter_values(PARAM_NAMES)  # Table 1, psi = 3 deg (biped/parameters.yaml)
     start = [0.20, -1.0]
     Problem1(p3, 2).residual(start)  # compile once, outside the timings
     rows = []

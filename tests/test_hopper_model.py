@@ -8,8 +8,10 @@ from gaitlab.core.numeric import NumericModel
 from gaitlab.core.simulate import Simulator
 from gaitlab.hopper import dynamics as D
 from gaitlab.hopper import model as H
+from gaitlab.models import spec
 
-PAR = {D.m1: 4.09, D.m2: 12.3, D.J1: 0.103, D.J2: 0.101, D.l0: 0.291, D.l1: 0.424, D.K: 8000.0, D.g: 9.8}
+# Table 1, declared in hopper/parameters.yaml
+PAR = {getattr(D, k): v for k, v in spec("hopper").parameter_defaults().items() if k in ("m1", "m2", "J1", "J2", "l0", "l1", "K", "g")}
 RC0 = float(D.r_c0.subs(PAR))
 
 
