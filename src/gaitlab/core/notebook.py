@@ -21,6 +21,38 @@ from nbconvert import HTMLExporter
 from .io import write_text
 
 
+def _text(text) -> str:
+    return "".join(text) if isinstance(text, list) else text
+
+
+def _merge_streams(outputs: list) -> list:
+    """Join each run of consecutive ``stream`` outputs into one per name, stdout first.
+
+    The kernel flushes stdout and stderr on its own timer, so one cell's printing
+    arrives as a timing-dependent number of ``stream`` messages, and the order of
+    stdout against stderr within a run depends on the machine's load.  (Display
+    data flushes the streams first, so the runs themselves are deterministic.)
+    Joined per run, the outputs are the same bytes whatever the load.
+    """
+    merged: list = []
+    run: dict[str, object] = {}
+
+    def close_run() -> None:
+        merged.extend(run[name] for name in sorted(run, key=lambda n: (n != "stdout", n)))
+        run.clear()
+
+    for out in outputs:
+        if out.get("output_type") != "stream":
+            close_run()
+            merged.append(out)
+        elif out.get("name") in run:
+            run[out["name"]]["text"] = _text(run[out["name"]]["text"]) + _text(out["text"])
+        else:
+            run[out.get("name")] = out
+    close_run()
+    return merged
+
+
 def _scrub(nb) -> None:
     nb.metadata.pop("widgets", None)
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
@@ -30,6 +62,7 @@ def _scrub(nb) -> None:
         cell["id"] = f"cell-{i:03d}"
         if cell.cell_type == "code":
             cell.execution_count = None
+            cell.outputs = _merge_streams(cell.get("outputs", []))
             for out in cell.get("outputs", []):
                 if "execution_count" in out:
                     out["execution_count"] = None
