@@ -29,6 +29,7 @@ from pathlib import Path
 import sympy as sp
 import yaml
 
+from ..core.cache import derived_once
 from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, Parameter, State, t
 from . import dynamics as dyn
 from .impact import impact_matrix_momentum
@@ -79,6 +80,7 @@ def heel_strike_guard() -> sp.Expr:
     return (q2 - q1) - sp.Abs(q1 + q2 + 2 * dyn.psi)
 
 
+@derived_once
 def build_model() -> HybridModel:
     M, C, G = dyn.euler_lagrange()
     rhs = sp.Matrix([dq1, dq2, *(-C * dyn.dq - G)])

@@ -137,6 +137,9 @@ class HybridModel:
     #: polynomial) let an error-controlled integrator take huge steps that can
     #: jump over a pair of indicator zeros; every solver caps its step here.
     max_step: float = 0.01
+    #: set by :func:`gaitlab.core.cache.derived_once`: the key of the source this
+    #: model was derived from, under which its lambdified numerics are cached
+    cache_key: str | None = field(default=None, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         names = [v.name for v in self.all_variables()]

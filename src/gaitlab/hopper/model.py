@@ -19,6 +19,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from ..core.cache import derived_once
 from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, Parameter, State, t
 from . import controller as C
 from . import dynamics as D
@@ -145,6 +146,7 @@ def toe_height_flight():
     return D.y - D.r_c0 * sp.cos(D.th1)
 
 
+@derived_once
 @lru_cache(maxsize=1)
 def build_model() -> HybridModel:
     accel = C.joint_acceleration(t)

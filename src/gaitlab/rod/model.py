@@ -23,6 +23,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from ..core.cache import derived_once
 from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, Parameter, State, t
 
 # coordinates and velocities
@@ -177,6 +178,7 @@ _STATES = [
 ]
 
 
+@derived_once
 def build_model(start: list[float] | None = None) -> HybridModel:
     """The rod.  The default start is the closed-form fixed point (19)-(21) at the
     default parameters, just after a collision of end A at the origin."""
