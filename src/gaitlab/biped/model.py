@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ..core.cache import derived_once
 from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, State, t
 from ..core.params import build as declared_parameters
 from ..core.params import data as model_data
@@ -57,6 +58,7 @@ def heel_strike_guard() -> sp.Expr:
     return (q2 - q1) - sp.Abs(q1 + q2 + 2 * dyn.psi)
 
 
+@derived_once
 def build_model() -> HybridModel:
     M, C, G = dyn.euler_lagrange()
     rhs = sp.Matrix([dq1, dq2, *(-C * dyn.dq - G)])
