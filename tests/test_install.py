@@ -65,6 +65,7 @@ def venv(tmp_path_factory):
     work = tmp / "elsewhere"
     work.mkdir()
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env["GAITLAB_CACHE_DIR"] = str(tmp / "cache")  # derive afresh from the installed files, not the checkout's cache
     env["PATH"] = f"{env_dir / 'bin'}:{env.get('PATH', '')}"
     return dict(py=py, bin=env_dir / "bin", work=work, env=env, wheel=wheel)
 
