@@ -118,6 +118,13 @@ def test_compatible_unit_is_converted():
     assert validate(cfg, SCHEMA, "rod")["running_bar"]["M"]["value"] == pytest.approx(0.46, rel=1e-15)
 
 
+def test_a_quantity_that_is_not_a_parameter_has_its_unit_checked_too():
+    cfg = _set(copy.deepcopy(ROD), ("fig4", "horizontal_speed"), {"value": 14.4, "unit": "km/h", "source": "x"})
+    assert validate(cfg, SCHEMA, "rod")["fig4"]["horizontal_speed"]["value"] == pytest.approx(4.0, rel=1e-15)
+    _rejects(("fig4", "horizontal_speed"), {"value": 4.0, "unit": "kg", "source": "x"},
+             r"rod.fig4.horizontal_speed.unit = 'kg' is not a unit of rod.fig4.horizontal_speed \(declared unit 'm/s'\)")
+
+
 def test_converted_value_is_range_checked_in_the_declared_unit():
     _rejects(("running_bar", "M"), {"value": 2e6, "unit": "g"},
              r"rod.running_bar.M.value = 2000.0 is outside its valid range \(0, 1000\] kg")

@@ -261,12 +261,13 @@ properties:
         - value
         - unit
         - source
+        x-unit: m/s
         properties:
           value:
             type: number
             exclusiveMinimum: 0
           unit:
-            const: m/s
+            type: string
           source:
             type: string
         additionalProperties: false

@@ -9,6 +9,8 @@ A model's config schema is written once, in its package data
   entry whose ``unit`` differs is converted to the key's unit with pint, or
   refused; an absent entry takes the parameter's default.  With
   ``x-bare: true`` the entry is a bare number in the key's unit.
+* ``x-unit: UNIT`` alone (no ``x-parameter``): a ``{value, unit}`` entry's
+  declared unit; another compatible unit is converted, an incompatible one refused.
 * ``x-data: KEY``: the default of the entry is the model's package data ``KEY``.
 * ``x-less-than: [[a, b], ...]``: in this object, ``a < b`` must hold.
 
@@ -198,7 +200,7 @@ def _fillable(sub: dict) -> bool:
 def _convert_units(inst: dict, sch: dict, name: str) -> list[str]:
     problems = []
     for node, sub, path in _walk(inst, sch):
-        if "x-parameter" not in sub or sub.get("x-bare") or not isinstance(node, dict):
+        if "x-unit" not in sub or sub.get("x-bare") or not isinstance(node, dict):
             continue
         given, want = node.get("unit", sub["x-unit"]), sub["x-unit"]
         if not isinstance(given, str) or not isinstance(node.get("value"), (int, float)) or isinstance(node.get("value"), bool):
@@ -207,7 +209,8 @@ def _convert_units(inst: dict, sch: dict, name: str) -> list[str]:
             node["value"] = units.convert(node["value"], given, want)
             node["unit"] = want
         except units.UnitError as exc:
-            problems.append(f"config {_key(name, (*path, 'unit'))} = {given!r} is not a unit of {sub['x-parameter']} "
+            what = sub.get("x-parameter", _key(name, path))
+            problems.append(f"config {_key(name, (*path, 'unit'))} = {given!r} is not a unit of {what} "
                             f"(declared unit {want!r}): {exc}")
     return problems
 

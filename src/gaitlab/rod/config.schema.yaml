@@ -59,9 +59,10 @@ properties:
       horizontal_speed:
         type: object
         required: [value, unit, source]
+        x-unit: m/s
         properties:
           value: {type: number, exclusiveMinimum: 0}
-          unit: {const: m/s}
+          unit: {type: string}
           source: {type: string}
       vertical_speed: {type: number, exclusiveMaximum: 0}
       spin: {type: number}
