@@ -24,7 +24,7 @@ def test_parameter_lists_are_the_declarations(models):
         for par, d in zip(model.parameters, decls):
             assert (par.unit, par.description, par.default, par.min, par.max, par.min_open, par.max_open) == \
                    (d.unit, d.description, d.default, d.min, d.max, d.min_open, d.max_open)
-            assert str(par.symbol) == par.name or name == "hopper", par  # the symbol is the name (C and FMI share it)
+            assert str(par.symbol) == par.name, par  # the symbol is the name (C and FMI share it)
 
 
 def test_every_unit_is_pint_parsable_and_every_entry_has_a_source():
