@@ -139,3 +139,17 @@ def test_console_errors_have_no_traceback():
     assert proc.stderr.strip().splitlines() == [
         "gaitlab: error: biped parameter psi = 1.6580627893946132 rad is outside its valid range (0.0, 1.5707963267948966)"]
     assert "Traceback" not in proc.stderr and proc.stdout == ""
+
+
+def test_gait_of_the_biped_is_a_fixed_point_of_one_step(capsys):
+    """Second method: one simulated step from the printed gait returns to it."""
+    from gaitlab.biped.fast import Biped
+
+    rc, out, _ = run(capsys, "gait", "biped")
+    assert rc == 0 and out.strip().endswith(")") and "\nstable" in out
+    values = {line.split()[0]: float(line.split("=")[1]) for line in out.splitlines()
+              if line.startswith("  q") or line.startswith("  dq")}
+    x = np.array([values[k] for k in ("q1", "q2", "dq1", "dq2")])
+    step = Biped.default().step(x)
+    assert step.ok
+    np.testing.assert_allclose(step.x_plus, x, atol=1e-9)
