@@ -196,3 +196,23 @@ def test_report_demands_an_entry_for_every_claim():
     assert len(claims.judge_all(data, {"a": {"value": True}})) == 2
     with pytest.raises(KeyError, match=r"no computed entry for claims \['b'\]"):
         claims.judge_all(data, {"a": {"value": True}}, require_all=True)
+
+
+def test_workflow_validation_accepts_every_shipped_config():
+    """The Snakefile's path: gaitlab's checks, then Snakemake's own validate on the generated schema."""
+    from snakemake.utils import validate as snakemake_validate
+
+    from gaitlab.workflow import load_model_configs, workflow_models
+
+    config = load_model_configs({}, snakemake_validate)
+    assert sorted(config) == sorted(workflow_models()) == sorted(REGISTRY)
+    assert config["biped"]["parameters"]["psi"]["value"] == REGISTRY["biped"].parameter_defaults()["psi"]
+
+
+def test_workflow_validation_names_the_file():
+    from gaitlab.workflow import load_model_configs
+
+    bad = copy.deepcopy(ROD)
+    bad["fig6"]["max_steps"] = 81.0
+    with pytest.raises(ConfigError, match=r"config/rod.yaml: invalid configuration:\n  config rod.fig6.max_steps = 81.0"):
+        load_model_configs({"rod": bad}, lambda *a: None)
