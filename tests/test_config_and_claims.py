@@ -209,10 +209,11 @@ def test_workflow_validation_accepts_every_shipped_config():
     assert config["biped"]["parameters"]["psi"]["value"] == REGISTRY["biped"].parameter_defaults()["psi"]
 
 
-def test_workflow_validation_names_the_file():
+def test_workflow_validation_names_where_the_bad_section_came_from():
     from gaitlab.workflow import load_model_configs
 
     bad = copy.deepcopy(ROD)
     bad["fig6"]["max_steps"] = 81.0
-    with pytest.raises(ConfigError, match=r"config/rod.yaml: invalid configuration:\n  config rod.fig6.max_steps = 81.0"):
+    with pytest.raises(ConfigError, match=r"the 'rod' section given by --config/--configfile: invalid configuration:\n"
+                                          r"  config rod.fig6.max_steps = 81.0"):
         load_model_configs({"rod": bad}, lambda *a: None)

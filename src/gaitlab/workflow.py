@@ -30,11 +30,13 @@ def load_model_configs(config: dict, snakemake_validate) -> dict:
         path, schema = spec.config_file(), spec.schema_file()
         if not schema.exists():
             raise ConfigError(f"{path} has no schema {schema}")
-        section = config[name] if name in config else read(path, name)
+        overridden = name in config  # --config/--configfile gave this section: name that, not the file
+        section = config[name] if overridden else read(path, name)
         try:
             config[name] = validate(section, schema, name)
         except ConfigError as exc:
-            raise ConfigError(f"{path}: {exc}") from None
+            where = f"the {name!r} section given by --config/--configfile" if overridden else str(path)
+            raise ConfigError(f"{where}: {exc}") from None
         snakemake_validate(config[name], os.path.abspath(schema))
     return config
 
