@@ -19,9 +19,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from importlib import import_module, resources
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from .core import params
-from .core.hybrid import HybridModel
+if TYPE_CHECKING:  # sympy (~1 s) is imported only when a model or its declarations are used:
+    from .core import params  # the Snakefile names models and checks configs without it
+    from .core.hybrid import HybridModel
+
+PARAMETERS_FILE = "parameters.yaml"
 
 
 @dataclass(frozen=True)
@@ -51,24 +55,32 @@ class ModelSpec:
 
     @property
     def parameters_file(self):
-        return self.data_file(params.FILE)
+        return self.data_file(PARAMETERS_FILE)
 
     @property
     def schema_source_file(self):
         return self.data_file("config.schema.yaml")
 
     def declarations(self) -> tuple[params.Declaration, ...]:
+        from .core import params
+
         return params.declarations(self.package)
 
     def parameter_defaults(self) -> dict[str, float]:
+        from .core import params
+
         return params.defaults(self.package)
 
     def data(self) -> dict:
         """The model's package data besides its parameters (``data:`` of parameters.yaml)."""
+        from .core import params
+
         return params.data(self.package)
 
     def parameter_values(self, names, **overrides) -> tuple[float, ...]:
         """Default values ordered as ``names``, with range-checked overrides."""
+        from .core import params
+
         return params.vector(self.package, names, **overrides)
 
     # checkout files (the pipeline's inputs), relative to the repository root

@@ -20,10 +20,10 @@ from typing import Mapping, Sequence
 import sympy as sp
 import yaml
 
+from ..models import PARAMETERS_FILE as FILE
 from . import units
 from .hybrid import Parameter
 
-FILE = "parameters.yaml"
 _REQUIRED = ("name", "description", "unit", "default", "source")
 _OPTIONAL = ("min", "max", "min_open", "max_open")
 
@@ -72,7 +72,7 @@ def _declaration(entry: dict, where: str) -> Declaration:
 
 def read(text: str, where: str) -> tuple[tuple[Declaration, ...], dict]:
     """Declarations and ``data`` of a parameters.yaml text (``where`` names it in errors)."""
-    doc = yaml.safe_load(text) or {}
+    doc = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)) or {}
     unknown = sorted(set(doc) - {"parameters", "data"})
     if unknown:
         raise DeclarationError(f"{where}: unknown top-level keys {unknown}; known: ['data', 'parameters']")

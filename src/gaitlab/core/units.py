@@ -9,6 +9,7 @@ unit should not pay.
 from __future__ import annotations
 
 import math
+import re
 from functools import lru_cache
 
 #: spellings of "no unit"
@@ -41,6 +42,11 @@ def parse(unit: str):
         raise UnitError(f"unit {unit!r} is not a unit ({exc})") from None
 
 
+def _spelling(unit: str) -> str:
+    """A unit string with pint's equivalent spellings of a product and a power made one."""
+    return re.sub(r"\s*\*\s*|\s+", "*", unit.strip()).replace("**", "^")
+
+
 def compatible(a: str, b: str) -> bool:
     return parse(a).dimensionality == parse(b).dimensionality
 
@@ -51,8 +57,8 @@ def convert(value: float, from_unit: str, to_unit: str) -> float:
     Equal spellings return ``value`` itself (not a float round trip), so a
     config that already uses the declared unit gives exactly the same bytes.
     """
-    if from_unit == to_unit or (from_unit in DIMENSIONLESS and to_unit in DIMENSIONLESS):
-        return value
+    if _spelling(from_unit) == _spelling(to_unit) or (from_unit in DIMENSIONLESS and to_unit in DIMENSIONLESS):
+        return value  # also spares loading pint's registry (~0.3 s, seconds under load) for "kg m^2" vs "kg*m^2"
     if parse(from_unit) == parse(to_unit):  # two spellings of one unit ("kg m^2", "kg*m^2")
         return value
     if not compatible(from_unit, to_unit):
