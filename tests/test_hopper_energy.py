@@ -93,8 +93,8 @@ def _work(model, sim, p, tr, i0, i1):
 
 @pytest.mark.parametrize("gait", GAITS)
 def test_every_liftoff_has_the_design_energy(cfg, gait):
-    """|E_lo - E_ref| < 1e-5 J at every lift-off; E_lo by hand from the flight state just after it."""
-    model, sim, p, tr = _run(cfg, gait)
+    """|E_lo - E_ref| < TOL_ENERGY at every lift-off; E_lo by hand from the flight state just after it."""
+    model, _, _, tr = _run(cfg, gait)
     pl = _plant(cfg)
     E_ref = design_energy_by_hand(pl, DD0)
     names = [s.name for s in model.states]
