@@ -18,7 +18,8 @@ from gaitlab.fmi.codegen import generate_source
 from gaitlab.fmi.crosscheck import start_vectors
 from gaitlab.fmi.examples import ball_impact_times
 from gaitlab.fmi.registry import load_model, scenario
-from gaitlab.fmi.variables import base_units, derivative_unit, fmu_variables
+from gaitlab.fmi.units import derivative_unit, fmi_unit
+from gaitlab.fmi.variables import fmu_variables
 
 
 @pytest.fixture(scope="module")
@@ -96,16 +97,27 @@ def test_xml_and_c_tables_come_from_one_list(ball, version):
     assert len(set(listed.values())) == len(listed)
 
 
-def test_generated_c_uses_common_subexpressions():
+def test_generated_c_uses_common_subexpressions_and_named_locals():
     src = generate_source(load_model("rod"))
-    assert re.search(r"const double c\d+ = ", src)
+    assert re.search(r"const double cse_\d+ = ", src)
+    # each function names the symbols it reads, once: "const double x = x_[0], ..., gamma = p_[4];"
+    assert re.search(r"const double x = x_\[0\], y = x_\[1\], theta = x_\[2\], L = p_\[2\], gamma = p_\[4\];", src)
+    body = src[src.index("void gl_indicators"):]
+    assert not re.search(r"[^_]\b[xdp]\[\d+\]", body)  # no bare array access outside the named locals
+    assert "#define M_PI" not in src and '#include "gl_math.h"' in src  # the constants live in one header
 
 
-def test_units():
-    assert base_units("kg.m2") == {"kg": 1, "m": 2}
-    assert base_units("m/s2") == {"m": 1, "s": -2}
-    assert base_units("1") == {}
-    assert base_units("furlong") is None
+def test_units_from_pint():
+    """Unit names, base units and display units, checked against hand-derived SI exponents."""
+    assert fmi_unit("kg m2") == fmi_unit("kg.m2") == fmi_unit("kg*m**2")
+    assert fmi_unit("kg m2").name == "kg.m2" and fmi_unit("kg m2").base == {"kg": 1, "m": 2}
+    assert fmi_unit("N m").name == "N.m" and fmi_unit("N m").base == {"kg": 1, "m": 2, "s": -2}
+    assert fmi_unit("m/s2").base == {"m": 1, "s": -2}
+    assert fmi_unit("1").base == {} and fmi_unit("").name == "1"
+    assert fmi_unit("rad").display == (("deg", 180 / np.pi),) and fmi_unit("rad/s").display[0][0] == "deg/s"
+    assert fmi_unit("deg").factor == pytest.approx(np.pi / 180) and fmi_unit("deg").base == {"rad": 1}
+    with pytest.raises(ValueError, match="unit 'rad per gizmo' is not a unit pint can read"):
+        fmi_unit("rad per gizmo")
     assert derivative_unit("m") == "m/s" and derivative_unit("m/s") == "m/s2" and derivative_unit("rad") == "rad/s"
 
 

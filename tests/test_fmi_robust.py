@@ -54,8 +54,11 @@ class Opened:
         (self.fmu.setReal if self.version == 2 else self.fmu.setFloat64)([self.vr[name]], [value])
 
     def get(self, names):
-        vrs = [self.vr[n] for n in names]
-        return np.array((self.fmu.getReal if self.version == 2 else self.fmu.getFloat64)(vrs))
+        """Values of Real and Integer variables (counters are Integers), in the order of ``names``."""
+        ints = {v.name for v in self.md.modelVariables if v.type in ("Integer", "Int32")}
+        get_real = self.fmu.getReal if self.version == 2 else self.fmu.getFloat64
+        get_int = self.fmu.getInteger if self.version == 2 else self.fmu.getInt32
+        return np.array([float((get_int if n in ints else get_real)([self.vr[n]])[0]) for n in names])
 
     def step(self, t, h):
         self.fmu.doStep(t, h)
@@ -108,12 +111,14 @@ def test_calls_in_the_wrong_state(fmu):
     with pytest.raises(FMICallException):
         fmu.step(0.0, 0.1)  # before initialization
     assert any("not allowed in state Instantiated" in m for m in fmu.messages)
+    with pytest.raises(FMICallException):
+        fmu.set("energy", 1.0)  # an output is not settable
+    assert any("energy (value reference" in m and "is not settable" in m for m in fmu.messages)
     fmu.init()
     with pytest.raises(FMICallException):
         fmu.set("g", 5.0)  # a fixed parameter after initialization
-    assert any("can only be set before the end of initialization" in m for m in fmu.messages)
-    with pytest.raises(FMICallException):
-        fmu.set("energy", 1.0)  # an output is not settable
+    name = "fmi2SetReal" if fmu.version == 2 else "fmi3SetFloat64"
+    assert any(f"{name}: not allowed in state StepMode" in m for m in fmu.messages)
     with pytest.raises(FMICallException):
         fmu.step(0.5, 0.1)  # communication point is not the FMU's time
     assert any("does not match" in m for m in fmu.messages)

@@ -114,10 +114,11 @@ def build_model() -> HybridModel:
         flows={0: Flow(rhs=rhs, mass=mass)},
         events=[strike, fall, stall],
         discretes=[
-            Discrete("n_steps", n_steps, "1", "number of heel strikes", 0.0),
-            Discrete("t_last_strike", t_strike, "s", "time of the last heel strike", 0.0),
+            Discrete("n_steps", n_steps, "1", "number of heel strikes", 0.0, integer=True),
+            Discrete("t_last_strike", t_strike, "s", "time of the last heel strike", 0.0, at_start_time=True),
             Discrete("step_period", step_period, "s", "time between the last two heel strikes", 0.0),
-            Discrete("fallen", fallen, "1", "0 walking, 1 fallen (hip on the slope), 2 stopped (no strike)", 0.0),
+            Discrete("fallen", fallen, "1", "0 walking, 1 fallen (hip on the slope), 2 stopped (no strike)", 0.0,
+                     integer=True),
         ],
         outputs=[
             Output("energy", sp.Symbol("energy"), "J", "total energy (4.7)", dyn.energy()),

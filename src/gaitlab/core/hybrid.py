@@ -80,9 +80,17 @@ class State(Variable):
 
 @dataclass(frozen=True)
 class Discrete(Variable):
-    """A variable that is constant along the flow and changed only by resets."""
+    """A variable that is constant along the flow and changed only by resets.
+
+    ``integer``: its values are whole numbers (a counter, a flag); the FMU
+    exports it as an Integer.  ``at_start_time``: a timer whose start value is
+    the simulation's start time (``start`` is then ignored), e.g. the time of
+    the last step, from which a stall is measured.
+    """
 
     start: float = 0.0
+    integer: bool = False
+    at_start_time: bool = False
 
 
 @dataclass(frozen=True)

@@ -95,7 +95,8 @@ class Simulator:
             p = model.parameter_vector(p)
         p = np.asarray(p, dtype=float)
         x = np.asarray(x0, dtype=float).copy()
-        d = np.asarray([v.start for v in model.discretes] if d0 is None else d0, dtype=float).copy()
+        d = np.asarray([t0 if v.at_start_time else v.start for v in model.discretes] if d0 is None else d0,
+                       dtype=float).copy()  # a timer starts at the start time
         mode = model.start_mode if mode0 is None else int(mode0)
         if not np.isfinite(t_end) and max_events is None and max_interval is None:
             raise ValueError("simulate needs a finite t_end, max_events or max_interval")

@@ -16,7 +16,6 @@ from __future__ import annotations
 import argparse
 import csv
 import shutil
-from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
 import numpy as np
@@ -24,18 +23,11 @@ import numpy as np
 from ..core.numeric import NumericModel
 from ..core.simulate import TERMINAL, Simulator
 from .crosscheck import FMU_TOLERANCE, start_vectors
-from .modeldescription import model_identifier
+from .modeldescription import gaitlab_version, model_identifier
 from .registry import load_model, scenario
 from .variables import fmu_variables
 
 FMI_VERSION_DIR = {2: "2.0", 3: "3.0"}
-
-
-def gaitlab_version() -> str:
-    try:
-        return version("gaitlab")
-    except PackageNotFoundError:
-        return "0.1.0"
 
 
 def artefact_dir(root: Path, fmi_version: int, interface: str, ident: str) -> Path:

@@ -22,10 +22,14 @@ from .modeldescription import SOURCES, build_description_xml, fmi2_xml, fmi3_xml
 
 C_DIR = Path(__file__).parent / "c"
 FMI_HEADERS = Path(fmpy.__file__).parent / "c-code"
-SHARED = ("gl_model_api.h", "gl_solver.h", "gl_solver.c", "gl_instance.h", "gl_instance.c", "gl_api.h", "gl_api.c")
+SHARED = ("gl_model_api.h", "gl_math.h", "gl_solver.h", "gl_solver.c", "gl_instance.h", "gl_instance.c", "gl_simulate.h",
+          "gl_simulate.c")
 WRAPPER = {2: "fmi2.c", 3: "fmi3.c"}
 PLATFORM = {2: "linux64", 3: "x86_64-linux"}
-CFLAGS = ["-std=c99", "-O2", "-fPIC", "-Wall", "-Wextra", "-Werror", "-fvisibility=default"]
+#: hidden visibility: a binary exports only what is marked for export (the FMI
+#: API by the FMI headers, gl_simulate by gl_simulate.h), so that FMUs loaded
+#: into one process with RTLD_GLOBAL never bind to each other's internals
+CFLAGS = ["-std=c99", "-O2", "-fPIC", "-Wall", "-Wextra", "-Werror", "-fvisibility=hidden"]
 SANITIZE = ["-fsanitize=address,undefined", "-fno-sanitize-recover=undefined", "-fno-omit-frame-pointer", "-g", "-O1"]
 
 
@@ -89,7 +93,7 @@ def build_library(model: HybridModel, out: Path, sanitize: bool = False) -> Path
         for name in SHARED:
             shutil.copyfile(C_DIR / name, src / name)
         tmp_out = out.with_name(f".{out.name}.{os.getpid()}.tmp")
-        compile_shared([src / "gl_model.c", src / "gl_solver.c", src / "gl_api.c"], [src], tmp_out, sanitize)
+        compile_shared([src / "gl_model.c", src / "gl_solver.c", src / "gl_simulate.c"], [src], tmp_out, sanitize)
         tmp_out.replace(out)
     return out
 

@@ -11,33 +11,53 @@ from __future__ import annotations
 
 import hashlib
 import math
+import re
+from pathlib import Path
 from typing import Sequence
 
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
-from ..core.hybrid import HybridModel, t
-from .variables import fmu_variables
+from ..core.hybrid import HybridModel
+from .variables import c_name, closed_range, fmu_variables, model_identifier
 
 _PRINTER = C99CodePrinter()
+C_DIR = Path(__file__).parent / "c"
+
+#: the C layer's log categories (the modelDescription's LogCategories); the C
+#: code gets their names from the generated gl_model.h
+LOG_CATEGORIES = {
+    "logEvents": "every event (impact, lift-off, fall) with its time",
+    "logStatusError": "errors: bad arguments, calls in the wrong state, values out of range, impossible starts",
+    "logStatusWarning": "warnings: a reset that left an active event indicator <= 0",
+    "logStatusDiscard": "calls whose result is discarded",
+}
+
+#: names of the C arrays and arguments of the generated functions; a model
+#: symbol may not be called so (the generated code declares a local per symbol)
+_C_ARGUMENTS = {"t", "x_", "d_", "p_", "f_", "mass_", "z_", "g_", "y_", "xn_", "dn_", "ev_", "mode_"}
+_C_RESERVED = {"auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum",
+               "extern", "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return",
+               "short", "signed", "sizeof", "static", "struct", "switch", "typedef", "union", "unsigned", "void",
+               "volatile", "while", "_Bool", "_Complex", "_Imaginary"}
+_TEMP = "cse_"  # prefix of the common subexpressions
 
 
-# sympy's C printer writes these POSIX constants; strict C99 <math.h> lacks them
-_MATH_CONSTANTS = "".join(
-    f"#ifndef {k}\n#define {k} {v!r}\n#endif\n" for k, v in {
-        "M_PI": math.pi, "M_PI_2": math.pi / 2, "M_PI_4": math.pi / 4, "M_1_PI": 1 / math.pi, "M_2_PI": 2 / math.pi,
-        "M_2_SQRTPI": 2 / math.sqrt(math.pi), "M_E": math.e, "M_LN2": math.log(2), "M_LN10": math.log(10),
-        "M_LOG2E": math.log2(math.e), "M_LOG10E": math.log10(math.e), "M_SQRT2": math.sqrt(2),
-        "M_SQRT1_2": math.sqrt(0.5)}.items()) + "\n"
-
-
-def _symbol_map(model: HybridModel) -> dict[sp.Symbol, sp.Symbol]:
-    """Model symbols -> C array accesses (x[i], d[i], p[i]); t stays t."""
-    m = {}
-    for arr, syms in (("x", model.x), ("d", model.d), ("p", model.p)):
+def _symbol_names(model: HybridModel) -> dict[sp.Symbol, tuple[str, str]]:
+    """Model symbol -> (C local name, array access) for every x, d and p."""
+    out = {}
+    for arr, syms in (("x_", model.x), ("d_", model.d), ("p_", model.p)):
         for i, s in enumerate(syms):
-            m[s] = sp.Symbol(f"{arr}[{i}]", real=True)
-    return m
+            name = c_name(s.name)
+            if name in _C_ARGUMENTS or name in _C_RESERVED or name.startswith(_TEMP) or name[:1].isdigit():
+                raise ValueError(f"model {model.name}: symbol {s.name!r} cannot be a C local name (reserved: C keywords, "
+                                 f"{sorted(_C_ARGUMENTS)}, names starting with {_TEMP!r} or a digit)")
+            out[s] = (name, f"{arr}[{i}]")
+    names = [n for n, _ in out.values()]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise ValueError(f"model {model.name}: symbols {dup} have the same C name")
+    return out
 
 
 def _c(expr) -> str:
@@ -45,13 +65,19 @@ def _c(expr) -> str:
 
 
 def _block(model: HybridModel, targets: Sequence[str], exprs: Sequence[sp.Expr], indent: str = "    ") -> str:
-    """C statements ``target_k = expr_k;`` sharing common subexpressions."""
+    """C statements ``target_k = expr_k;`` sharing common subexpressions, after
+    one named local per model symbol they use (``const double theta = x_[2];``)."""
     if not exprs:
         return ""
-    subs = _symbol_map(model)
-    exprs = [sp.sympify(e).xreplace(subs) for e in exprs]
-    temps, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("c"), optimizations="basic")
-    lines = [f"{indent}const double {_c(s)} = {_c(v)};" for s, v in temps]
+    names = _symbol_names(model)
+    subs = {s: sp.Symbol(n, real=True) for s, (n, _) in names.items()}
+    exprs = [sp.sympify(e) for e in exprs]
+    used = set().union(*(e.free_symbols for e in exprs))
+    exprs = [e.xreplace(subs) for e in exprs]
+    temps, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(_TEMP), optimizations="basic")
+    locals_ = [f"{names[s][0]} = {names[s][1]}" for s in names if s in used]
+    lines = [f"{indent}const double {', '.join(locals_)};"] if locals_ else []
+    lines += [f"{indent}const double {_c(s)} = {_c(v)};" for s, v in temps]
     lines += [f"{indent}{tgt} = {_c(e)};" for tgt, e in zip(targets, reduced)]
     return "\n".join(lines) + "\n"
 
@@ -64,6 +90,30 @@ def _num(v: float | None) -> str:
     if v is None or (isinstance(v, float) and math.isinf(v)):
         return "0.0"
     return repr(float(v))
+
+
+def _c_string(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def external_names() -> list[str]:
+    """Every external name of the shared C layer that is not the FMI API: the
+    functions and tables its headers declare.  The generated gl_model.h
+    prefixes each with the model identifier, so that the internals of two
+    source FMUs (or of two FMUs loaded with RTLD_GLOBAL) never meet.  The
+    gl_simulate C API (gl_simulate.h) keeps its names: it is a library's API."""
+    names = set()
+    for header in sorted(C_DIR.glob("*.h")):
+        if header.name == "gl_simulate.h":
+            continue
+        text = re.sub(r"/\*.*?\*/", "", header.read_text(), flags=re.S)
+        for line in text.splitlines():
+            if line[:1].isspace() or line.startswith(("#", "typedef", "}")):
+                continue  # declarations start at the left margin; members, macros and types do not count
+            m = re.search(r"\b(gl_\w+)\s*(\(|\[|;)", line)
+            if m:
+                names.add(m.group(1))
+    return sorted(names)
 
 
 def model_guid(model: HybridModel) -> str:
@@ -79,6 +129,7 @@ def generate_header(model: HybridModel) -> str:
     nx, nd, np_, no, ne = (len(model.states), len(model.discretes), len(model.parameters),
                            len(model.outputs), len(model.events))
     n_vars = len(fmu_variables(model))
+    ident = model_identifier(model)
     lines = [f"/* generated by gaitlab.fmi.codegen from the HybridModel {model.name!r}; do not edit */",
              "#ifndef GL_MODEL_H", "#define GL_MODEL_H",
              f'#define GL_MODEL_NAME "{model.name}"',
@@ -88,7 +139,11 @@ def generate_header(model: HybridModel) -> str:
     lines += [f"#define GL_NMODES {len(model.modes)}", f"#define GL_NVARS {n_vars}",
               f"#define GL_DEFAULT_TOLERANCE {model.default_tolerance!r}",
               f"#define GL_MAX_STEP {float(getattr(model, 'max_step', 0.0) or 0.0)!r}",
-              '#include "gl_model_api.h"', "#endif", ""]
+              f"#define GL_N_LOG_CATEGORIES {len(LOG_CATEGORIES)}",
+              "#define GL_LOG_CATEGORIES " + ", ".join(_c_string(c) for c in LOG_CATEGORIES),
+              f"/* the internals carry the model identifier: two FMUs' C layers never clash when linked together */"]
+    lines += [f"#define {n} {ident}_{n}" for n in external_names()]
+    lines += ['#include "gl_model_api.h"', "#endif", ""]
     return "\n".join(lines)
 
 
@@ -102,11 +157,15 @@ def _tables(model: HybridModel) -> str:
     out.append("const gl_var_info gl_vars[GL_NVARS] = {\n" + "\n".join(rows) + "\n};\n")
     rows = []
     for q in model.parameters:
-        rows.append(f'    {{"{q.name}", {_num(q.default)}, {_num(q.min)}, {_num(q.max)}, {int(q.min is not None)}, '
-                    f'{int(q.max is not None)}, {int(q.min_open)}, {int(q.max_open)}}},')
-    out.append("const gl_param_info gl_params[GL_NP1] = {\n" + ("\n".join(rows) or '    {"", 0, 0, 0, 0, 0, 0, 0}') + "\n};\n")
+        lo, hi = closed_range(q)
+        rows.append(f'    {{"{q.name}", {_c_string(q.range_text())}, {_num(q.default)}, {_num(lo)}, {_num(hi)}, '
+                    f'{int(lo is not None)}, {int(hi is not None)}}},')
+    out.append("const gl_param_info gl_params[GL_NP1] = {\n" + ("\n".join(rows) or '    {"", "", 0, 0, 0, 0, 0}')
+               + "\n};\n")
     out.append("const double gl_x_start[GL_NX1] = {" + ", ".join(_num(s.start) for s in model.states) + "};\n")
     out.append("const double gl_d_start[GL_ND1] = {" + (", ".join(_num(s.start) for s in model.discretes) or "0.0") + "};\n")
+    out.append("const unsigned char gl_d_at_start_time[GL_ND1] = {"
+               + (", ".join(str(int(s.at_start_time)) for s in model.discretes) or "0") + "};\n")
     out.append("const int gl_mode_values[GL_NMODES] = {" + ", ".join(str(m) for m in mode_keys) + "};\n")
     out.append(f"const int gl_start_mode = {mode_index[model.start_mode]};\n")
     active = ["{" + (", ".join(str(int(ev.active_in(m))) for ev in model.events) or "0") + "}" for m in mode_keys]
@@ -120,17 +179,20 @@ def _tables(model: HybridModel) -> str:
     return "\n".join(out)
 
 
+_INPUTS = "double t, const double *x_, const double *d_, const double *p_"
+
+
 def _flow_function(model: HybridModel) -> str:
     nx = len(model.states)
     mode_keys = sorted(model.modes)
-    body = ["int gl_flow(int mode, double t, const double *x, const double *d, const double *p, double *f, double *mass)\n{\n",
-            _unused("t", "x", "d", "p", "f", "mass"), "    switch (mode) {\n"]
+    body = [f"int gl_flow(int mode_, {_INPUTS}, double *f_, double *mass_)\n{{\n",
+            _unused("t", "x_", "d_", "p_", "f_", "mass_"), "    switch (mode_) {\n"]
     for i, m in enumerate(mode_keys):
         flow = model.flows[m]
-        targets = [f"f[{k}]" for k in range(nx)]
+        targets = [f"f_[{k}]" for k in range(nx)]
         exprs = list(flow.rhs)
         if flow.mass is not None:
-            targets += [f"mass[{r * nx + c}]" for r in range(nx) for c in range(nx)]
+            targets += [f"mass_[{r * nx + c}]" for r in range(nx) for c in range(nx)]
             exprs += [flow.mass[r, c] for r in range(nx) for c in range(nx)]
         body.append(f"    case {i}: {{ /* mode {m}: {model.modes[m]} */\n")
         body.append(_block(model, targets, exprs, indent="        "))
@@ -141,15 +203,15 @@ def _flow_function(model: HybridModel) -> str:
 
 def _vector_function(model: HybridModel, name: str, out: str, exprs: Sequence[sp.Expr]) -> str:
     targets = [f"{out}[{k}]" for k in range(len(exprs))]
-    return (f"void {name}(double t, const double *x, const double *d, const double *p, double *{out})\n{{\n"
-            + _unused("t", "x", "d", "p", out) + _block(model, targets, exprs) + "}\n")
+    return (f"void {name}({_INPUTS}, double *{out})\n{{\n"
+            + _unused("t", "x_", "d_", "p_", out) + _block(model, targets, exprs) + "}\n")
 
 
 def _reset_function(model: HybridModel) -> str:
-    body = ["void gl_reset(int ev, double t, const double *x, const double *d, const double *p, double *xn, double *dn)\n{\n",
-            _unused("t", "x", "d", "p", "xn", "dn"), "    switch (ev) {\n"]
+    body = [f"void gl_reset(int ev_, {_INPUTS}, double *xn_, double *dn_)\n{{\n",
+            _unused("t", "x_", "d_", "p_", "xn_", "dn_"), "    switch (ev_) {\n"]
     for i, ev in enumerate(model.events):
-        targets = [f"xn[{k}]" for k in range(len(model.x))] + [f"dn[{k}]" for k in range(len(model.d))]
+        targets = [f"xn_[{k}]" for k in range(len(model.x))] + [f"dn_[{k}]" for k in range(len(model.d))]
         exprs = [ev.reset.get(s, s) for s in model.x] + [ev.reset.get(s, s) for s in model.d]
         body.append(f"    case {i}: {{ /* {ev.name} */\n" + _block(model, targets, exprs, indent="        ")
                     + "        break;\n    }\n")
@@ -160,11 +222,11 @@ def _reset_function(model: HybridModel) -> str:
 def generate_source(model: HybridModel) -> str:
     parts = [f"/* generated by gaitlab.fmi.codegen from the HybridModel {model.name!r}; do not edit.\n"
              f" * {model.description} */\n",
-             "#include <math.h>\n#include \"gl_model.h\"\n\n", _MATH_CONSTANTS,
+             "#include \"gl_math.h\"\n#include \"gl_model.h\"\n\n",
              _tables(model), "\n", _flow_function(model), "\n",
-             _vector_function(model, "gl_indicators", "z", [ev.indicator for ev in model.events]), "\n",
-             _vector_function(model, "gl_guards", "g",
+             _vector_function(model, "gl_indicators", "z_", [ev.indicator for ev in model.events]), "\n",
+             _vector_function(model, "gl_guards", "g_",
                               [sp.S.One if ev.guard is None else ev.guard for ev in model.events]), "\n",
              _reset_function(model), "\n",
-             _vector_function(model, "gl_outputs", "y", [o.expr for o in model.outputs])]
+             _vector_function(model, "gl_outputs", "y_", [o.expr for o in model.outputs])]
     return "".join(parts)

@@ -1,31 +1,45 @@
-"""modelDescription.xml (FMI 2.0 and 3.0) written from :func:`fmu_variables`."""
+"""modelDescription.xml (FMI 2.0 and 3.0) written from :func:`fmu_variables`.
+
+Units come from :mod:`gaitlab.fmi.units` (pint): every unit a variable uses is
+defined once in UnitDefinitions with its SI base units, angles with a ``deg``
+display unit; a unit with a known physical quantity also gets a type
+definition.  The header names the version, author, license and copyright of
+gaitlab and a fixed generation date (reproducible bytes).
+"""
 from __future__ import annotations
 
-import re
 import xml.etree.ElementTree as ET
+from importlib.metadata import PackageNotFoundError, version
 
 from ..core.hybrid import HybridModel
-from .codegen import model_guid
-from .variables import FmuVariable, base_units, fmu_variables
+from .codegen import LOG_CATEGORIES, model_guid
+from .units import fmi_unit
+from .variables import FmuVariable, fmu_variables, model_identifier
 
-#: C sources shipped in every FMU (the generated model first)
-SOURCES = ("gl_model.c", "gl_solver.c", "gl_instance.c", "gl_api.c")
-LOG_CATEGORIES = {
-    "logEvents": "every event (impact) with its time",
-    "logStatusError": "errors: bad arguments, calls in the wrong state, values out of range",
-    "logStatusWarning": "warnings: a reset that left an active event indicator <= 0",
-    "logStatusDiscard": "calls whose result is discarded",
-}
+__all__ = ["SOURCES", "build_description_xml", "fmi2_xml", "fmi3_xml", "gaitlab_version", "model_identifier",
+           "type_name"]
+
+#: C sources an importer compiles (the generated model first); gl_simulate.c
+#: and its header are shipped too, for direct use, but are no part of the FMU
+SOURCES = ("gl_model.c", "gl_solver.c", "gl_instance.c")
+#: the header of every modelDescription (gaitlab's pyproject.toml); the date is
+#: fixed so that the same model gives the same bytes (a choice: FMI asks for
+#: the date of generation, which would make every build differ)
+AUTHOR = "gaitlab contributors"
+LICENSE = "MIT"
+COPYRIGHT = "Copyright (c) gaitlab contributors, MIT license"
+GENERATION_DATE = "2026-01-01T00:00:00Z"
 _QUANTITY = {"m": "Length", "m/s": "Velocity", "m/s2": "Acceleration", "rad": "Angle", "rad/s": "AngularVelocity",
              "rad/s2": "AngularAcceleration", "kg": "Mass", "kg.m2": "MomentOfInertia", "s": "Time", "J": "Energy",
              "N": "Force", "N/m": "Stiffness", "N.s/m": "Damping", "N.m": "Torque", "1": "Dimensionless",
-             "1/s": "Frequency"}
+             "1/s": "Frequency", "1/s2": "AngularStiffness"}
 
 
-def model_identifier(model: HybridModel) -> str:
-    """The FMU's model identifier and file stem: "rod" -> "Rod"."""
-    ident = re.sub(r"\W", "_", model.name)
-    return ident[:1].upper() + ident[1:]
+def gaitlab_version() -> str:
+    try:
+        return version("gaitlab")
+    except PackageNotFoundError:
+        return "0.1.0"
 
 
 def _fmt(v: float) -> str:
@@ -33,20 +47,36 @@ def _fmt(v: float) -> str:
 
 
 def type_name(unit: str) -> str | None:
-    if not unit:
-        return None
-    return _QUANTITY.get(unit, "Unit_" + re.sub(r"\W", "_", unit))
+    """The declared type of a unit with a known physical quantity (None: the variable carries the unit itself)."""
+    return _QUANTITY.get(unit) if unit else None
+
+
+def _header(model: HybridModel) -> dict:
+    return {"description": model.description, "author": AUTHOR, "version": gaitlab_version(), "copyright": COPYRIGHT,
+            "license": LICENSE, "generationTool": "gaitlab.fmi", "generationDateAndTime": GENERATION_DATE}
 
 
 def _units(variables: list[FmuVariable]) -> tuple[ET.Element, list[str]]:
     units = sorted({v.unit for v in variables if v.unit and v.type == "Real"})
     unit_defs = ET.Element("UnitDefinitions")
     for u in units:
-        el = ET.SubElement(unit_defs, "Unit", name=u)
-        base = base_units(u)
-        if base is not None:
-            ET.SubElement(el, "BaseUnit", {k: str(e) for k, e in base.items()})
+        spec = fmi_unit(u)
+        el = ET.SubElement(unit_defs, "Unit", name=spec.name)
+        base = {k: str(e) for k, e in spec.base.items()}
+        if spec.factor != 1.0:
+            base["factor"] = _fmt(spec.factor)
+        ET.SubElement(el, "BaseUnit", base)
+        for name, factor in spec.display:
+            ET.SubElement(el, "DisplayUnit", name=name, factor=_fmt(factor))
     return unit_defs, units
+
+
+def _type_definition(unit: str) -> dict:
+    spec = fmi_unit(unit)
+    a = {"quantity": type_name(unit), "unit": unit}
+    if spec.display:
+        a["displayUnit"] = spec.display[0][0]
+    return a
 
 
 def _experiment(model: HybridModel, stop_time: float | None) -> dict:
@@ -69,6 +99,8 @@ def _type_attrs(v: FmuVariable, state_vrs: set[int]) -> dict:
     a = {}
     if v.type == "Real" and type_name(v.unit):
         a["declaredType"] = type_name(v.unit)
+    elif v.type == "Real" and v.unit:
+        a["unit"] = v.unit
     if v.start is not None:
         a["start"] = _fmt(v.start) if v.type == "Real" else str(int(v.start))
     if v.min is not None:
@@ -101,8 +133,8 @@ def fmi2_xml(model: HybridModel, stop_time: float | None = None) -> str:
     ident = model_identifier(model)
     state_vrs = {v.derivative for v in variables if v.derivative is not None}
     root = ET.Element("fmiModelDescription", {
-        "fmiVersion": "2.0", "modelName": model.name, "guid": model_guid(model), "description": model.description,
-        "generationTool": "gaitlab.fmi", "numberOfEventIndicators": str(len(model.events))})
+        "fmiVersion": "2.0", "modelName": model.name, "guid": model_guid(model), **_header(model),
+        "variableNamingConvention": "flat", "numberOfEventIndicators": str(len(model.events))})
     common = {"modelIdentifier": ident, "canGetAndSetFMUstate": "true", "canSerializeFMUstate": "true",
               "canNotUseMemoryManagementFunctions": "true"}
     for tag, extra in (("ModelExchange", {"completedIntegratorStepNotNeeded": "false"}),
@@ -112,11 +144,12 @@ def fmi2_xml(model: HybridModel, stop_time: float | None = None) -> str:
         for f in (*SOURCES, "fmi2.c"):
             ET.SubElement(files, "File", name=f)
     unit_defs, units = _units(variables)
-    root.append(unit_defs)
-    types = ET.SubElement(root, "TypeDefinitions")
-    for u in units:
+    if units:
+        root.append(unit_defs)
+    types = ET.SubElement(root, "TypeDefinitions") if any(map(type_name, units)) else None
+    for u in filter(type_name, units):
         st = ET.SubElement(types, "SimpleType", name=type_name(u))
-        ET.SubElement(st, "Real", {"quantity": type_name(u), "unit": u})
+        ET.SubElement(st, "Real", _type_definition(u))
     mv = _categories_experiment_variables(root, model, stop_time)
     for v in variables:
         sv = ET.SubElement(mv, "ScalarVariable", _attrs(v))
@@ -140,17 +173,18 @@ def fmi3_xml(model: HybridModel, stop_time: float | None = None) -> str:
     ident = model_identifier(model)
     state_vrs = {v.derivative for v in variables if v.derivative is not None}
     root = ET.Element("fmiModelDescription", {
-        "fmiVersion": "3.0", "modelName": model.name, "instantiationToken": model_guid(model),
-        "description": model.description, "generationTool": "gaitlab.fmi"})
+        "fmiVersion": "3.0", "modelName": model.name, "instantiationToken": model_guid(model), **_header(model),
+        "variableNamingConvention": "flat"})
     common = {"modelIdentifier": ident, "canGetAndSetFMUState": "true", "canSerializeFMUState": "true"}
     ET.SubElement(root, "ModelExchange", {**common, "needsCompletedIntegratorStep": "true"})
     ET.SubElement(root, "CoSimulation", {**common, "canHandleVariableCommunicationStepSize": "true",
                                          "hasEventMode": "false", "providesIntermediateUpdate": "false"})
     unit_defs, units = _units(variables)
-    root.append(unit_defs)
-    types = ET.SubElement(root, "TypeDefinitions")
-    for u in units:
-        ET.SubElement(types, "Float64Type", {"name": type_name(u), "quantity": type_name(u), "unit": u})
+    if units:
+        root.append(unit_defs)
+    types = ET.SubElement(root, "TypeDefinitions") if any(map(type_name, units)) else None
+    for u in filter(type_name, units):
+        ET.SubElement(types, "Float64Type", {"name": type_name(u), **_type_definition(u)})
     mv = _categories_experiment_variables(root, model, stop_time)
     for v in variables:
         a = {**_attrs(v), **_type_attrs(v, state_vrs)}

@@ -41,7 +41,7 @@ or `python -m gaitlab.fmi build <model> --fmi-version 2|3 --out fmu/<Model>.fmu`
   and connect its outputs; there are no inputs.
 
 **Without an importer.** The same generated C and solver are callable directly, for fast parameter
-sweeps (bifurcation diagrams, basins of attraction): `gl_simulate()` in `sources/gl_api.h`, or from
+sweeps (bifurcation diagrams, basins of attraction): `gl_simulate()` in `sources/gl_simulate.h` (compile `sources/gl_simulate.c` with the model and solver sources), or from
 Python `gaitlab.fmi.capi.CModel(get_model("rod")).simulate(x0, p, t_end=3.0, max_events=20)`, which
 returns every event's time, index and pre/post states (about 100-800 times faster than the Python
 reference; `benchmarks/fmu_speed.py`).

@@ -55,13 +55,15 @@ def _parameters() -> list[Parameter]:
     syms = {"m1": D.m1, "m2": D.m2, "J1": D.J1, "J2": D.J2, "l0": D.l0, "l1": D.l1, "K": D.K, "g": D.g, "dd0": C.dd0}
     out = [Parameter(n, syms[n], unit=u, description=desc, default=v, min=0.0, min_open=True)
            for n, (v, u, desc) in PHYSICAL.items()]
-    gains = [(C.K_f, "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd]", "rad per unit"),
+    per_entry = ("1", "s", "1", "rad.s/m")  # rad of Delta th2 per unit of th1, th1d, th2, the speed
+    gains = [(C.K_f, "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd]", per_entry),
              (C.c_f, "flight reference c_f (14)", ""),
-             (C.K_s, "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd]", "rad per unit"),
+             (C.K_s, "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd]", per_entry),
              (C.c_s, "stance reference c_s (14)", "")]
     for syms_, text, unit in gains:
         for i, s in enumerate(syms_):
-            out.append(Parameter(str(s), s, unit=unit, description=f"{text}, entry {i + 1}", default=0.0,
+            out.append(Parameter(str(s), s, unit=unit if isinstance(unit, str) else unit[i],
+                                 description=f"{text}, entry {i + 1}", default=0.0,
                                  min=-100.0, max=100.0))
     out += [
         Parameter("kp", C.kp, "1/s2", "joint tracking stiffness of the computed-torque law", 400.0, 0.0, 1e6, True),
@@ -193,14 +195,14 @@ def build_model() -> HybridModel:
     ]
     discretes = [
         Discrete("toe_x", toe_x, "m", "toe position of the current stance", 0.0),
-        Discrete("in_stance", in_stance, "", "1 in stance, 0 in flight", 0.0),
+        Discrete("in_stance", in_stance, "", "1 in stance, 0 in flight", 0.0, integer=True),
         Discrete("t_phase", C.t_ph, "s", "start time of the current phase", 0.0),
         Discrete("th2_start", C.th2_D, "rad", "D of (7): th2 at the start of the phase", 0.0),
         Discrete("th2_delta", C.th2_amp, "rad", "Delta theta_2 of the current phase (Sec. 4 feedback)", 0.0),
         Discrete("T_phase", C.T_ph, "s", "duration of the swing of (7)", 0.1),
         Discrete("f_thrust", C.f_thr, "N", "leg thrust of the energy regulation (8)", 0.0),
-        Discrete("hops", hops, "", "number of lift-offs", 0.0),
-        Discrete("fallen", fallen, "", "1 after a fall", 0.0),
+        Discrete("hops", hops, "", "number of lift-offs", 0.0, integer=True),
+        Discrete("fallen", fallen, "", "1 after a fall", 0.0, integer=True),
     ]
     return HybridModel(
         name="hopper",

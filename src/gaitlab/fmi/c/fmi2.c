@@ -1,7 +1,7 @@
 /* FMI 2.0 wrapper (Model Exchange and Co-Simulation in one binary) over the
  * shared instance layer gl_instance.c.  Every entry point checks its instance
- * pointer, its state and its arguments, and reports problems through the
- * importer's logger. */
+ * pointer and its phase (the table below), then its arguments, and reports
+ * problems through the importer's logger. */
 #include <stdlib.h>
 #include <string.h>
 #include "fmi2Functions.h"
@@ -9,9 +9,62 @@
 
 typedef struct { fmi2CallbackFunctions cb; } wrapper2;
 
-#define INST ((gl_instance *)c)
-#define CHECK_INST(fn) do { if (!c) return fmi2Error; } while (0)
-#define PHASE(fn, allowed) do { CHECK_INST(fn); if (gl_check_phase(INST, fn, (allowed))) return fmi2Error; } while (0)
+/* The FMI 2.0 state machine (spec 3.2.3 for Model Exchange, 4.2.4 for
+ * Co-Simulation): the phases each entry point may be called in, in one table.
+ * Gets are also allowed in Instantiated (they return start values); a set is
+ * allowed only before the end of initialization, as every settable variable
+ * of these models is fixed or has initial="exact". */
+#define ALIVE (GL_PH_INSTANTIATED | GL_PH_INIT | GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_STEP | GL_PH_TERMINATED | GL_PH_ERROR)
+#define RUNNING (GL_PH_INIT | GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_STEP | GL_PH_TERMINATED | GL_PH_ERROR)
+#define MASK_fmi2SetDebugLogging ALIVE
+#define MASK_fmi2SetupExperiment GL_PH_INSTANTIATED
+#define MASK_fmi2EnterInitializationMode GL_PH_INSTANTIATED
+#define MASK_fmi2ExitInitializationMode GL_PH_INIT
+#define MASK_fmi2Terminate (GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_STEP | GL_PH_ERROR)
+#define MASK_fmi2Reset ALIVE
+#define MASK_fmi2GetReal ALIVE
+#define MASK_fmi2GetInteger ALIVE
+#define MASK_fmi2GetBoolean ALIVE
+#define MASK_fmi2GetString ALIVE
+#define MASK_fmi2SetReal (GL_PH_INSTANTIATED | GL_PH_INIT)
+#define MASK_fmi2SetInteger (GL_PH_INSTANTIATED | GL_PH_INIT)
+#define MASK_fmi2SetBoolean (GL_PH_INSTANTIATED | GL_PH_INIT)
+#define MASK_fmi2SetString (GL_PH_INSTANTIATED | GL_PH_INIT)
+#define MASK_fmi2GetFMUstate ALIVE
+#define MASK_fmi2SetFMUstate ALIVE
+#define MASK_fmi2FreeFMUstate ALIVE
+#define MASK_fmi2SerializedFMUstateSize ALIVE
+#define MASK_fmi2SerializeFMUstate ALIVE
+#define MASK_fmi2DeSerializeFMUstate ALIVE
+#define MASK_fmi2GetDirectionalDerivative RUNNING
+/* Model Exchange */
+#define MASK_fmi2EnterEventMode (GL_PH_EVENT | GL_PH_CONTINUOUS)
+#define MASK_fmi2NewDiscreteStates GL_PH_EVENT
+#define MASK_fmi2EnterContinuousTimeMode GL_PH_EVENT
+#define MASK_fmi2CompletedIntegratorStep GL_PH_CONTINUOUS
+#define MASK_fmi2SetTime (GL_PH_EVENT | GL_PH_CONTINUOUS)
+#define MASK_fmi2SetContinuousStates GL_PH_CONTINUOUS
+#define MASK_fmi2GetDerivatives (GL_PH_INIT | GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_TERMINATED | GL_PH_ERROR)
+#define MASK_fmi2GetEventIndicators (GL_PH_INIT | GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_TERMINATED | GL_PH_ERROR)
+#define MASK_fmi2GetContinuousStates (GL_PH_INIT | GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_TERMINATED | GL_PH_ERROR)
+#define MASK_fmi2GetNominalsOfContinuousStates ALIVE
+/* Co-Simulation */
+#define MASK_fmi2SetRealInputDerivatives (GL_PH_INSTANTIATED | GL_PH_INIT | GL_PH_STEP)
+#define MASK_fmi2GetRealOutputDerivatives (GL_PH_STEP | GL_PH_TERMINATED | GL_PH_ERROR)
+#define MASK_fmi2DoStep GL_PH_STEP
+#define MASK_fmi2CancelStep GL_PH_STEP
+#define MASK_fmi2GetStatus (GL_PH_STEP | GL_PH_TERMINATED | GL_PH_ERROR)
+#define MASK_fmi2GetRealStatus (GL_PH_STEP | GL_PH_TERMINATED | GL_PH_ERROR)
+#define MASK_fmi2GetIntegerStatus (GL_PH_STEP | GL_PH_TERMINATED | GL_PH_ERROR)
+#define MASK_fmi2GetBooleanStatus (GL_PH_STEP | GL_PH_TERMINATED | GL_PH_ERROR)
+#define MASK_fmi2GetStringStatus (GL_PH_STEP | GL_PH_TERMINATED | GL_PH_ERROR)
+
+/* The first statement of every entry point with an instance: a null instance,
+ * or a call outside the phases of the function's row of the table, is an error. */
+#define ENTER(mask)                                                                 \
+    gl_instance *const inst = (gl_instance *)c;                                     \
+    if (!inst) return fmi2Error;                                                    \
+    if (!(inst->v.phase & (mask))) return (fmi2Status)gl_wrong_phase(inst, __func__)
 
 static void emit2(gl_instance *inst, int status, const char *category, const char *text)
 {
@@ -32,13 +85,8 @@ const char *fmi2GetVersion(void) { return fmi2Version; }
 
 fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories, const fmi2String categories[])
 {
-    CHECK_INST("fmi2SetDebugLogging");
-    if (nCategories > 0 && !categories) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2SetDebugLogging: null categories with nCategories = %zu", nCategories);
-        return fmi2Error;
-    }
-    INST->logging_on = loggingOn ? 1 : 0;
-    return fmi2OK;
+    ENTER(MASK_fmi2SetDebugLogging);
+    return (fmi2Status)gl_set_logging(inst, __func__, loggingOn, nCategories, categories);
 }
 
 fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
@@ -68,136 +116,133 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
 
 void fmi2FreeInstance(fmi2Component c)
 {
-    if (!c) return;
-    free(INST->wrapper);
-    gl_free(INST);
+    gl_instance *inst = c;
+    if (!inst) return;
+    free(inst->wrapper);
+    gl_free(inst);
 }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
 {
-    CHECK_INST("fmi2SetupExperiment");
-    return (fmi2Status)gl_setup(INST, "fmi2SetupExperiment", toleranceDefined, tolerance, startTime, stopTimeDefined,
-                                stopTime);
+    ENTER(MASK_fmi2SetupExperiment);
+    return (fmi2Status)gl_setup(inst, __func__, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime);
 }
 
 fmi2Status fmi2EnterInitializationMode(fmi2Component c)
 {
-    CHECK_INST("fmi2EnterInitializationMode");
-    return (fmi2Status)gl_enter_init(INST, "fmi2EnterInitializationMode");
+    ENTER(MASK_fmi2EnterInitializationMode);
+    return (fmi2Status)gl_enter_init(inst);
 }
 
 fmi2Status fmi2ExitInitializationMode(fmi2Component c)
 {
-    CHECK_INST("fmi2ExitInitializationMode");
-    return (fmi2Status)gl_exit_init(INST, "fmi2ExitInitializationMode");
+    ENTER(MASK_fmi2ExitInitializationMode);
+    return (fmi2Status)gl_exit_init(inst, __func__);
 }
 
 fmi2Status fmi2Terminate(fmi2Component c)
 {
-    PHASE("fmi2Terminate", GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_STEP | GL_PH_ERROR);
-    INST->v.phase = GL_PH_TERMINATED;
+    ENTER(MASK_fmi2Terminate);
+    inst->v.phase = GL_PH_TERMINATED;
     return fmi2OK;
 }
 
 fmi2Status fmi2Reset(fmi2Component c)
 {
-    CHECK_INST("fmi2Reset");
-    gl_reset_instance(INST);
+    ENTER(MASK_fmi2Reset);
+    gl_reset_instance(inst);
     return fmi2OK;
 }
 
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[])
 {
-    PHASE("fmi2GetReal", GL_PH_ANY);
-    if (gl_check_vrs(INST, "fmi2GetReal", vr, nvr, value)) return fmi2Error;
-    return gl_get_reals(INST, "fmi2GetReal", vr, nvr, value) ? fmi2Error : fmi2OK;
+    ENTER(MASK_fmi2GetReal);
+    if (gl_check_vrs(inst, __func__, vr, nvr, value)) return fmi2Error;
+    return (fmi2Status)gl_get_reals(inst, __func__, vr, nvr, value);
 }
 
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[])
 {
-    PHASE("fmi2GetInteger", GL_PH_ANY);
-    if (gl_check_vrs(INST, "fmi2GetInteger", vr, nvr, value)) return fmi2Error;
+    ENTER(MASK_fmi2GetInteger);
+    if (gl_check_vrs(inst, __func__, vr, nvr, value)) return fmi2Error;
     for (size_t i = 0; i < nvr; i++) {
         long v;
-        if (gl_get_int(INST, "fmi2GetInteger", vr[i], &v)) return fmi2Error;
+        if (gl_get_int(inst, __func__, vr[i], &v)) return fmi2Error;
         value[i] = (fmi2Integer)v;
     }
     return fmi2OK;
 }
 
-static fmi2Status no_such(fmi2Component c, const char *fn, const char *type, size_t nvr)
+static fmi2Status no_such(gl_instance *inst, const char *fn, const char *type, size_t nvr)
 {
-    CHECK_INST(fn);
     if (nvr == 0) return fmi2OK;
-    gl_log(INST, GL_S_ERROR, "logStatusError", "%s: the model has no %s variables", fn, type);
+    gl_log(inst, GL_S_ERROR, "logStatusError", "%s: the model has no %s variables", fn, type);
     return fmi2Error;
 }
 
 fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[])
-{ (void)vr; (void)value; return no_such(c, "fmi2GetBoolean", "Boolean", nvr); }
+{ (void)vr; (void)value; ENTER(MASK_fmi2GetBoolean); return no_such(inst, __func__, "Boolean", nvr); }
 fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2String value[])
-{ (void)vr; (void)value; return no_such(c, "fmi2GetString", "String", nvr); }
+{ (void)vr; (void)value; ENTER(MASK_fmi2GetString); return no_such(inst, __func__, "String", nvr); }
 
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[])
 {
-    CHECK_INST("fmi2SetReal");
-    if (gl_check_vrs(INST, "fmi2SetReal", vr, nvr, value)) return fmi2Error;
+    ENTER(MASK_fmi2SetReal);
+    if (gl_check_vrs(inst, __func__, vr, nvr, value)) return fmi2Error;
     for (size_t i = 0; i < nvr; i++)
-        if (gl_set_real(INST, "fmi2SetReal", vr[i], value[i])) return fmi2Error;
+        if (gl_set_real(inst, __func__, vr[i], value[i])) return fmi2Error;
     return fmi2OK;
 }
 
 fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Integer value[])
 {
-    CHECK_INST("fmi2SetInteger");
-    if (gl_check_vrs(INST, "fmi2SetInteger", vr, nvr, value)) return fmi2Error;
+    ENTER(MASK_fmi2SetInteger);
+    if (gl_check_vrs(inst, __func__, vr, nvr, value)) return fmi2Error;
     for (size_t i = 0; i < nvr; i++)
-        if (gl_set_int(INST, "fmi2SetInteger", vr[i], value[i])) return fmi2Error;
+        if (gl_set_int(inst, __func__, vr[i], value[i])) return fmi2Error;
     return fmi2OK;
 }
 
 fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[])
-{ (void)vr; (void)value; return no_such(c, "fmi2SetBoolean", "Boolean", nvr); }
+{ (void)vr; (void)value; ENTER(MASK_fmi2SetBoolean); return no_such(inst, __func__, "Boolean", nvr); }
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[])
-{ (void)vr; (void)value; return no_such(c, "fmi2SetString", "String", nvr); }
+{ (void)vr; (void)value; ENTER(MASK_fmi2SetString); return no_such(inst, __func__, "String", nvr); }
 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *state)
 {
-    CHECK_INST("fmi2GetFMUstate");
-    return (fmi2Status)gl_fmu_state_get(INST, "fmi2GetFMUstate", state);
+    ENTER(MASK_fmi2GetFMUstate);
+    return (fmi2Status)gl_fmu_state_get(inst, __func__, state);
 }
 
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state)
 {
-    CHECK_INST("fmi2SetFMUstate");
-    return (fmi2Status)gl_fmu_state_set(INST, "fmi2SetFMUstate", state);
+    ENTER(MASK_fmi2SetFMUstate);
+    return (fmi2Status)gl_fmu_state_set(inst, __func__, state);
 }
 
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *state)
 {
-    CHECK_INST("fmi2FreeFMUstate");
-    return (fmi2Status)gl_fmu_state_free(INST, "fmi2FreeFMUstate", state);
+    ENTER(MASK_fmi2FreeFMUstate);
+    return (fmi2Status)gl_fmu_state_free(inst, __func__, state);
 }
 
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t *size)
 {
-    CHECK_INST("fmi2SerializedFMUstateSize");
-    return (fmi2Status)gl_fmu_state_size(INST, "fmi2SerializedFMUstateSize", state, size);
+    ENTER(MASK_fmi2SerializedFMUstateSize);
+    return (fmi2Status)gl_fmu_state_size(inst, __func__, state, size);
 }
 
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte serializedState[], size_t size)
 {
-    CHECK_INST("fmi2SerializeFMUstate");
-    return (fmi2Status)gl_fmu_state_serialize(INST, "fmi2SerializeFMUstate", state, (unsigned char *)serializedState,
-                                              size);
+    ENTER(MASK_fmi2SerializeFMUstate);
+    return (fmi2Status)gl_fmu_state_serialize(inst, __func__, state, (unsigned char *)serializedState, size);
 }
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size, fmi2FMUstate *state)
 {
-    CHECK_INST("fmi2DeSerializeFMUstate");
-    return (fmi2Status)gl_fmu_state_deserialize(INST, "fmi2DeSerializeFMUstate",
-                                                (const unsigned char *)serializedState, size, state);
+    ENTER(MASK_fmi2DeSerializeFMUstate);
+    return (fmi2Status)gl_fmu_state_deserialize(inst, __func__, (const unsigned char *)serializedState, size, state);
 }
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
@@ -205,9 +250,8 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
                                         const fmi2Real dvKnown[], fmi2Real dvUnknown[])
 {
     (void)vUnknown_ref; (void)nUnknown; (void)vKnown_ref; (void)nKnown; (void)dvKnown; (void)dvUnknown;
-    CHECK_INST("fmi2GetDirectionalDerivative");
-    gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2GetDirectionalDerivative: not provided "
-           "(providesDirectionalDerivative=false)");
+    ENTER(MASK_fmi2GetDirectionalDerivative);
+    gl_log(inst, GL_S_ERROR, "logStatusError", "%s: not provided (providesDirectionalDerivative=false)", __func__);
     return fmi2Error;
 }
 
@@ -215,19 +259,20 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
 
 fmi2Status fmi2EnterEventMode(fmi2Component c)
 {
-    PHASE("fmi2EnterEventMode", GL_PH_EVENT | GL_PH_CONTINUOUS);
-    INST->v.phase = GL_PH_EVENT;
+    ENTER(MASK_fmi2EnterEventMode);
+    inst->v.phase = GL_PH_EVENT;
     return fmi2OK;
 }
 
+/* a terminal event (a fall) sets terminateSimulation: the importer should stop */
 fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info)
 {
-    CHECK_INST("fmi2NewDiscreteStates");
-    if (!info) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2NewDiscreteStates: null eventInfo"); return fmi2Error; }
-    int changed;
-    if (gl_update_discrete(INST, &changed)) return fmi2Error;
+    ENTER(MASK_fmi2NewDiscreteStates);
+    if (!info) { gl_log(inst, GL_S_ERROR, "logStatusError", "%s: null eventInfo", __func__); return fmi2Error; }
+    int changed, terminate;
+    if (gl_update_discrete(inst, &changed, &terminate)) return fmi2Error;
     info->newDiscreteStatesNeeded = fmi2False;
-    info->terminateSimulation = fmi2False;
+    info->terminateSimulation = terminate ? fmi2True : fmi2False;
     info->nominalsOfContinuousStatesChanged = fmi2False;
     info->valuesOfContinuousStatesChanged = changed ? fmi2True : fmi2False;
     info->nextEventTimeDefined = fmi2False;
@@ -237,8 +282,8 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info)
 
 fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c)
 {
-    PHASE("fmi2EnterContinuousTimeMode", GL_PH_EVENT);
-    INST->v.phase = GL_PH_CONTINUOUS;
+    ENTER(MASK_fmi2EnterContinuousTimeMode);
+    inst->v.phase = GL_PH_CONTINUOUS;
     return fmi2OK;
 }
 
@@ -246,53 +291,52 @@ fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean noSetFMUStat
                                        fmi2Boolean *enterEventMode, fmi2Boolean *terminateSimulation)
 {
     (void)noSetFMUStatePriorToCurrentPoint;
-    CHECK_INST("fmi2CompletedIntegratorStep");
+    ENTER(MASK_fmi2CompletedIntegratorStep);
     if (!enterEventMode || !terminateSimulation) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2CompletedIntegratorStep: null pointer argument");
+        gl_log(inst, GL_S_ERROR, "logStatusError", "%s: null pointer argument", __func__);
         return fmi2Error;
     }
     int enter = 0;
-    if (gl_completed_step(INST, &enter)) return fmi2Error;
+    if (gl_completed_step(inst, &enter)) return fmi2Error;
     *enterEventMode = enter ? fmi2True : fmi2False;
-    *terminateSimulation = fmi2False;
+    *terminateSimulation = fmi2False;  /* a fall is an event: it is signalled in fmi2NewDiscreteStates */
     return fmi2OK;
 }
 
 fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time)
 {
-    PHASE("fmi2SetTime", GL_PH_EVENT | GL_PH_CONTINUOUS);
-    INST->v.s.t = time;
-    return fmi2OK;
+    ENTER(MASK_fmi2SetTime);
+    return (fmi2Status)gl_set_time(inst, __func__, time);
 }
 
 fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t nx)
 {
-    CHECK_INST("fmi2SetContinuousStates");
-    return (fmi2Status)gl_set_states(INST, "fmi2SetContinuousStates", x, nx);
+    ENTER(MASK_fmi2SetContinuousStates);
+    return (fmi2Status)gl_set_states(inst, __func__, x, nx);
 }
 
 fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real derivatives[], size_t nx)
 {
-    CHECK_INST("fmi2GetDerivatives");
-    return (fmi2Status)gl_get_derivatives_me(INST, "fmi2GetDerivatives", derivatives, nx);
+    ENTER(MASK_fmi2GetDerivatives);
+    return (fmi2Status)gl_get_derivatives_me(inst, __func__, derivatives, nx);
 }
 
 fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real eventIndicators[], size_t ni)
 {
-    CHECK_INST("fmi2GetEventIndicators");
-    return (fmi2Status)gl_get_indicators_me(INST, "fmi2GetEventIndicators", eventIndicators, ni);
+    ENTER(MASK_fmi2GetEventIndicators);
+    return (fmi2Status)gl_get_indicators_me(inst, __func__, eventIndicators, ni);
 }
 
 fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t nx)
 {
-    CHECK_INST("fmi2GetContinuousStates");
-    return (fmi2Status)gl_get_states(INST, "fmi2GetContinuousStates", x, nx);
+    ENTER(MASK_fmi2GetContinuousStates);
+    return (fmi2Status)gl_get_states(inst, __func__, x, nx);
 }
 
 fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal[], size_t nx)
 {
-    CHECK_INST("fmi2GetNominalsOfContinuousStates");
-    return (fmi2Status)gl_get_nominals(INST, "fmi2GetNominalsOfContinuousStates", x_nominal, nx);
+    ENTER(MASK_fmi2GetNominalsOfContinuousStates);
+    return (fmi2Status)gl_get_nominals(inst, __func__, x_nominal, nx);
 }
 
 /* ---- Co-Simulation ---- */
@@ -301,59 +345,62 @@ fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference
                                        const fmi2Integer order[], const fmi2Real value[])
 {
     (void)vr; (void)order; (void)value;
-    return no_such(c, "fmi2SetRealInputDerivatives", "input", nvr);
+    ENTER(MASK_fmi2SetRealInputDerivatives);
+    return no_such(inst, __func__, "input", nvr);
 }
 
 fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                         const fmi2Integer order[], fmi2Real value[])
 {
     (void)vr; (void)order; (void)value;
-    CHECK_INST("fmi2GetRealOutputDerivatives");
+    ENTER(MASK_fmi2GetRealOutputDerivatives);
     if (nvr == 0) return fmi2OK;
-    gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2GetRealOutputDerivatives: not provided (maxOutputDerivativeOrder=0)");
+    gl_log(inst, GL_S_ERROR, "logStatusError", "%s: not provided (maxOutputDerivativeOrder=0)", __func__);
     return fmi2Error;
 }
 
+/* After a terminal event (a fall) the model is frozen and the step still
+ * completes (fmi2OK, so that importers which treat fmi2Discard as a failure
+ * keep their results); the fall is signalled by fmi2GetBooleanStatus(
+ * fmi2Terminated) = fmi2True and a logEvents message. */
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
                       fmi2Boolean noSetFMUStatePriorToCurrentPoint)
 {
     (void)noSetFMUStatePriorToCurrentPoint;
-    CHECK_INST("fmi2DoStep");
-    return (fmi2Status)gl_do_step(INST, "fmi2DoStep", currentCommunicationPoint, communicationStepSize);
+    ENTER(MASK_fmi2DoStep);
+    int terminate;
+    return (fmi2Status)gl_do_step(inst, __func__, currentCommunicationPoint, communicationStepSize, &terminate);
 }
 
 fmi2Status fmi2CancelStep(fmi2Component c)
 {
-    CHECK_INST("fmi2CancelStep");
-    gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2CancelStep: the FMU never returns fmi2Pending");
+    ENTER(MASK_fmi2CancelStep);
+    gl_log(inst, GL_S_ERROR, "logStatusError", "%s: the FMU never returns fmi2Pending", __func__);
     return fmi2Error;
 }
 
-static fmi2Status no_status(fmi2Component c, const char *fn, const void *value)
+static fmi2Status no_status(gl_instance *inst, const char *fn, const void *value)
 {
-    CHECK_INST(fn);
-    if (!value) { gl_log(INST, GL_S_ERROR, "logStatusError", "%s: null pointer", fn); return fmi2Error; }
-    gl_log(INST, GL_S_DISCARD, "logStatusDiscard", "%s: no asynchronous status (DoStep never returns fmi2Pending)", fn);
+    if (!value) { gl_log(inst, GL_S_ERROR, "logStatusError", "%s: null pointer", fn); return fmi2Error; }
+    gl_log(inst, GL_S_DISCARD, "logStatusDiscard", "%s: no asynchronous status (DoStep never returns fmi2Pending)", fn);
     return fmi2Discard;
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
-{ (void)s; return no_status(c, "fmi2GetStatus", value); }
+{ (void)s; ENTER(MASK_fmi2GetStatus); return no_status(inst, __func__, value); }
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
 {
-    CHECK_INST("fmi2GetRealStatus");
-    if (!value) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2GetRealStatus: null pointer"); return fmi2Error; }
-    if (s == fmi2LastSuccessfulTime) { *value = INST->v.s.t; return fmi2OK; }
-    return no_status(c, "fmi2GetRealStatus", value);
+    ENTER(MASK_fmi2GetRealStatus);
+    if (value && s == fmi2LastSuccessfulTime) { *value = inst->v.s.t; return fmi2OK; }
+    return no_status(inst, __func__, value);
 }
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value)
-{ (void)s; return no_status(c, "fmi2GetIntegerStatus", value); }
+{ (void)s; ENTER(MASK_fmi2GetIntegerStatus); return no_status(inst, __func__, value); }
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value)
 {
-    CHECK_INST("fmi2GetBooleanStatus");
-    if (!value) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi2GetBooleanStatus: null pointer"); return fmi2Error; }
-    if (s == fmi2Terminated) { *value = fmi2False; return fmi2OK; }
-    return no_status(c, "fmi2GetBooleanStatus", value);
+    ENTER(MASK_fmi2GetBooleanStatus);
+    if (value && s == fmi2Terminated) { *value = inst->v.s.terminated ? fmi2True : fmi2False; return fmi2OK; }
+    return no_status(inst, __func__, value);
 }
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value)
-{ (void)s; return no_status(c, "fmi2GetStringStatus", value); }
+{ (void)s; ENTER(MASK_fmi2GetStringStatus); return no_status(inst, __func__, value); }

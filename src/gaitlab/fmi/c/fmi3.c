@@ -1,6 +1,7 @@
 /* FMI 3.0 wrapper (Model Exchange and Co-Simulation) over the shared instance
- * layer gl_instance.c.  Every entry point checks its instance pointer, its
- * state and its arguments, and reports problems through the logger. */
+ * layer gl_instance.c.  Every entry point checks its instance pointer and its
+ * phase (the table below), then its arguments, and reports problems through
+ * the logger. */
 #include <stdlib.h>
 #include <string.h>
 #include "fmi3Functions.h"
@@ -8,9 +9,57 @@
 
 typedef struct { fmi3InstanceEnvironment env; fmi3LogMessageCallback log; } wrapper3;
 
-#define INST ((gl_instance *)instance)
-#define CHECK_INST() do { if (!instance) return fmi3Error; } while (0)
-#define PHASE(fn, allowed) do { CHECK_INST(); if (gl_check_phase(INST, fn, (allowed))) return fmi3Error; } while (0)
+/* The FMI 3.0 state machine (spec 3.2, 4.2 and 5.2): the phases each entry
+ * point may be called in, in one table.  Gets are also allowed in
+ * Instantiated (they return start values); a set is allowed only before the
+ * end of initialization, as every settable variable of these models is fixed
+ * or has initial="exact".  Co-Simulation has no event mode (hasEventMode=false). */
+#define ALIVE (GL_PH_INSTANTIATED | GL_PH_INIT | GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_STEP | GL_PH_TERMINATED | GL_PH_ERROR)
+#define RUNNING (GL_PH_INIT | GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_STEP | GL_PH_TERMINATED | GL_PH_ERROR)
+#define SETTABLE (GL_PH_INSTANTIATED | GL_PH_INIT)
+#define ME_VALUES (GL_PH_INIT | GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_TERMINATED | GL_PH_ERROR)
+#define MASK_fmi3SetDebugLogging ALIVE
+#define MASK_fmi3EnterInitializationMode GL_PH_INSTANTIATED
+#define MASK_fmi3ExitInitializationMode GL_PH_INIT
+#define MASK_fmi3EnterEventMode (GL_PH_EVENT | GL_PH_CONTINUOUS)
+#define MASK_fmi3Terminate (GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_STEP | GL_PH_ERROR)
+#define MASK_fmi3Reset ALIVE
+#define MASK_fmi3GetFloat64 ALIVE
+#define MASK_fmi3SetFloat64 SETTABLE
+#define MASK_fmi3GetInt32 ALIVE
+#define MASK_fmi3SetInt32 SETTABLE
+#define MASK_NO_GET ALIVE       /* the types the model has no variables of */
+#define MASK_NO_SET SETTABLE
+#define MASK_UNSUPPORTED ALIVE  /* functions the FMU does not provide: always an error with a message */
+#define MASK_fmi3GetFMUState ALIVE
+#define MASK_fmi3SetFMUState ALIVE
+#define MASK_fmi3FreeFMUState ALIVE
+#define MASK_fmi3SerializedFMUStateSize ALIVE
+#define MASK_fmi3SerializeFMUState ALIVE
+#define MASK_fmi3DeserializeFMUState ALIVE
+#define MASK_fmi3UpdateDiscreteStates GL_PH_EVENT
+/* Model Exchange */
+#define MASK_fmi3EnterContinuousTimeMode GL_PH_EVENT
+#define MASK_fmi3CompletedIntegratorStep GL_PH_CONTINUOUS
+#define MASK_fmi3SetTime (GL_PH_EVENT | GL_PH_CONTINUOUS)
+#define MASK_fmi3SetContinuousStates GL_PH_CONTINUOUS
+#define MASK_fmi3GetContinuousStateDerivatives ME_VALUES
+#define MASK_fmi3GetEventIndicators ME_VALUES
+#define MASK_fmi3GetContinuousStates ME_VALUES
+#define MASK_fmi3GetNominalsOfContinuousStates ALIVE
+#define MASK_fmi3GetNumberOfEventIndicators ALIVE
+#define MASK_fmi3GetNumberOfContinuousStates ALIVE
+/* Co-Simulation */
+#define MASK_fmi3EnterStepMode GL_PH_STEP
+#define MASK_fmi3GetOutputDerivatives (GL_PH_STEP | GL_PH_TERMINATED | GL_PH_ERROR)
+#define MASK_fmi3DoStep GL_PH_STEP
+
+/* The first statement of every entry point with an instance: a null instance,
+ * or a call outside the phases of the function's row of the table, is an error. */
+#define ENTER(mask)                                                                 \
+    gl_instance *const inst = (gl_instance *)instance;                              \
+    if (!inst) return fmi3Error;                                                    \
+    if (!(inst->v.phase & (mask))) return (fmi3Status)gl_wrong_phase(inst, __func__)
 
 static void emit3(gl_instance *inst, int status, const char *category, const char *text)
 {
@@ -23,16 +72,11 @@ const char *fmi3GetVersion(void) { return fmi3Version; }
 fmi3Status fmi3SetDebugLogging(fmi3Instance instance, fmi3Boolean loggingOn, size_t nCategories,
                                const fmi3String categories[])
 {
-    CHECK_INST();
-    if (nCategories > 0 && !categories) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3SetDebugLogging: null categories with nCategories = %zu", nCategories);
-        return fmi3Error;
-    }
-    INST->logging_on = loggingOn ? 1 : 0;
-    return fmi3OK;
+    ENTER(MASK_fmi3SetDebugLogging);
+    return (fmi3Status)gl_set_logging(inst, __func__, loggingOn, nCategories, categories);
 }
 
-static fmi3Instance instantiate(const char *fn, fmi3String name, fmi3String token, gl_iface iface, fmi3Boolean logging,
+static fmi3Instance instantiate(fmi3String name, fmi3String token, gl_iface iface, fmi3Boolean logging,
                                 fmi3InstanceEnvironment env, fmi3LogMessageCallback log)
 {
     if (!token || strcmp(token, GL_GUID) != 0) {
@@ -45,7 +89,6 @@ static fmi3Instance instantiate(const char *fn, fmi3String name, fmi3String toke
     w->log = log;
     gl_instance *inst = gl_new(name, iface, emit3, w, logging);
     if (!inst) { free(w); return NULL; }
-    (void)fn;
     return inst;
 }
 
@@ -54,8 +97,7 @@ fmi3Instance fmi3InstantiateModelExchange(fmi3String instanceName, fmi3String in
                                           fmi3InstanceEnvironment instanceEnvironment, fmi3LogMessageCallback logMessage)
 {
     (void)resourcePath; (void)visible;
-    return instantiate("fmi3InstantiateModelExchange", instanceName, instantiationToken, GL_IF_ME, loggingOn,
-                       instanceEnvironment, logMessage);
+    return instantiate(instanceName, instantiationToken, GL_IF_ME, loggingOn, instanceEnvironment, logMessage);
 }
 
 fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String instantiationToken,
@@ -74,8 +116,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
                                    "fmi3InstantiateCoSimulation: eventModeUsed is not supported (hasEventMode=false)");
         return NULL;
     }
-    return instantiate("fmi3InstantiateCoSimulation", instanceName, instantiationToken, GL_IF_CS, loggingOn,
-                       instanceEnvironment, logMessage);
+    return instantiate(instanceName, instantiationToken, GL_IF_CS, loggingOn, instanceEnvironment, logMessage);
 }
 
 fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName, fmi3String instantiationToken,
@@ -94,57 +135,53 @@ fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName, fmi3Stri
 
 void fmi3FreeInstance(fmi3Instance instance)
 {
-    if (!instance) return;
-    free(INST->wrapper);
-    gl_free(INST);
+    gl_instance *inst = instance;
+    if (!inst) return;
+    free(inst->wrapper);
+    gl_free(inst);
 }
 
 fmi3Status fmi3EnterInitializationMode(fmi3Instance instance, fmi3Boolean toleranceDefined, fmi3Float64 tolerance,
                                        fmi3Float64 startTime, fmi3Boolean stopTimeDefined, fmi3Float64 stopTime)
 {
-    CHECK_INST();
-    if (gl_setup(INST, "fmi3EnterInitializationMode", toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime))
-        return fmi3Error;
-    return (fmi3Status)gl_enter_init(INST, "fmi3EnterInitializationMode");
+    ENTER(MASK_fmi3EnterInitializationMode);
+    if (gl_setup(inst, __func__, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime)) return fmi3Error;
+    return (fmi3Status)gl_enter_init(inst);
 }
 
 fmi3Status fmi3ExitInitializationMode(fmi3Instance instance)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_exit_init(INST, "fmi3ExitInitializationMode");
+    ENTER(MASK_fmi3ExitInitializationMode);
+    return (fmi3Status)gl_exit_init(inst, __func__);
 }
 
 fmi3Status fmi3EnterEventMode(fmi3Instance instance)
 {
-    PHASE("fmi3EnterEventMode", GL_PH_EVENT | GL_PH_CONTINUOUS);
-    if (INST->iface != GL_IF_ME) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3EnterEventMode: Co-Simulation without event mode");
-        return fmi3Error;
-    }
-    INST->v.phase = GL_PH_EVENT;
+    ENTER(MASK_fmi3EnterEventMode);
+    inst->v.phase = GL_PH_EVENT;
     return fmi3OK;
 }
 
 fmi3Status fmi3Terminate(fmi3Instance instance)
 {
-    PHASE("fmi3Terminate", GL_PH_EVENT | GL_PH_CONTINUOUS | GL_PH_STEP | GL_PH_ERROR);
-    INST->v.phase = GL_PH_TERMINATED;
+    ENTER(MASK_fmi3Terminate);
+    inst->v.phase = GL_PH_TERMINATED;
     return fmi3OK;
 }
 
 fmi3Status fmi3Reset(fmi3Instance instance)
 {
-    CHECK_INST();
-    gl_reset_instance(INST);
+    ENTER(MASK_fmi3Reset);
+    gl_reset_instance(inst);
     return fmi3OK;
 }
 
-static fmi3Status check_args(fmi3Instance instance, const char *fn, const fmi3ValueReference vr[], size_t nvr,
+static fmi3Status check_args(gl_instance *inst, const char *fn, const fmi3ValueReference vr[], size_t nvr,
                              const void *values, size_t nValues)
 {
-    if (gl_check_vrs(INST, fn, vr, nvr, values)) return fmi3Error;
+    if (gl_check_vrs(inst, fn, vr, nvr, values)) return fmi3Error;
     if (nValues != nvr) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "%s: %zu values for %zu scalar variables", fn, nValues, nvr);
+        gl_log(inst, GL_S_ERROR, "logStatusError", "%s: %zu values for %zu scalar variables", fn, nValues, nvr);
         return fmi3Error;
     }
     return fmi3OK;
@@ -153,29 +190,29 @@ static fmi3Status check_args(fmi3Instance instance, const char *fn, const fmi3Va
 fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, fmi3Float64 values[],
                           size_t nValues)
 {
-    PHASE("fmi3GetFloat64", GL_PH_ANY);
-    if (check_args(instance, "fmi3GetFloat64", vr, nvr, values, nValues)) return fmi3Error;
-    return gl_get_reals(INST, "fmi3GetFloat64", vr, nvr, values) ? fmi3Error : fmi3OK;
+    ENTER(MASK_fmi3GetFloat64);
+    if (check_args(inst, __func__, vr, nvr, values, nValues)) return fmi3Error;
+    return (fmi3Status)gl_get_reals(inst, __func__, vr, nvr, values);
 }
 
 fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
                           const fmi3Float64 values[], size_t nValues)
 {
-    CHECK_INST();
-    if (check_args(instance, "fmi3SetFloat64", vr, nvr, values, nValues)) return fmi3Error;
+    ENTER(MASK_fmi3SetFloat64);
+    if (check_args(inst, __func__, vr, nvr, values, nValues)) return fmi3Error;
     for (size_t i = 0; i < nvr; i++)
-        if (gl_set_real(INST, "fmi3SetFloat64", vr[i], values[i])) return fmi3Error;
+        if (gl_set_real(inst, __func__, vr[i], values[i])) return fmi3Error;
     return fmi3OK;
 }
 
 fmi3Status fmi3GetInt32(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, fmi3Int32 values[],
                         size_t nValues)
 {
-    PHASE("fmi3GetInt32", GL_PH_ANY);
-    if (check_args(instance, "fmi3GetInt32", vr, nvr, values, nValues)) return fmi3Error;
+    ENTER(MASK_fmi3GetInt32);
+    if (check_args(inst, __func__, vr, nvr, values, nValues)) return fmi3Error;
     for (size_t i = 0; i < nvr; i++) {
         long v;
-        if (gl_get_int(INST, "fmi3GetInt32", vr[i], &v)) return fmi3Error;
+        if (gl_get_int(inst, __func__, vr[i], &v)) return fmi3Error;
         values[i] = (fmi3Int32)v;
     }
     return fmi3OK;
@@ -184,18 +221,17 @@ fmi3Status fmi3GetInt32(fmi3Instance instance, const fmi3ValueReference vr[], si
 fmi3Status fmi3SetInt32(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, const fmi3Int32 values[],
                         size_t nValues)
 {
-    CHECK_INST();
-    if (check_args(instance, "fmi3SetInt32", vr, nvr, values, nValues)) return fmi3Error;
+    ENTER(MASK_fmi3SetInt32);
+    if (check_args(inst, __func__, vr, nvr, values, nValues)) return fmi3Error;
     for (size_t i = 0; i < nvr; i++)
-        if (gl_set_int(INST, "fmi3SetInt32", vr[i], values[i])) return fmi3Error;
+        if (gl_set_int(inst, __func__, vr[i], values[i])) return fmi3Error;
     return fmi3OK;
 }
 
-static fmi3Status no_such(fmi3Instance instance, const char *fn, size_t nvr)
+static fmi3Status no_such(gl_instance *inst, const char *fn, size_t nvr)
 {
-    CHECK_INST();
     if (nvr == 0) return fmi3OK;
-    gl_log(INST, GL_S_ERROR, "logStatusError", "%s: the model has no variables of this type", fn);
+    gl_log(inst, GL_S_ERROR, "logStatusError", "%s: the model has no variables of this type", fn);
     return fmi3Error;
 }
 
@@ -203,10 +239,10 @@ static fmi3Status no_such(fmi3Instance instance, const char *fn, size_t nvr)
 #define NO_GETSET(T, CT)                                                                                           \
     fmi3Status fmi3Get##T(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, CT values[],          \
                           size_t nValues)                                                                          \
-    { (void)vr; (void)values; (void)nValues; return no_such(instance, "fmi3Get" #T, nvr); }                        \
+    { (void)vr; (void)values; (void)nValues; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }            \
     fmi3Status fmi3Set##T(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, const CT values[],    \
                           size_t nValues)                                                                          \
-    { (void)vr; (void)values; (void)nValues; return no_such(instance, "fmi3Set" #T, nvr); }
+    { (void)vr; (void)values; (void)nValues; ENTER(MASK_NO_SET); return no_such(inst, __func__, nvr); }
 NO_GETSET(Float32, fmi3Float32)
 NO_GETSET(Int8, fmi3Int8)
 NO_GETSET(UInt8, fmi3UInt8)
@@ -220,25 +256,24 @@ NO_GETSET(String, fmi3String)
 
 fmi3Status fmi3GetBinary(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, size_t valueSizes[],
                          fmi3Binary values[], size_t nValues)
-{ (void)vr; (void)valueSizes; (void)values; (void)nValues; return no_such(instance, "fmi3GetBinary", nvr); }
+{ (void)vr; (void)valueSizes; (void)values; (void)nValues; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }
 fmi3Status fmi3SetBinary(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, const size_t valueSizes[],
                          const fmi3Binary values[], size_t nValues)
-{ (void)vr; (void)valueSizes; (void)values; (void)nValues; return no_such(instance, "fmi3SetBinary", nvr); }
+{ (void)vr; (void)valueSizes; (void)values; (void)nValues; ENTER(MASK_NO_SET); return no_such(inst, __func__, nvr); }
 fmi3Status fmi3GetClock(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, fmi3Clock values[])
-{ (void)vr; (void)values; return no_such(instance, "fmi3GetClock", nvr); }
+{ (void)vr; (void)values; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }
 fmi3Status fmi3SetClock(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, const fmi3Clock values[])
-{ (void)vr; (void)values; return no_such(instance, "fmi3SetClock", nvr); }
+{ (void)vr; (void)values; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }
 
-static fmi3Status unsupported(fmi3Instance instance, const char *fn)
+static fmi3Status unsupported(gl_instance *inst, const char *fn)
 {
-    CHECK_INST();
-    gl_log(INST, GL_S_ERROR, "logStatusError", "%s: not supported by this FMU", fn);
+    gl_log(inst, GL_S_ERROR, "logStatusError", "%s: not supported by this FMU", fn);
     return fmi3Error;
 }
 
 fmi3Status fmi3GetNumberOfVariableDependencies(fmi3Instance instance, fmi3ValueReference valueReference,
                                                size_t *nDependencies)
-{ (void)valueReference; (void)nDependencies; return unsupported(instance, "fmi3GetNumberOfVariableDependencies"); }
+{ (void)valueReference; (void)nDependencies; ENTER(MASK_UNSUPPORTED); return unsupported(inst, __func__); }
 fmi3Status fmi3GetVariableDependencies(fmi3Instance instance, fmi3ValueReference dependent,
                                        size_t elementIndicesOfDependent[], fmi3ValueReference independents[],
                                        size_t elementIndicesOfIndependents[], fmi3DependencyKind dependencyKinds[],
@@ -246,44 +281,45 @@ fmi3Status fmi3GetVariableDependencies(fmi3Instance instance, fmi3ValueReference
 {
     (void)dependent; (void)elementIndicesOfDependent; (void)independents; (void)elementIndicesOfIndependents;
     (void)dependencyKinds; (void)nDependencies;
-    return unsupported(instance, "fmi3GetVariableDependencies");
+    ENTER(MASK_UNSUPPORTED);
+    return unsupported(inst, __func__);
 }
 
 fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *state)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_fmu_state_get(INST, "fmi3GetFMUState", state);
+    ENTER(MASK_fmi3GetFMUState);
+    return (fmi3Status)gl_fmu_state_get(inst, __func__, state);
 }
 
 fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState state)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_fmu_state_set(INST, "fmi3SetFMUState", state);
+    ENTER(MASK_fmi3SetFMUState);
+    return (fmi3Status)gl_fmu_state_set(inst, __func__, state);
 }
 
 fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *state)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_fmu_state_free(INST, "fmi3FreeFMUState", state);
+    ENTER(MASK_fmi3FreeFMUState);
+    return (fmi3Status)gl_fmu_state_free(inst, __func__, state);
 }
 
 fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState state, size_t *size)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_fmu_state_size(INST, "fmi3SerializedFMUStateSize", state, size);
+    ENTER(MASK_fmi3SerializedFMUStateSize);
+    return (fmi3Status)gl_fmu_state_size(inst, __func__, state, size);
 }
 
 fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState state, fmi3Byte serializedState[], size_t size)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_fmu_state_serialize(INST, "fmi3SerializeFMUState", state, serializedState, size);
+    ENTER(MASK_fmi3SerializeFMUState);
+    return (fmi3Status)gl_fmu_state_serialize(inst, __func__, state, serializedState, size);
 }
 
 fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte serializedState[], size_t size,
                                    fmi3FMUState *state)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_fmu_state_deserialize(INST, "fmi3DeserializeFMUState", serializedState, size, state);
+    ENTER(MASK_fmi3DeserializeFMUState);
+    return (fmi3Status)gl_fmu_state_deserialize(inst, __func__, serializedState, size, state);
 }
 
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
@@ -292,7 +328,8 @@ fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueRe
 {
     (void)unknowns; (void)nUnknowns; (void)knowns; (void)nKnowns; (void)seed; (void)nSeed; (void)sensitivity;
     (void)nSensitivity;
-    return unsupported(instance, "fmi3GetDirectionalDerivative");
+    ENTER(MASK_UNSUPPORTED);
+    return unsupported(inst, __func__);
 }
 
 fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
@@ -301,49 +338,51 @@ fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance, const fmi3ValueRefere
 {
     (void)unknowns; (void)nUnknowns; (void)knowns; (void)nKnowns; (void)seed; (void)nSeed; (void)sensitivity;
     (void)nSensitivity;
-    return unsupported(instance, "fmi3GetAdjointDerivative");
+    ENTER(MASK_UNSUPPORTED);
+    return unsupported(inst, __func__);
 }
 
-fmi3Status fmi3EnterConfigurationMode(fmi3Instance instance) { return unsupported(instance, "fmi3EnterConfigurationMode"); }
-fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance) { return unsupported(instance, "fmi3ExitConfigurationMode"); }
+fmi3Status fmi3EnterConfigurationMode(fmi3Instance instance) { ENTER(MASK_UNSUPPORTED); return unsupported(inst, __func__); }
+fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance) { ENTER(MASK_UNSUPPORTED); return unsupported(inst, __func__); }
 
 fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
                                   fmi3Float64 intervals[], fmi3IntervalQualifier qualifiers[])
-{ (void)vr; (void)intervals; (void)qualifiers; return no_such(instance, "fmi3GetIntervalDecimal", nvr); }
+{ (void)vr; (void)intervals; (void)qualifiers; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }
 fmi3Status fmi3GetIntervalFraction(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
                                    fmi3UInt64 counters[], fmi3UInt64 resolutions[], fmi3IntervalQualifier qualifiers[])
-{ (void)vr; (void)counters; (void)resolutions; (void)qualifiers; return no_such(instance, "fmi3GetIntervalFraction", nvr); }
+{ (void)vr; (void)counters; (void)resolutions; (void)qualifiers; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }
 fmi3Status fmi3GetShiftDecimal(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr, fmi3Float64 shifts[])
-{ (void)vr; (void)shifts; return no_such(instance, "fmi3GetShiftDecimal", nvr); }
+{ (void)vr; (void)shifts; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }
 fmi3Status fmi3GetShiftFraction(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
                                 fmi3UInt64 counters[], fmi3UInt64 resolutions[])
-{ (void)vr; (void)counters; (void)resolutions; return no_such(instance, "fmi3GetShiftFraction", nvr); }
+{ (void)vr; (void)counters; (void)resolutions; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }
 fmi3Status fmi3SetIntervalDecimal(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
                                   const fmi3Float64 intervals[])
-{ (void)vr; (void)intervals; return no_such(instance, "fmi3SetIntervalDecimal", nvr); }
+{ (void)vr; (void)intervals; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }
 fmi3Status fmi3SetIntervalFraction(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
                                    const fmi3UInt64 counters[], const fmi3UInt64 resolutions[])
-{ (void)vr; (void)counters; (void)resolutions; return no_such(instance, "fmi3SetIntervalFraction", nvr); }
+{ (void)vr; (void)counters; (void)resolutions; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }
 fmi3Status fmi3SetShiftDecimal(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
                                const fmi3Float64 shifts[])
-{ (void)vr; (void)shifts; return no_such(instance, "fmi3SetShiftDecimal", nvr); }
+{ (void)vr; (void)shifts; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }
 fmi3Status fmi3SetShiftFraction(fmi3Instance instance, const fmi3ValueReference vr[], size_t nvr,
                                 const fmi3UInt64 counters[], const fmi3UInt64 resolutions[])
-{ (void)vr; (void)counters; (void)resolutions; return no_such(instance, "fmi3SetShiftFraction", nvr); }
+{ (void)vr; (void)counters; (void)resolutions; ENTER(MASK_NO_GET); return no_such(inst, __func__, nvr); }
 
-fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance) { return unsupported(instance, "fmi3EvaluateDiscreteStates"); }
+fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance) { ENTER(MASK_UNSUPPORTED); return unsupported(inst, __func__); }
 
+/* a terminal event (a fall) sets terminateSimulation: the importer should stop */
 fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *discreteStatesNeedUpdate,
                                     fmi3Boolean *terminateSimulation, fmi3Boolean *nominalsOfContinuousStatesChanged,
                                     fmi3Boolean *valuesOfContinuousStatesChanged, fmi3Boolean *nextEventTimeDefined,
                                     fmi3Float64 *nextEventTime)
 {
-    CHECK_INST();
-    int changed;
-    if (gl_update_discrete(INST, &changed)) return fmi3Error;
+    ENTER(MASK_fmi3UpdateDiscreteStates);
+    int changed, terminate;
+    if (gl_update_discrete(inst, &changed, &terminate)) return fmi3Error;
     /* every output argument may be NULL (FMI 3.0) */
     if (discreteStatesNeedUpdate) *discreteStatesNeedUpdate = fmi3False;
-    if (terminateSimulation) *terminateSimulation = fmi3False;
+    if (terminateSimulation) *terminateSimulation = terminate ? fmi3True : fmi3False;
     if (nominalsOfContinuousStatesChanged) *nominalsOfContinuousStatesChanged = fmi3False;
     if (valuesOfContinuousStatesChanged) *valuesOfContinuousStatesChanged = changed ? fmi3True : fmi3False;
     if (nextEventTimeDefined) *nextEventTimeDefined = fmi3False;
@@ -355,8 +394,8 @@ fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *discrete
 
 fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance)
 {
-    PHASE("fmi3EnterContinuousTimeMode", GL_PH_EVENT);
-    INST->v.phase = GL_PH_CONTINUOUS;
+    ENTER(MASK_fmi3EnterContinuousTimeMode);
+    inst->v.phase = GL_PH_CONTINUOUS;
     return fmi3OK;
 }
 
@@ -364,76 +403,78 @@ fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance, fmi3Boolean noSetF
                                        fmi3Boolean *enterEventMode, fmi3Boolean *terminateSimulation)
 {
     (void)noSetFMUStatePriorToCurrentPoint;
-    CHECK_INST();
+    ENTER(MASK_fmi3CompletedIntegratorStep);
     if (!enterEventMode || !terminateSimulation) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3CompletedIntegratorStep: null pointer argument");
+        gl_log(inst, GL_S_ERROR, "logStatusError", "%s: null pointer argument", __func__);
         return fmi3Error;
     }
     int enter = 0;
-    if (gl_completed_step(INST, &enter)) return fmi3Error;
+    if (gl_completed_step(inst, &enter)) return fmi3Error;
     *enterEventMode = enter ? fmi3True : fmi3False;
-    *terminateSimulation = fmi3False;
+    *terminateSimulation = fmi3False;  /* a fall is an event: it is signalled in fmi3UpdateDiscreteStates */
     return fmi3OK;
 }
 
 fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time)
 {
-    PHASE("fmi3SetTime", GL_PH_EVENT | GL_PH_CONTINUOUS);
-    INST->v.s.t = time;
-    return fmi3OK;
+    ENTER(MASK_fmi3SetTime);
+    return (fmi3Status)gl_set_time(inst, __func__, time);
 }
 
 fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 x[], size_t nx)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_set_states(INST, "fmi3SetContinuousStates", x, nx);
+    ENTER(MASK_fmi3SetContinuousStates);
+    return (fmi3Status)gl_set_states(inst, __func__, x, nx);
 }
 
 fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 derivatives[], size_t nx)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_get_derivatives_me(INST, "fmi3GetContinuousStateDerivatives", derivatives, nx);
+    ENTER(MASK_fmi3GetContinuousStateDerivatives);
+    return (fmi3Status)gl_get_derivatives_me(inst, __func__, derivatives, nx);
 }
 
 fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 eventIndicators[], size_t ni)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_get_indicators_me(INST, "fmi3GetEventIndicators", eventIndicators, ni);
+    ENTER(MASK_fmi3GetEventIndicators);
+    return (fmi3Status)gl_get_indicators_me(inst, __func__, eventIndicators, ni);
 }
 
 fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64 x[], size_t nx)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_get_states(INST, "fmi3GetContinuousStates", x, nx);
+    ENTER(MASK_fmi3GetContinuousStates);
+    return (fmi3Status)gl_get_states(inst, __func__, x, nx);
 }
 
 fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 nominals[], size_t nx)
 {
-    CHECK_INST();
-    return (fmi3Status)gl_get_nominals(INST, "fmi3GetNominalsOfContinuousStates", nominals, nx);
+    ENTER(MASK_fmi3GetNominalsOfContinuousStates);
+    return (fmi3Status)gl_get_nominals(inst, __func__, nominals, nx);
+}
+
+static fmi3Status get_count(gl_instance *inst, const char *fn, size_t *n, size_t value)
+{
+    if (!n) { gl_log(inst, GL_S_ERROR, "logStatusError", "%s: null pointer", fn); return fmi3Error; }
+    *n = value;
+    return fmi3OK;
 }
 
 fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *n)
 {
-    CHECK_INST();
-    if (!n) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3GetNumberOfEventIndicators: null pointer"); return fmi3Error; }
-    *n = GL_NEV;
-    return fmi3OK;
+    ENTER(MASK_fmi3GetNumberOfEventIndicators);
+    return get_count(inst, __func__, n, GL_NEV);
 }
 
 fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t *n)
 {
-    CHECK_INST();
-    if (!n) { gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3GetNumberOfContinuousStates: null pointer"); return fmi3Error; }
-    *n = GL_NX;
-    return fmi3OK;
+    ENTER(MASK_fmi3GetNumberOfContinuousStates);
+    return get_count(inst, __func__, n, GL_NX);
 }
 
 /* ---- Co-Simulation ---- */
 
 fmi3Status fmi3EnterStepMode(fmi3Instance instance)
 {
-    PHASE("fmi3EnterStepMode", GL_PH_STEP);
+    ENTER(MASK_fmi3EnterStepMode);  /* without event mode the FMU is in step mode after initialization */
     return fmi3OK;
 }
 
@@ -441,27 +482,29 @@ fmi3Status fmi3GetOutputDerivatives(fmi3Instance instance, const fmi3ValueRefere
                                     const fmi3Int32 orders[], fmi3Float64 values[], size_t nValues)
 {
     (void)vr; (void)orders; (void)values; (void)nValues;
-    CHECK_INST();
+    ENTER(MASK_fmi3GetOutputDerivatives);
     if (nvr == 0) return fmi3OK;
-    gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3GetOutputDerivatives: not provided (maxOutputDerivativeOrder=0)");
+    gl_log(inst, GL_S_ERROR, "logStatusError", "%s: not provided (maxOutputDerivativeOrder=0)", __func__);
     return fmi3Error;
 }
 
+/* after a terminal event (a fall) terminateSimulation is set; the model is frozen */
 fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentCommunicationPoint, fmi3Float64 communicationStepSize,
                       fmi3Boolean noSetFMUStatePriorToCurrentPoint, fmi3Boolean *eventHandlingNeeded,
                       fmi3Boolean *terminateSimulation, fmi3Boolean *earlyReturn, fmi3Float64 *lastSuccessfulTime)
 {
     (void)noSetFMUStatePriorToCurrentPoint;
-    CHECK_INST();
+    ENTER(MASK_fmi3DoStep);
     if (!eventHandlingNeeded || !terminateSimulation || !earlyReturn || !lastSuccessfulTime) {
-        gl_log(INST, GL_S_ERROR, "logStatusError", "fmi3DoStep: null pointer argument");
+        gl_log(inst, GL_S_ERROR, "logStatusError", "%s: null pointer argument", __func__);
         return fmi3Error;
     }
-    int st = gl_do_step(INST, "fmi3DoStep", currentCommunicationPoint, communicationStepSize);
+    int terminate = 0;
+    int st = gl_do_step(inst, __func__, currentCommunicationPoint, communicationStepSize, &terminate);
     *eventHandlingNeeded = fmi3False;
-    *terminateSimulation = fmi3False;
+    *terminateSimulation = terminate ? fmi3True : fmi3False;
     *earlyReturn = fmi3False;
-    *lastSuccessfulTime = INST->v.s.t;
+    *lastSuccessfulTime = inst->v.s.t;
     return (fmi3Status)st;
 }
 
@@ -469,5 +512,6 @@ fmi3Status fmi3ActivateModelPartition(fmi3Instance instance, fmi3ValueReference 
                                       fmi3Float64 activationTime)
 {
     (void)clockReference; (void)activationTime;
-    return unsupported(instance, "fmi3ActivateModelPartition");
+    ENTER(MASK_UNSUPPORTED);
+    return unsupported(inst, __func__);
 }

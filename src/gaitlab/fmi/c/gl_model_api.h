@@ -1,6 +1,7 @@
 /* Interface between a generated model (gl_model.c, from codegen.py) and the
- * shared C layer (solver, FMI 2.0 and 3.0 wrappers, the gl_simulate C API).
- * The generated gl_model.h defines the sizes and includes this file. */
+ * shared C layer (solver, FMI 2.0 and 3.0 wrappers, the gl_simulate C API of
+ * gl_simulate.h).  The generated gl_model.h defines the sizes, prefixes every
+ * external name of the layer with the model identifier and includes this file. */
 #ifndef GL_MODEL_API_H
 #define GL_MODEL_API_H
 
@@ -18,16 +19,20 @@ typedef struct {
     int index;
 } gl_var_info;
 
+/* the accepted range is exactly [min, max] (the bounds the modelDescription
+ * exports; an open bound of the model is exported as the nearest accepted
+ * double); range is the model's own text of it, for messages */
 typedef struct {
-    const char *name;
+    const char *name, *range;
     double start, min, max;
-    int has_min, has_max, min_open, max_open;
+    int has_min, has_max;
 } gl_param_info;
 
 extern const gl_var_info gl_vars[GL_NVARS];
 extern const gl_param_info gl_params[GL_NP1];
 extern const double gl_x_start[GL_NX1];
 extern const double gl_d_start[GL_ND1];
+extern const unsigned char gl_d_at_start_time[GL_ND1];    /* 1: starts at the start time (a timer) */
 extern const int gl_mode_values[GL_NMODES];
 extern const int gl_start_mode;                            /* mode index */
 extern const unsigned char gl_event_active[GL_NMODES][GL_NEV1];

@@ -29,9 +29,7 @@ int gl_param_in_range(int i, double v)
 {
     const gl_param_info *q = &gl_params[i];
     if (isnan(v)) return 0;
-    if (q->has_min && (v < q->min || (q->min_open && v == q->min))) return 0;
-    if (q->has_max && (v > q->max || (q->max_open && v == q->max))) return 0;
-    return 1;
+    return !(q->has_min && v < q->min) && !(q->has_max && v > q->max);
 }
 
 void gl_init(gl_state *s)
@@ -45,7 +43,7 @@ void gl_init(gl_state *s)
     s->last_event = -1;
     s->rtol = GL_DEFAULT_TOLERANCE;
     s->atol = GL_DEFAULT_TOLERANCE;
-    s->event_tol = 1e-12;
+    s->event_tol = GL_EVENT_TOL;
     s->hmax = GL_MAX_STEP;  /* the model's max_step: no pair of zero crossings is stepped over */
 }
 

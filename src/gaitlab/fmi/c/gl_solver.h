@@ -7,6 +7,9 @@
 #include <stddef.h>
 #include "gl_model.h"
 
+/* width of the bracket an event time is located in, s */
+#define GL_EVENT_TOL 1e-12
+
 enum { GL_OK = 0, GL_MAX_EVENTS = 1, GL_TERMINAL = 2, GL_ERROR = -1 };
 
 /* The complete simulation state: copying it copies the FMU state. */

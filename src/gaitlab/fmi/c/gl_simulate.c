@@ -1,7 +1,7 @@
-/* See gl_api.h. */
+/* See gl_simulate.h. */
 #include <stdio.h>
 #include <string.h>
-#include "gl_api.h"
+#include "gl_simulate.h"
 #include "gl_solver.h"
 
 const char *gl_model_name(void) { return GL_MODEL_NAME; }
@@ -58,6 +58,8 @@ long gl_simulate(const double *p, const double *x0, const double *d0, int mode0,
     }
     memcpy(s.x, x0, GL_NX * sizeof(double));
     if (d0 && GL_ND > 0) memcpy(s.d, d0, GL_ND * sizeof(double));
+    for (int i = 0; i < GL_ND && !d0; i++)  /* the start value of a timer is the start time */
+        if (gl_d_at_start_time[i]) s.d[i] = t0;
     if (mode0 >= 0) {
         int found = -1;
         for (int m = 0; m < GL_NMODES; m++) if (gl_mode_values[m] == mode0) found = m;

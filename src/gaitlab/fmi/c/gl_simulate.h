@@ -1,7 +1,7 @@
 /* A small C API to the generated model and the shared solver, for fast
  * parameter sweeps without an FMI importer (e.g. through Python's ctypes). */
-#ifndef GL_API_H
-#define GL_API_H
+#ifndef GL_SIMULATE_H
+#define GL_SIMULATE_H
 #include <stddef.h>
 
 #if defined(_WIN32)
