@@ -2,6 +2,7 @@
 message naming the problem; FMU states round-trip (get/set and serialized);
 Reset restores the start."""
 import ctypes
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -22,7 +23,8 @@ class Opened:
         self.md = read_model_description(str(fmu))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.messages = []
-        d = extract(str(fmu), unzipdir=str(tmp))
+        # extracted once per directory: overwriting a loaded binary would crash the process
+        d = str(tmp) if (Path(tmp) / "modelDescription.xml").exists() else extract(str(fmu), unzipdir=str(tmp))
         kw = dict(guid=self.md.guid, unzipDirectory=d, modelIdentifier=self.md.coSimulation.modelIdentifier,
                   instanceName="robust")
         if version == 2:
