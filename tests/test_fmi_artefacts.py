@@ -4,9 +4,10 @@ variable table lists every FMU variable."""
 import csv
 
 import numpy as np
+import pytest
 import fmpy
 
-from gaitlab.fmi.artefacts import artefact_files, write_artefacts
+from gaitlab.fmi.artefacts import artefact_files, sensitivity, write_artefacts
 from gaitlab.fmi.build import cached_fmu
 from gaitlab.fmi.readme import render
 from gaitlab.fmi.registry import load_model
@@ -40,3 +41,23 @@ def test_readme_lists_every_variable():
     for v in fmu_variables(load_model("ball")):
         assert f"| `{v.name}` |" in text
     assert "fmi-sim" in text and "CVode" in text
+
+
+def test_cross_check_readme_states_the_sensitivity_and_the_tolerance(tmp_path):
+    model = load_model("ball")
+    written = write_artefacts("ball", {v: cached_fmu(model, v) for v in (2, 3)}, tmp_path)
+    readmes = [p for p in written if p.name == "README.md"]
+    assert len(readmes) == 4  # FMI 2.0 and 3.0, ME and CS
+    text = readmes[0].read_text()
+    sens = sensitivity("ball")
+    assert f"about {sens['growth']:.2g} per event" in text and "tolerance a correct importer should meet" in text
+    measured = float(text.split("reproduces every column of the CSV to ")[1].split(" ")[0])
+    assert measured < 1e-6  # the FMU's own CS against the reference (the same bound as the layout test)
+
+
+def test_sensitivity_is_linear_in_the_perturbation():
+    """Second measurement: twice the perturbation gives twice the event-time changes and the same growth."""
+    a, b = sensitivity("ball", 1e-9), sensitivity("ball", 2e-9)
+    assert b["first_dt"] / a["first_dt"] == pytest.approx(2.0, rel=1e-3)
+    assert b["last_dt"] / a["last_dt"] == pytest.approx(2.0, rel=1e-2)
+    assert b["growth"] == pytest.approx(a["growth"], rel=1e-3)

@@ -65,7 +65,12 @@ def build_model() -> HybridModel:
 
 
 def fmu_scenario() -> dict:
-    return dict(start={"n": 1.0, "dn": 0.0, "ds": 0.5}, parameters={}, stop_time=6.0, min_events=12)
+    """The cross-check scenario: 17 events (bounces and the drag zone) up to 4 s, just before the
+    ball comes to rest (4.07 s).  It stops short of the terminal event on purpose: the FMU reports
+    a fall with ``terminateSimulation``, and fmpy's Model Exchange loop then stops without
+    sampling the post-event state, so the event-by-event comparison would miss it; the terminal
+    event is tested on its own (``tests/test_fmi_abuse.py``, ``tests/test_fmi_codegen.py``)."""
+    return dict(start={"n": 1.0, "dn": 0.0, "ds": 0.5}, parameters={}, stop_time=4.0, min_events=12)
 
 
 def ball_impact_times(n0: float, v0: float, g_: float, alpha_: float, e_: float, count: int) -> list[float]:

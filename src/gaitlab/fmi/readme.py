@@ -55,12 +55,41 @@ exposes one event indicator per event; an event fires when its indicator crosses
 while its guard holds; the reset is applied in `fmi2NewDiscreteStates` / `fmi3UpdateDiscreteStates`.
 
 **Parameters** are `fixed`: set them before `ExitInitializationMode`.  A value outside the
-parameter's range (the table below; open bounds are excluded) is refused with an error status and
-a log message naming the parameter, the value and the range.  So are calls in the wrong state,
-null pointers and unknown value references.  FMU states can be got, set and serialized.
+parameter's range is refused with an error status and a log message naming the parameter, the value
+and the range.  The exported `min`/`max` are exactly the accepted range: an open bound of the model
+(e.g. the restitution e in (0, 1)) is exported as the nearest double inside it.  Calls in the wrong
+state (one table per FMI version, `fmi2.c`/`fmi3.c`), null pointers and unknown value references are
+refused with a message naming the function.  FMU states can be got, set and serialized; a
+deserialized state is checked field by field (mode, last event, phase, finite values, parameters in
+range) and a corrupt one is refused with a message.
 
-**Falls.** A terminal event (a fall, a ball at rest) freezes the model: all derivatives become zero
-and no event fires afterwards; the simulation itself goes on to its stop time.
+**Steps.** `DoStep` refuses a non-finite or negative step size, a communication point that is not
+the FMU's time and a step past the experiment's stop time (when one is defined).
+
+**Impossible starts.** `ExitInitializationMode` refuses a start state in which an active event
+indicator is <= 0 (a rod or a hopper below the ground, a walker already through the slope): that
+crossing would never be seen, and the model would fall through the ground silently.  The message
+names the indicator (`indicator_<event>`) and its value.
+
+**Falls.** A terminal event (a fall, a walker that stopped, a ball at rest) freezes the model: all
+derivatives become zero and no event fires afterwards.  The importer is told: in Model Exchange
+`fmi2NewDiscreteStates`/`fmi3UpdateDiscreteStates` set `terminateSimulation`; in FMI 3.0
+Co-Simulation `fmi3DoStep` sets `terminateSimulation`; in FMI 2.0 Co-Simulation
+`fmi2GetBooleanStatus(fmi2Terminated)` becomes true (`fmi2DoStep` still returns `fmi2OK` and the
+frozen model may be stepped on to the stop time, so importers that treat `fmi2Discard` as a failure
+keep their results).  A `logEvents` message says so too.
+
+**Logging.** `SetDebugLogging` switches the listed categories (`logEvents`, `logStatusError`,
+`logStatusWarning`, `logStatusDiscard`; all of them for an empty list) on or off and refuses an
+unknown name.  Errors and warnings are on from instantiation, `logEvents` with `loggingOn`.
+
+**Linking.** A binary exports only the FMI API (hidden visibility), and every internal C name carries
+the model identifier (`Rod_gl_advance`), so all FMUs can be loaded into one process (also with
+`RTLD_GLOBAL`) and several source FMUs linked into one program (compile each with its
+`FMI2_FUNCTION_PREFIX`/`FMI3_FUNCTION_PREFIX`, e.g. `-DFMI2_FUNCTION_PREFIX=Rod_`).
+
+**Units** are defined from the models' unit strings with pint: valid unit names with their SI base
+units, angles shown in degrees (`deg` display unit).  Counters and flags are Integer variables.
 
 **Events.** `event_count` counts every event, `last_event_time` is the time of the last one and
 `<state>_after_last_event` the state just after it: sampled at any interval, they give the exact
