@@ -70,6 +70,9 @@ static int cycle2(fmi2Type type, double stop)
             if (fmi2DoStep(c, t, h, fmi2True) != fmi2OK) return bad + 1;
             if (k == 100) fmi2GetFMUstate(c, &st);
         }
+        bad += expect_error(fmi2DoStep(c, t, 1.0 / 0.0, fmi2True), "fmi2DoStep(infinite step)");
+        bad += expect_error(fmi2DoStep(c, t, -h, fmi2True), "fmi2DoStep(negative step)");
+        bad += expect_error(fmi2DoStep(c, t, h, fmi2True), "fmi2DoStep(past the stop time)");
     } else {
         double x[GL_NX1], dx[GL_NX1], z[GL_NEV1], zprev[GL_NEV1];
         fmi2EventInfo info;
