@@ -345,13 +345,13 @@ ALL_SIX = textwrap.dedent('''
     from test_fmi_robust import Opened
     from fmpy import extract
     fmus = sys.argv[3:]
+    import tempfile
     if sys.argv[2] == "global":   # every binary loaded RTLD_GLOBAL before any is used
-        import glob, os
+        import glob
         for i, f in enumerate(fmus):
-            d = extract(f, unzipdir=f"{sys.argv[1]}/../_six_{os.getpid()}_{i}")
+            d = extract(f, unzipdir=tempfile.mkdtemp())
             for so in glob.glob(f"{d}/binaries/*/*.so"):
                 ctypes.CDLL(so, mode=ctypes.RTLD_GLOBAL)
-    import tempfile
     out = {}
     for f in fmus:
         version = 3 if "fmi3" in f else 2
