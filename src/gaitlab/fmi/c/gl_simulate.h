@@ -15,7 +15,8 @@ GL_EXPORT const char *gl_model_name(void);
 GL_EXPORT int gl_size(int which);
 
 /* Simulate from (t0, x0, d0, mode0) with parameters p until t_end or
- * max_events events.  d0 NULL: start values; mode0 < 0: the start mode.
+ * max_events events.  d0 NULL: start values (a timer that starts at the start
+ * time, gl_d_at_start_time, starts at t0); mode0 < 0: the start mode.
  * Per event k (< max_events) records its time ev_t[k], index ev_index[k],
  * the states before (ev_x_minus[k*nx..]) and after (ev_x_plus[k*nx..]) and
  * the discretes after (ev_d_plus[k*nd..]); any buffer may be NULL.
