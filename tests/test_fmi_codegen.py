@@ -154,3 +154,28 @@ def test_shipped_sources_compile_standalone(ball, version, tmp_path):
     subprocess.run(["cc", "-std=c99", "-shared", "-fPIC", f"-I{FMI_HEADERS}", f"-I{src}",
                     *[str(src / f) for f in files], "-o", str(tmp_path / "rebuilt.so"), "-lm"], check=True)
     assert (tmp_path / "rebuilt.so").stat().st_size > 0
+
+
+@pytest.mark.parametrize("version", [2, 3])
+def test_one_phase_table_per_fmi_version(version):
+    """Every entry point with an instance starts with ENTER(MASK_<its own name>) (or a shared
+    row for the functions the FMU does not provide), every row is used, and the shared
+    instance layer checks no phase."""
+    from gaitlab.fmi.build import C_DIR
+
+    src = (C_DIR / f"fmi{version}.c").read_text()
+    rows = set(re.findall(rf"#define (MASK_fmi{version}\w+)", src))
+    starts = [(m.start(), m.group(1)) for m in re.finditer(rf"^fmi{version}Status (fmi{version}\w+)\(", src, re.M)]
+    ends = [p for p, _ in starts[1:]] + [len(src)]
+    bodies = [(name, src[p:end]) for (p, name), end in zip(starts, ends)]
+    bodies += [(f"fmi{version}{t}", "ENTER(MASK_NO_GET)") for t in re.findall(r"NO_GETSET\((\w+),", src)]
+    used = set()
+    for name, body in bodies:
+        mask = re.search(r"ENTER\((MASK_\w+)\)", body)
+        assert mask, f"{name} does not check its phase"
+        assert mask.group(1) in (f"MASK_{name}", "MASK_NO_GET", "MASK_NO_SET", "MASK_UNSUPPORTED"), name
+        used.add(mask.group(1))
+    assert rows <= used, f"unused rows {sorted(rows - used)}"
+    assert len(bodies) > 30
+    shared = (C_DIR / "gl_instance.c").read_text()
+    assert "phase &" not in shared and "gl_check_phase" not in shared
