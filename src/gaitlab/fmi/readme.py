@@ -75,9 +75,9 @@ names the indicator (`indicator_<event>`) and its value.
 derivatives become zero and no event fires afterwards.  The importer is told: in Model Exchange
 `fmi2NewDiscreteStates`/`fmi3UpdateDiscreteStates` set `terminateSimulation`; in FMI 3.0
 Co-Simulation `fmi3DoStep` sets `terminateSimulation`; in FMI 2.0 Co-Simulation
-`fmi2GetBooleanStatus(fmi2Terminated)` becomes true (`fmi2DoStep` still returns `fmi2OK` and the
-frozen model may be stepped on to the stop time, so importers that treat `fmi2Discard` as a failure
-keep their results).  A `logEvents` message says so too.
+`fmi2GetBooleanStatus(fmi2Terminated)` becomes true (a choice: `fmi2DoStep` still returns `fmi2OK`
+rather than `fmi2Discard`, and the frozen model may be stepped on to the stop time, so an importer
+that never asks keeps the results it got before).  A `logEvents` message says so too.
 
 **Logging.** `SetDebugLogging` switches the listed categories (`logEvents`, `logStatusError`,
 `logStatusWarning`, `logStatusDiscard`; all of them for an empty list) on or off and refuses an

@@ -360,9 +360,10 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 }
 
 /* After a terminal event (a fall) the model is frozen and the step still
- * completes (fmi2OK, so that importers which treat fmi2Discard as a failure
- * keep their results); the fall is signalled by fmi2GetBooleanStatus(
- * fmi2Terminated) = fmi2True and a logEvents message. */
+ * completes (fmi2OK: a choice, so that an importer that never asks for
+ * fmi2Terminated still gets the frozen values up to its stop time, as before);
+ * the fall is signalled by fmi2GetBooleanStatus(fmi2Terminated) = fmi2True and
+ * a logEvents message. */
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
                       fmi2Boolean noSetFMUStatePriorToCurrentPoint)
 {
