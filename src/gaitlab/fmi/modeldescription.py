@@ -2,8 +2,8 @@
 
 Units come from :mod:`gaitlab.fmi.units` (pint): every unit a variable uses is
 defined once in UnitDefinitions with its SI base units, angles with a ``deg``
-display unit; a unit with a known physical quantity also gets a type
-definition.  The header names the version, author, license and copyright of
+display unit, and has one type definition (named after its physical quantity
+where one is known) that the variables declare.  The header names the version, author, license and copyright of
 gaitlab and a fixed generation date (reproducible bytes).
 """
 from __future__ import annotations
@@ -32,7 +32,7 @@ GENERATION_DATE = "2026-01-01T00:00:00Z"
 _QUANTITY = {"m": "Length", "m/s": "Velocity", "m/s2": "Acceleration", "rad": "Angle", "rad/s": "AngularVelocity",
              "rad/s2": "AngularAcceleration", "kg": "Mass", "kg.m2": "MomentOfInertia", "s": "Time", "J": "Energy",
              "N": "Force", "N/m": "Stiffness", "N.s/m": "Damping", "N.m": "Torque", "1": "Dimensionless",
-             "1/s": "Frequency", "1/s2": "AngularStiffness"}
+             "1/s": "Frequency"}
 
 
 def gaitlab_version() -> str:
@@ -47,8 +47,10 @@ def _fmt(v: float) -> str:
 
 
 def type_name(unit: str) -> str | None:
-    """The declared type of a unit with a known physical quantity (None: the variable carries the unit itself)."""
-    return _QUANTITY.get(unit) if unit else None
+    """The declared type of the variables in ``unit``: its physical quantity where one is known,
+    else the unit's own name.  Every unit goes through a type (no unit attribute on a variable):
+    some importers (fmi-sim) do not read a variable's own unit attribute in FMI 3.0."""
+    return _QUANTITY.get(unit, unit) if unit else None
 
 
 def _header(model: HybridModel) -> dict:
@@ -73,7 +75,8 @@ def _units(variables: list[FmuVariable]) -> tuple[ET.Element, list[str]]:
 
 def _type_definition(unit: str) -> dict:
     spec = fmi_unit(unit)
-    a = {"quantity": type_name(unit), "unit": unit}
+    a = {"quantity": _QUANTITY[unit]} if unit in _QUANTITY else {}
+    a["unit"] = unit
     if spec.display:
         a["displayUnit"] = spec.display[0][0]
     return a
@@ -99,8 +102,6 @@ def _type_attrs(v: FmuVariable, state_vrs: set[int]) -> dict:
     a = {}
     if v.type == "Real" and type_name(v.unit):
         a["declaredType"] = type_name(v.unit)
-    elif v.type == "Real" and v.unit:
-        a["unit"] = v.unit
     if v.start is not None:
         a["start"] = _fmt(v.start) if v.type == "Real" else str(int(v.start))
     if v.min is not None:
@@ -146,8 +147,8 @@ def fmi2_xml(model: HybridModel, stop_time: float | None = None) -> str:
     unit_defs, units = _units(variables)
     if units:
         root.append(unit_defs)
-    types = ET.SubElement(root, "TypeDefinitions") if any(map(type_name, units)) else None
-    for u in filter(type_name, units):
+    types = ET.SubElement(root, "TypeDefinitions") if units else None
+    for u in units:
         st = ET.SubElement(types, "SimpleType", name=type_name(u))
         ET.SubElement(st, "Real", _type_definition(u))
     mv = _categories_experiment_variables(root, model, stop_time)
@@ -182,8 +183,8 @@ def fmi3_xml(model: HybridModel, stop_time: float | None = None) -> str:
     unit_defs, units = _units(variables)
     if units:
         root.append(unit_defs)
-    types = ET.SubElement(root, "TypeDefinitions") if any(map(type_name, units)) else None
-    for u in filter(type_name, units):
+    types = ET.SubElement(root, "TypeDefinitions") if units else None
+    for u in units:
         ET.SubElement(types, "Float64Type", {"name": type_name(u), **_type_definition(u)})
     mv = _categories_experiment_variables(root, model, stop_time)
     for v in variables:
