@@ -263,7 +263,7 @@ def test_the_stall_timer_counts_from_the_start_time(tmp_path):
 
     model = load_model("biped")
     for version in (2, 3):
-        f = Opened(cached_fmu(model, version), version, tmp_path)
+        f = Opened(cached_fmu(model, version), version, tmp_path / f"fmi{version}")
         f.init(t0=10.0)
         t_strike, stall = f.get(["t_last_strike", "indicator_stall"])
         assert t_strike == 10.0 and stall == MAX_STEP_TIME
@@ -281,7 +281,7 @@ def test_a_fall_is_signalled_to_the_importer(tmp_path):
     model = load_model("ball")
     start = {"n": 1e-4, "dn": -0.01}  # slower than v_rest: it rests at the first contact
     for version in (2, 3):
-        f = Opened(cached_fmu(model, version), version, tmp_path)
+        f = Opened(cached_fmu(model, version), version, tmp_path / f"cs{version}")
         for k, v in start.items():
             f.set(k, v)
         f.init()
