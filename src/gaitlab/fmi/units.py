@@ -1,6 +1,6 @@
 """FMI unit definitions derived with pint from a model's unit strings.
 
-A model writes its units as pint reads them ("N m", "kg m**2", "rad/s") or in
+A model writes its units as pint reads them ("N m", "kg*m^2", "rad/s") or in
 the Modelica syntax the FMI standard recommends ("N.m", "kg.m2", "m/s2").  The
 modelDescription gets, for every unit, a valid name in the Modelica syntax, its
 SI base-unit exponents and factor (``<BaseUnit kg="1" m="2"/>``) as pint
@@ -13,6 +13,8 @@ import math
 import re
 from dataclasses import dataclass, field
 from functools import lru_cache
+
+from ..core.units import UnitError, parse, registry  # the one pint registry of gaitlab
 
 #: pint's base-unit names -> the attributes of FMI's <BaseUnit>
 _FMI_BASE = {"kilogram": "kg", "meter": "m", "second": "s", "ampere": "A", "kelvin": "K", "mole": "mol",
@@ -27,13 +29,6 @@ class FmiUnit:
     display: tuple = ()  # (name, factor) display units: value in display = factor * value
 
 
-@lru_cache(maxsize=1)
-def registry():
-    import pint
-
-    return pint.UnitRegistry()
-
-
 def _pint_text(unit: str) -> str:
     """The Modelica syntax rewritten for pint: "kg.m2" -> "kg*m**2" ("N m" is left as it is)."""
     text = re.sub(r"(?<=[A-Za-z])(-?\d+)", r"**\1", unit.strip())
@@ -42,10 +37,10 @@ def _pint_text(unit: str) -> str:
 
 def _parse(unit: str):
     try:
-        return registry().Unit(_pint_text(unit))
-    except Exception as exc:  # pint raises several types; all mean "not a unit"
+        return parse(_pint_text(unit))
+    except UnitError as exc:
         raise ValueError(f"unit {unit!r} is not a unit pint can read ({exc}); write it as pint or Modelica does, "
-                         "e.g. 'N m', 'kg m**2', 'N.m', 'kg.m2', 'm/s2'") from None
+                         "e.g. 'N m', 'kg*m^2', 'N.m', 'kg.m2', 'm/s2'") from None
 
 
 def _name(units) -> str:
