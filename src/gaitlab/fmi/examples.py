@@ -65,12 +65,15 @@ def build_model() -> HybridModel:
 
 
 def fmu_scenario() -> dict:
-    """The cross-check scenario: 17 events (bounces and the drag zone) up to 4 s, just before the
-    ball comes to rest (4.07 s).  It stops short of the terminal event on purpose: the FMU reports
-    a fall with ``terminateSimulation``, and fmpy's Model Exchange loop then stops without
+    """The cross-check scenario: 16 events (bounces and the drag zone) up to 3.95 s, before the
+    ball comes to rest (about 4.1 s).  Two choices: it stops short of the terminal event (the FMU
+    reports a fall with ``terminateSimulation``, and fmpy's Model Exchange loop then stops without
     sampling the post-event state, so the event-by-event comparison would miss it; the terminal
-    event is tested on its own (``tests/test_fmi_abuse.py``, ``tests/test_fmi_codegen.py``)."""
-    return dict(start={"n": 1.0, "dn": 0.0, "ds": 0.5}, parameters={}, stop_time=4.0, min_events=12)
+    event is tested on its own in ``tests/test_fmi_abuse.py`` and ``tests/test_fmi_codegen.py``);
+    and ds = 0.7 keeps every event at least 0.04 s from the next, so that the cross-check's output
+    interval is stop_time / 500, which fmi-sim's fixed steps meet exactly (it would otherwise
+    step past the stop time, which the FMU refuses)."""
+    return dict(start={"n": 1.0, "dn": 0.0, "ds": 0.7}, parameters={}, stop_time=3.95, min_events=12)
 
 
 def ball_impact_times(n0: float, v0: float, g_: float, alpha_: float, e_: float, count: int) -> list[float]:
