@@ -37,5 +37,16 @@ def repo_copy(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def fmisim_installed():
-    """The independent importer fmi-sim (built once; a no-op when it is installed)."""
-    subprocess.run([str(ROOT / "scripts/install_fmi_sim.sh")], check=True, capture_output=True)
+    """The optional importer fmi-sim: installed once (a cargo build the first time; the
+    installer's lock makes parallel workers wait for one build).  Where cargo or libclang
+    is missing, its tests skip with the reason and how to enable it -- unless
+    $GAITLAB_REQUIRE_ALL_IMPORTERS=1 (set by .ci/run) makes that a failure."""
+    from gaitlab.fmi.fmisim import REQUIRE_ALL, install, required
+
+    status = install()
+    if not status.available:
+        message = f"fmi-sim not available: {status.reason}"
+        if required():
+            pytest.fail(f"{message} ({REQUIRE_ALL}=1 requires every importer)")
+        pytest.skip(message)
+    return status

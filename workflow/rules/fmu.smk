@@ -1,14 +1,18 @@
 # FMUs of every registered model that is ready (its module defines fmu_scenario()):
-# FMI 2.0 and 3.0 builds, the fmpy and fmi-sim cross-checks against the Python
-# reference, both validators, the sanitizer run, the fmi-cross-check artefacts.
+# FMI 2.0 and 3.0 builds, the fmpy, libcosim and (optional) fmi-sim cross-checks against
+# the Python reference, both validators, the sanitizer run, the fmi-cross-check artefacts.
 import glob
 
-from gaitlab.fmi.workflow import XCHECK_ROOT as FMU_XCHECK, artefact_paths, fmu_pair, models
+from gaitlab.fmi.workflow import CROSSCHECK_TAGS, XCHECK_ROOT as FMU_XCHECK, artefact_paths, fmu_pair, models
 
 FMU_NAME_OF = models()  # FMU identifier -> model name
 FMU_IDENT = {m: i for i, m in FMU_NAME_OF.items()}
 FMU_MODELS = list(FMU_IDENT)
 FMU_CODE = gaitlab_sources("core", "fmi", "models") + sorted(glob.glob("src/gaitlab/fmi/c/*"))
+FMU_CHECKS = CROSSCHECK_TAGS  # file tag -> importer
+FMISIM_STATUS = "results/fmu/fmi-sim.json"
+# the cross-check results the report's FMU section is written from
+FMU_REPORT_INPUTS = [f"results/fmu/{m}_{tag}.json" for m in FMU_MODELS for tag in FMU_CHECKS]
 
 
 wildcard_constraints:
@@ -47,21 +51,30 @@ rule fmu_build_fmi3:
         "python -m gaitlab.fmi build {params.name} --fmi-version 3 --out {output} > {log} 2>&1"
 
 
+# One cross-check job per (model, importer): fmpy and libcosim come from the lock and always
+# run; fmi-sim is optional (cargo + libclang) and waits for its own installer job, whose
+# status says whether it is available (if not, its report says why and how to enable it).
 rule fmu_crosscheck:
     input:
         unpack(lambda w: fmu_pair(FMU_IDENT[w.model])),
         code=FMU_CODE,
         model_code=lambda w: gaitlab_sources(w.model),
+        status=lambda w: [FMISIM_STATUS] if w.tag == "fmisim" else [],
     output:
-        json="results/fmu/{model}_crosscheck.json",
-        md="results/fmu/{model}_crosscheck.md",
+        json="results/fmu/{model}_{tag}.json",
+        md="results/fmu/{model}_{tag}.md",
+    wildcard_constraints:
+        tag="|".join(FMU_CHECKS),
+    params:
+        importer=lambda w: FMU_CHECKS[w.tag],
+        status=lambda w: f"--status {FMISIM_STATUS}" if w.tag == "fmisim" else "",
     log:
-        "logs/fmu/fmu_crosscheck_{model}.log",
+        "logs/fmu/fmu_crosscheck_{model}_{tag}.log",
     benchmark:
-        "results/benchmarks/fmu/fmu_crosscheck_{model}.tsv"
+        "results/benchmarks/fmu/fmu_crosscheck_{model}_{tag}.tsv"
     shell:
-        "python -m gaitlab.fmi crosscheck {wildcards.model} --fmu2 {input.fmu2} --fmu3 {input.fmu3}"
-        " --json {output.json} --md {output.md} > {log} 2>&1"
+        "python -m gaitlab.fmi crosscheck {wildcards.model} --importer {params.importer} {params.status}"
+        " --fmu2 {input.fmu2} --fmu3 {input.fmu3} --json {output.json} --md {output.md} > {log} 2>&1"
 
 
 rule fmu_validate:
@@ -78,41 +91,31 @@ rule fmu_validate:
         "python -m gaitlab.fmi validate {input.fmu2} {input.fmu3} --json {output} > {log} 2>&1"
 
 
+# fmi-sim's own job: builds it once (cargo, ~10 min on 2 cores) into ~/.cache/gaitlab, never
+# in front of the DAG: it starts first (priority) on part of the cores and everything that
+# does not need it runs beside it.  It always succeeds (unless GAITLAB_REQUIRE_ALL_IMPORTERS=1)
+# and records whether fmi-sim is available; the binary itself is outside the clone, so
+# Snakemake never deletes it.
 rule fmu_install_fmisim:
     input:
         "scripts/install_fmi_sim.sh",
     output:
-        # a stamp with the installed version: snakemake must never delete the binary itself
-        "results/fmu/fmi-sim.version",
+        FMISIM_STATUS,
+    threads: max(1, workflow.cores // 2)
+    priority: 100
     log:
-        "logs/fmu/fmu_install_fmisim.log",
+        main="logs/fmu/fmu_install_fmisim.log",
+        build="logs/fmu/fmu_install_fmisim.build.log",
     benchmark:
         "results/benchmarks/fmu/fmu_install_fmisim.tsv"
     shell:
-        "scripts/install_fmi_sim.sh > {log} 2>&1 && tail -1 {log} > {output}"
-
-
-rule fmu_fmisim:
-    input:
-        unpack(lambda w: fmu_pair(FMU_IDENT[w.model])),
-        fmisim_version="results/fmu/fmi-sim.version",
-        code=FMU_CODE,
-        model_code=lambda w: gaitlab_sources(w.model),
-    output:
-        json="results/fmu/{model}_fmisim.json",
-        md="results/fmu/{model}_fmisim.md",
-    log:
-        "logs/fmu/fmu_fmisim_{model}.log",
-    benchmark:
-        "results/benchmarks/fmu/fmu_fmisim_{model}.tsv"
-    shell:
-        "python -m gaitlab.fmi crosscheck {wildcards.model} --importer fmi-sim"
-        " --fmu2 {input.fmu2} --fmu3 {input.fmu3} --json {output.json} --md {output.md} > {log} 2>&1"
+        "CARGO_BUILD_JOBS={threads} python -m gaitlab.fmi fmisim-status --json {output}"
+        " --log {log.build} > {log.main} 2>&1"
 
 
 rule fmu_sanitizer:
     input:
-        fmisim_version="results/fmu/fmi-sim.version",
+        fmisim_status=FMISIM_STATUS,  # it also runs the sanitized FMUs in fmi-sim when that is available
         code=FMU_CODE,
         model_code=lambda w: gaitlab_sources(w.model),
     output:
@@ -163,9 +166,8 @@ rule fmu_readme:
 FMU_TARGETS = [
     *[f"fmu/{FMU_IDENT[m]}.fmu" for m in FMU_MODELS],
     *[f"fmu/fmi3/{FMU_IDENT[m]}.fmu" for m in FMU_MODELS],
-    *[f"results/fmu/{m}_{kind}.{ext}" for m in FMU_MODELS
-      for kind, ext in (("crosscheck", "json"), ("crosscheck", "md"), ("validation", "json"),
-                        ("fmisim", "json"), ("fmisim", "md"), ("sanitizer", "json"))],
+    *[f"results/fmu/{m}_{tag}.{ext}" for m in FMU_MODELS for tag in FMU_CHECKS for ext in ("json", "md")],
+    *[f"results/fmu/{m}_{kind}.json" for m in FMU_MODELS for kind in ("validation", "sanitizer")],
     *[f for m in FMU_MODELS for f in artefact_paths(FMU_IDENT[m])],
     "results/fmu/README.md",
 ]

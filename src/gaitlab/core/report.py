@@ -1,11 +1,13 @@
 """The reproduction report: every published number beside ours, with a verdict.
 
     python -m gaitlab.core.report --paper rod claims/rod.yaml results/rod/claims_values.json config/rod.yaml \
-        [--paper biped ...] --md results/report/report.md --html results/report/report.html
+        [--paper biped ...] [--fmu results/fmu/rod_fmpy.json ...] --md results/report/report.md --html ...
 
 One section per paper: the claims table (paper, ours, difference, tolerance,
 verdict, how), the errata found by the derivations, and the choices made
-where the paper is silent (from the model's config).
+where the paper is silent (from the model's config).  With ``--fmu``, a last
+section on the FMUs: which importers ran them here, their verdicts, and for an
+importer that did not run, why and how to enable it.
 """
 from __future__ import annotations
 
@@ -78,6 +80,41 @@ def build(papers: list[tuple[str, str, str, str]], extras: list[tuple[str, str]]
     return "\n".join(head + sections)
 
 
+#: how to run an optional importer again once its prerequisite is installed
+RERUN = {"fmi-sim": "./run pipeline --forcerun fmu_install_fmisim"}
+
+
+def fmu_section(paths: list[str]) -> str:
+    """The FMU section, from the cross-check results (one JSON per model and importer)."""
+    runs = [read_json(p) for p in paths]
+    importers = sorted({r["importer"] for r in runs})
+    rows, missing = [], []
+    for imp in importers:
+        mine = sorted((r for r in runs if r["importer"] == imp), key=lambda r: r["model"])
+        ran = [r for r in mine if r["ran"]]
+        if not ran:
+            reasons = sorted({r["not_run_reason"] for r in mine})
+            missing.append(f"- **{imp}** did not run: " + "; ".join(reasons)
+                           + (f" (then `{RERUN[imp]}`)" if imp in RERUN else "") + ".")
+            rows.append([imp, "—", "not run", "—"])
+            continue
+        cases = sorted({f"FMI {c['fmi_version']}.0 {c['interface'].upper()}" for r in ran for c in r["comparisons"]})
+        failed = [f"{r['model']} {c['fmi_version']}.0 {c['interface'].upper()}: {c['message']}"
+                  for r in ran for c in r["comparisons"] if not c["passed"]]
+        verdict = "**pass**" if not failed and all(r["passed"] for r in ran) else "**FAIL**: " + "; ".join(failed)
+        n_cmp = sum(len(r["comparisons"]) for r in ran)
+        rows.append([imp, ", ".join(cases), f"{len(ran)} models, {n_cmp} runs",
+                     verdict + "".join(f" Not covered: {'; '.join(r['not_covered'])}." for r in ran[:1] if r["not_covered"])])
+    out = ["## FMUs in other importers\n",
+           "Each model's FMUs, simulated by each importer, against the Python reference: every event's time and "
+           "post-event state, within the tolerances stated in `results/fmu/<model>_<importer>.md`.\n",
+           "Importers that ran: " + (", ".join(r[0] for r in rows if r[2] != "not run") or "none") + ".\n",
+           markdown_table(["importer", "what ran", "runs", "verdict"], rows)]
+    if missing:
+        out += ["", *missing]
+    return "\n".join(out) + "\n"
+
+
 HTML_HEAD = """<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>gaitlab reproduction report</title>
 <style>body{font-family:sans-serif;max-width:110em;margin:auto;padding:1em}
@@ -92,10 +129,14 @@ def main(argv=None) -> int:
     ap.add_argument("--paper", nargs=4, action="append", required=True, metavar=("KEY", "CLAIMS", "VALUES", "CONFIG"))
     ap.add_argument("--section", nargs=2, action="append", default=[], metavar=("KEY", "MARKDOWN"),
                     help="a Markdown file appended to paper KEY's section")
+    ap.add_argument("--fmu", nargs="+", default=[], metavar="JSON",
+                    help="cross-check results (results/fmu/<model>_<importer>.json): the FMU section")
     ap.add_argument("--md", required=True)
     ap.add_argument("--html", required=True)
     args = ap.parse_args(argv)
     text = build(args.paper, args.section)
+    if args.fmu:
+        text += "\n" + fmu_section(args.fmu)
     write_text(args.md, text)
     write_text(args.html, HTML_HEAD + markdown.markdown(text, extensions=["tables"]) + "\n</body></html>\n")
     return 0

@@ -2,7 +2,8 @@
 
     python -m gaitlab.fmi build <model> --fmi-version 2|3 --out fmu/<Model>.fmu [--sanitize]
     python -m gaitlab.fmi library <model> --out build/fmi/libgl_<model>.so
-    python -m gaitlab.fmi crosscheck <model> --fmu2 ... --fmu3 ... --json ... --md ...
+    python -m gaitlab.fmi crosscheck <model> [--importer fmpy|libcosim|fmi-sim] --fmu2 ... --fmu3 ... --json ... --md ...
+    python -m gaitlab.fmi fmisim-status --json results/fmu/fmi-sim.json   (install fmi-sim if it can be; say if not)
     python -m gaitlab.fmi models
 """
 from __future__ import annotations
@@ -20,6 +21,9 @@ def main(argv: list[str] | None = None) -> int:
     if argv and argv[0] == "crosscheck":
         from .crosscheck import main as crosscheck_main
         return crosscheck_main(argv[1:])
+    if argv and argv[0] == "fmisim-status":
+        from .fmisim import status_main
+        return status_main(argv[1:])
     if argv and argv[0] in ("validate", "artefacts", "readme", "sanitize"):
         from importlib import import_module
         return import_module(f".{argv[0]}", __package__).main(argv[1:])

@@ -2,8 +2,8 @@
 
 The reference is :class:`gaitlab.core.simulate.Simulator` on the same
 HybridModel and scenario (``fmu_scenario()`` of the model's module).  Every
-importer run (fmpy ME with CVode, fmpy CS with our solver, fmi-sim ME/CS)
-records ``event_count``, ``last_event_time`` and ``<state>_after_last_event``
+importer run (fmpy ME with CVode, fmpy CS with our solver, libcosim CS,
+fmi-sim ME/CS) records ``event_count``, ``last_event_time`` and ``<state>_after_last_event``
 on a fine output grid; each increment of ``event_count`` is one event, whose
 time and post-event state are compared, event by event, with the reference.
 
@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core.hybrid import HybridModel
+from ..core.io import write_text
 from ..core.simulate import Simulator
 from .registry import load_model, scenario
 from .variables import EVENT_COUNT, LAST_EVENT_TIME
@@ -29,6 +30,8 @@ from .variables import EVENT_COUNT, LAST_EVENT_TIME
 TOLERANCES = {
     ("fmpy", "cs"): (1e-8, 1e-7, None),
     ("fmpy", "me"): (1e-7, 1e-5, None),
+    # libcosim steps our CS solver on a grid, as fmpy CS does: the same tolerances
+    ("libcosim", "cs"): (1e-8, 1e-7, None),
     ("fmi-sim", "cs"): (1e-8, 1e-7, None),
     # fmi-sim's ME is explicit Euler at the output interval (EULER_STEP), first
     # order and without event location; on an unstable gait its error grows
@@ -154,15 +157,36 @@ def crosscheck_fmpy(name: str, fmus: dict[int, Path]) -> list[Comparison]:
     return out
 
 
-def write_report(name: str, results: list[Comparison], json_path: Path, md_path: Path) -> None:
-    json_path.parent.mkdir(parents=True, exist_ok=True)
-    data = {"model": name, "passed": all(r.passed for r in results),
+#: the importers, each run by its own pipeline job: (module:function, what it covers, where it comes from)
+IMPORTERS = {
+    "fmpy": ("gaitlab.fmi.crosscheck:crosscheck_fmpy", "FMI 2.0 and 3.0, ME (CVode) and CS", "environment.lock"),
+    "libcosim": ("gaitlab.fmi.libcosim:crosscheck_libcosim", "FMI 2.0 CS", "environment.lock (libcosimpy)"),
+    "fmi-sim": ("gaitlab.fmi.fmisim:crosscheck_fmisim", "FMI 2.0 and 3.0, ME (explicit Euler) and CS",
+                "optional: built with cargo by scripts/install_fmi_sim.sh"),
+}
+
+
+def run_importer(importer: str, name: str, fmus: dict[int, Path]) -> list[Comparison]:
+    from importlib import import_module
+    mod, func = IMPORTERS[importer][0].split(":")
+    return getattr(import_module(mod), func)(name, fmus)
+
+
+def write_report(name: str, results: list[Comparison], json_path: Path, md_path: Path,
+                 importer: str | None = None, not_run: str = "", not_covered: list[str] = ()) -> None:
+    """One importer's cross-check of one model, as JSON and Markdown; ``not_run`` says why an
+    importer did not run here (then ``passed`` is null), ``not_covered`` what it cannot check."""
+    importer = importer or (results[0].importer if results else "?")
+    data = {"model": name, "importer": importer, "ran": not not_run, "not_run_reason": not_run,
+            "not_covered": list(not_covered), "passed": None if not_run else all(r.passed for r in results),
             "tolerances": {f"{i} {f}": {"event_time_s": a, "post_event_state_rel": b, "events_compared": c or "all"}
                            for (i, f), (a, b, c) in TOLERANCES.items()},
             "fmu_relative_tolerance": FMU_TOLERANCE, "fmi_sim_euler_step": EULER_STEP, "comparisons": [asdict(r) for r in results]}
-    json_path.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
-    importers = sorted({r.importer for r in results})
-    lines = [f"# FMU cross-check: {name} in {', '.join(importers)}", "",
+    write_text(json_path, json.dumps(data, indent=2, sort_keys=True) + "\n")
+    if not_run:
+        write_text(md_path, f"# FMU cross-check: {name} in {importer}\n\nNot run: {not_run}.\n")
+        return
+    lines = [f"# FMU cross-check: {name} in {importer}", "",
              "Events of each FMU against the Python reference (scipy DOP853, rtol 1e-11, Brent event location), "
              f"event by event. Relative tolerance given to the FMU: CS {FMU_TOLERANCE['cs']:g}; fmpy ME runs CVode at "
              f"{FMU_TOLERANCE['me']:g}; fmi-sim ME is explicit Euler with step {EULER_STEP:g} s "
@@ -174,25 +198,35 @@ def write_report(name: str, results: list[Comparison], json_path: Path, md_path:
         verdict = "pass" if r.passed else f"FAIL: {r.message}"
         lines.append(f"| {r.importer} | {r.fmi_version}.0 | {r.interface.upper()} | {r.n_reference}/{r.n_fmu} | "
                      f"{r.max_dt:.3g} | {r.max_dx:.3g} | {r.time_tol:g}, {r.state_tol:g} | {verdict} |")
-    md_path.write_text("\n".join(lines) + "\n")
+    if not_covered:
+        lines += ["", f"Not covered by {importer}: " + "; ".join(not_covered) + "."]
+    write_text(md_path, "\n".join(lines) + "\n")
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="cross-check a model's FMUs against the Python reference")
-    ap.add_argument("--importer", choices=("fmpy", "fmi-sim"), default="fmpy")
+    ap.add_argument("--importer", choices=sorted(IMPORTERS), default="fmpy")
     ap.add_argument("model")
     ap.add_argument("--fmu2", type=Path)
     ap.add_argument("--fmu3", type=Path)
     ap.add_argument("--json", type=Path, required=True)
     ap.add_argument("--md", type=Path, required=True)
+    ap.add_argument("--status", type=Path, help="fmi-sim's availability (python -m gaitlab.fmi fmisim-status): "
+                                                "when it is not available, the report says why instead")
     args = ap.parse_args(argv)
     fmus = {v: p for v, p in ((2, args.fmu2), (3, args.fmu3)) if p is not None}
-    if args.importer == "fmpy":
-        results = crosscheck_fmpy(args.model, fmus)
-    else:
-        from .fmisim import crosscheck_fmisim
-        results = crosscheck_fmisim(args.model, fmus)
-    write_report(args.model, results, args.json, args.md)
+    if args.status is not None:
+        from .fmisim import read_status, required
+        status = read_status(args.status)
+        if not status.available:
+            write_report(args.model, [], args.json, args.md, args.importer, not_run=status.reason)
+            print(f"{args.model} {args.importer}: not run: {status.reason}")
+            return 1 if required() else 0
+    results = run_importer(args.importer, args.model, fmus)
+    not_covered = []
+    if args.importer == "libcosim":
+        from .libcosim import NOT_COVERED as not_covered
+    write_report(args.model, results, args.json, args.md, args.importer, not_covered=not_covered)
     for r in results:
         print(f"{args.model} {r.importer} FMI{r.fmi_version} {r.interface}: {r.n_compared} events, max dt {r.max_dt:.3g} s, "
               f"max dx {r.max_dx:.3g} -> {'pass' if r.passed else 'FAIL ' + r.message}")

@@ -5,6 +5,8 @@ from .artefacts import gaitlab_version
 from .registry import available_models
 
 XCHECK_ROOT = "results/fmu/fmi-cross-check"
+#: results/fmu/<model>_<tag>.json|md -> the importer that produced it (a tag is a file-name part)
+CROSSCHECK_TAGS = {"fmpy": "fmpy", "libcosim": "libcosim", "fmisim": "fmi-sim"}
 
 
 def identifier(name: str) -> str:
