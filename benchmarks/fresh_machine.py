@@ -48,7 +48,7 @@ def main() -> int:
     with tempfile.TemporaryDirectory() as tmp:
         out = args.json or Path(tmp) / "fresh.json"
         cmd = ["bash", str(ROOT / "scripts" / "fresh_machine_check.sh"), "--ref", args.ref, "--json", str(out)]
-        rc = subprocess.run(cmd + (["--with-cargo"] if args.with_cargo else [])).returncode
+        rc = subprocess.run(cmd + (["--with-cargo"] if args.with_cargo else []), check=False).returncode
         if not out.exists():
             print("the fresh-machine check wrote no times", file=sys.stderr)
             return 1

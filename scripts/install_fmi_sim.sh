@@ -57,11 +57,11 @@ if installed; then
     echo "fmi-sim $VERSION already installed at $BIN"; version_of; exit 0
 fi
 command -v cargo >/dev/null \
-    || unavailable "cargo (Rust) is not on PATH; install Rust from https://rustup.rs, then rerun"
+    || unavailable "cargo (Rust) is not on PATH; install Rust from https://rustup.rs"
 if ! find_libclang >/dev/null; then
     [[ "${GAITLAB_REQUIRE_ALL_IMPORTERS:-0}" == 1 ]] && install_libclang
     find_libclang >/dev/null \
-        || unavailable "libclang (for bindgen) not found: no libclang.so* or libclang-<version>.so*; install it (Debian/Ubuntu: apt-get install libclang-dev) or set LIBCLANG_PATH, then rerun"
+        || unavailable "libclang (for bindgen) not found: no libclang.so* or libclang-<version>.so*; install it (Debian/Ubuntu: apt-get install libclang-dev) or set LIBCLANG_PATH"
 fi
 cargo install fmi-sim --version "$VERSION" --locked --force --root "$ROOT" ${CARGO_BUILD_JOBS:+--jobs "$CARGO_BUILD_JOBS"}
 installed || { echo "error: cargo finished but $BIN does not report version $VERSION" >&2; exit 1; }

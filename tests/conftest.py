@@ -45,7 +45,7 @@ def fmisim_installed():
 
     status = install()
     if not status.available:
-        message = f"fmi-sim not available: {status.reason}"
+        message = f"fmi-sim not available: {status.reason}; then rerun the tests"
         if required():
             pytest.fail(f"{message} ({REQUIRE_ALL}=1 requires every importer)")
         pytest.skip(message)

@@ -10,8 +10,8 @@ import sys
 from pathlib import Path
 
 import pytest
-
 from conftest import ROOT
+
 from gaitlab.core.report import fmu_section
 from gaitlab.fmi.crosscheck import Comparison, write_report
 from gaitlab.fmi.fmisim import REQUIRE_ALL, UNAVAILABLE
@@ -36,7 +36,7 @@ def test_libclang_detection_matches_libclang_only():
 
 def test_installer_without_cargo_says_why(tmp_path):
     env = dict(os.environ, PATH=path_without_cargo(), FMI_SIM_ROOT=str(tmp_path / "fmi-sim"))
-    res = subprocess.run(["bash", str(INSTALLER)], capture_output=True, text=True, env=env)
+    res = subprocess.run(["bash", str(INSTALLER)], check=False, capture_output=True, text=True, env=env)
     assert res.returncode == UNAVAILABLE
     assert res.stdout.strip().splitlines()[-1].startswith("unavailable: cargo (Rust) is not on PATH; install Rust")
     assert not (tmp_path / "fmi-sim" / "bin").exists()  # nothing attempted
@@ -48,7 +48,7 @@ def fmisim_status(tmp_path, required: bool) -> tuple[subprocess.CompletedProcess
     env.pop("FMI_SIM", None)
     out = tmp_path / "status.json"
     res = subprocess.run([sys.executable, "-m", "gaitlab.fmi", "fmisim-status", "--json", str(out)],
-                         capture_output=True, text=True, env=env)
+                         check=False, capture_output=True, text=True, env=env)
     return res, json.loads(out.read_text())
 
 
@@ -70,7 +70,7 @@ def test_crosscheck_not_run_report(tmp_path):
         res = subprocess.run([sys.executable, "-m", "gaitlab.fmi", "crosscheck", "rod", "--importer", "fmi-sim",
                               "--status", str(status_file), "--fmu2", "absent.fmu", "--fmu3", "absent.fmu",
                               "--json", str(tmp_path / "r.json"), "--md", str(tmp_path / "r.md")],
-                             capture_output=True, text=True, env=env)
+                             check=False, capture_output=True, text=True, env=env)
         assert res.returncode == rc, res.stdout + res.stderr
         data = json.loads((tmp_path / "r.json").read_text())
         assert data["ran"] is False and data["passed"] is None and data["not_run_reason"] == status["reason"]
@@ -98,8 +98,8 @@ def test_report_fmu_section(tmp_path):
     assert "| fmpy | FMI 2.0 CS, FMI 2.0 ME, FMI 3.0 CS, FMI 3.0 ME | 2 models, 8 runs | **pass** |" in text
     assert "**FAIL**: biped 2.0 CS: event counts differ" in text and "Not covered: FMI 3.0." in text
     assert "| fmi-sim | — | not run | — |" in text
-    assert ("- **fmi-sim** did not run: cargo (Rust) is not on PATH "
-            "(then `./run pipeline --forcerun fmu_install_fmisim`).") in text
+    assert ("- **fmi-sim** did not run: cargo (Rust) is not on PATH; "
+            "then `./run pipeline --forcerun fmu_install_fmisim`.") in text
 
 
 FAKE_PYTHON = """#!/usr/bin/env bash
@@ -131,3 +131,31 @@ def test_two_runs_at_once_set_up_once(tmp_path):
     assert "overlap" not in lines
     assert len(lines) == 2  # the lock and the editable install, by one of the two commands only
     assert sum("setting up" in err for _, err in outs) == 1
+
+
+FAKE_CARGO = """#!/usr/bin/env bash
+# stands in for cargo: `cargo install fmi-sim ... --root R` makes R/bin/fmi-sim, slowly, and logs the call
+echo "cargo $*" >> {log}
+root=$(sed -n 's/.*--root \\([^ ]*\\).*/\\1/p' <<<"$*")
+sleep 1
+mkdir -p "$root/bin"
+printf '#!/bin/sh\\necho "Error: fmi-sim 0.7.0" >&2\\n' > "$root/bin/fmi-sim"
+chmod +x "$root/bin/fmi-sim"
+"""
+
+
+def test_installer_builds_once_for_two_callers(tmp_path):
+    """With cargo (here a stand-in) and libclang present, two installers at once build once;
+    the version is read back from the binary (fmi-sim prints it on stderr)."""
+    if not subprocess.run(["bash", str(INSTALLER), "--find-libclang"], check=False, capture_output=True).stdout:
+        pytest.skip("no libclang on this machine: the installer would stop before cargo")
+    bindir = tmp_path / "bin"
+    bindir.mkdir()
+    (bindir / "cargo").write_text(FAKE_CARGO.format(log=tmp_path / "cargo.log"))
+    (bindir / "cargo").chmod(0o755)
+    env = dict(os.environ, PATH=f"{bindir}{os.pathsep}{path_without_cargo()}", FMI_SIM_ROOT=str(tmp_path / "root"))
+    procs = [subprocess.Popen(["bash", str(INSTALLER)], env=env, stdout=subprocess.PIPE, text=True) for _ in range(2)]
+    outs = [p.communicate(timeout=60)[0] for p in procs]
+    assert [p.returncode for p in procs] == [0, 0], outs
+    assert len((tmp_path / "cargo.log").read_text().splitlines()) == 1
+    assert all(o.strip().splitlines()[-1] == "fmi-sim 0.7.0" for o in outs), outs

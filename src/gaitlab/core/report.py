@@ -95,7 +95,7 @@ def fmu_section(paths: list[str]) -> str:
         if not ran:
             reasons = sorted({r["not_run_reason"] for r in mine})
             missing.append(f"- **{imp}** did not run: " + "; ".join(reasons)
-                           + (f" (then `{RERUN[imp]}`)" if imp in RERUN else "") + ".")
+                           + (f"; then `{RERUN[imp]}`" if imp in RERUN else "") + ".")
             rows.append([imp, "—", "not run", "—"])
             continue
         cases = sorted({f"FMI {c['fmi_version']}.0 {c['interface'].upper()}" for r in ran for c in r["comparisons"]})

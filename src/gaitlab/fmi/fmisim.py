@@ -21,8 +21,17 @@ from pathlib import Path
 
 import numpy as np
 
-from .crosscheck import (EULER_STEP, FMU_TOLERANCE, Comparison, EventSeries, compare, events_from_samples,
-                         output_interval, recorded_outputs, reference_events)
+from .crosscheck import (
+    EULER_STEP,
+    FMU_TOLERANCE,
+    Comparison,
+    EventSeries,
+    compare,
+    events_from_samples,
+    output_interval,
+    recorded_outputs,
+    reference_events,
+)
 from .registry import load_model, scenario
 
 REPO = Path(__file__).resolve().parents[3]
@@ -67,7 +76,7 @@ def install(log: Path | None = None) -> Availability:
     if not INSTALLER.exists():
         return Availability(False, reason=f"its installer {INSTALLER.name} is not here (it ships with the "
                                           "repository, not the package); set FMI_SIM to an fmi-sim binary")
-    res = subprocess.run(["bash", str(INSTALLER)], capture_output=True, text=True, env={**os.environ, "FMI_SIM_ROOT": str(default_root())})
+    res = subprocess.run(["bash", str(INSTALLER)], check=False, capture_output=True, text=True, env={**os.environ, "FMI_SIM_ROOT": str(default_root())})
     if log is not None:
         log.parent.mkdir(parents=True, exist_ok=True)
         log.write_text(res.stdout + res.stderr)
@@ -82,7 +91,7 @@ def install(log: Path | None = None) -> Availability:
 
 
 def _version(exe: str) -> str:
-    res = subprocess.run([exe, "--version"], capture_output=True, text=True)
+    res = subprocess.run([exe, "--version"], check=False, capture_output=True, text=True)
     return ((res.stdout + res.stderr).strip().splitlines() or ["fmi-sim"])[0].removeprefix("Error: ")
 
 

@@ -23,7 +23,14 @@ from xml.etree import ElementTree
 
 import numpy as np
 
-from .crosscheck import Comparison, compare, events_from_samples, output_interval, recorded_outputs, reference_events
+from .crosscheck import (
+    Comparison,
+    compare,
+    events_from_samples,
+    output_interval,
+    recorded_outputs,
+    reference_events,
+)
 from .registry import load_model, scenario
 from .variables import EVENT_COUNT
 
