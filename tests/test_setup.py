@@ -95,9 +95,9 @@ def test_report_fmu_section(tmp_path):
             paths.append(str(p))
     text = fmu_section(paths)
     assert "Importers that ran: fmpy, libcosim." in text
-    assert "| fmpy | FMI 2.0 CS, FMI 2.0 ME, FMI 3.0 CS, FMI 3.0 ME | 2 models, 8 runs | **pass** |" in text
+    assert "| fmpy | environment.lock | FMI 2.0 CS, FMI 2.0 ME, FMI 3.0 CS, FMI 3.0 ME | 2 models, 8 runs | **pass** |" in text
     assert "**FAIL**: biped 2.0 CS: event counts differ" in text and "Not covered: FMI 3.0." in text
-    assert "| fmi-sim | — | not run | — |" in text
+    assert "| fmi-sim | optional: built with cargo by scripts/install_fmi_sim.sh | — | not run | — |" in text
     assert ("- **fmi-sim** did not run: cargo (Rust) is not on PATH; "
             "then `./run pipeline --forcerun fmu_install_fmisim`.") in text
 

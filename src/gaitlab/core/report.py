@@ -96,20 +96,20 @@ def fmu_section(paths: list[str]) -> str:
             reasons = sorted({r["not_run_reason"] for r in mine})
             missing.append(f"- **{imp}** did not run: " + "; ".join(reasons)
                            + (f"; then `{RERUN[imp]}`" if imp in RERUN else "") + ".")
-            rows.append([imp, "—", "not run", "—"])
+            rows.append([imp, mine[0]["source"], "—", "not run", "—"])
             continue
         cases = sorted({f"FMI {c['fmi_version']}.0 {c['interface'].upper()}" for r in ran for c in r["comparisons"]})
         failed = [f"{r['model']} {c['fmi_version']}.0 {c['interface'].upper()}: {c['message']}"
                   for r in ran for c in r["comparisons"] if not c["passed"]]
         verdict = "**pass**" if not failed and all(r["passed"] for r in ran) else "**FAIL**: " + "; ".join(failed)
         n_cmp = sum(len(r["comparisons"]) for r in ran)
-        rows.append([imp, ", ".join(cases), f"{len(ran)} models, {n_cmp} runs",
+        rows.append([imp, ran[0]["source"], ", ".join(cases), f"{len(ran)} models, {n_cmp} runs",
                      verdict + "".join(f" Not covered: {'; '.join(r['not_covered'])}." for r in ran[:1] if r["not_covered"])])
     out = ["## FMUs in other importers\n",
            "Each model's FMUs, simulated by each importer, against the Python reference: every event's time and "
            "post-event state, within the tolerances stated in `results/fmu/<model>_<importer>.md`.\n",
-           "Importers that ran: " + (", ".join(r[0] for r in rows if r[2] != "not run") or "none") + ".\n",
-           markdown_table(["importer", "what ran", "runs", "verdict"], rows)]
+           "Importers that ran: " + (", ".join(r[0] for r in rows if r[3] != "not run") or "none") + ".\n",
+           markdown_table(["importer", "from", "what ran", "runs", "verdict"], rows)]
     if missing:
         out += ["", *missing]
     return "\n".join(out) + "\n"

@@ -166,18 +166,21 @@ IMPORTERS = {
 }
 
 
-def run_importer(importer: str, name: str, fmus: dict[int, Path]) -> list[Comparison]:
+def run_importer(importer: str, name: str, fmus: dict[int, Path]) -> tuple[list[Comparison], list[str]]:
+    """The importer's comparisons, and what it cannot check (its module's NOT_COVERED)."""
     from importlib import import_module
     mod, func = IMPORTERS[importer][0].split(":")
-    return getattr(import_module(mod), func)(name, fmus)
+    module = import_module(mod)
+    return getattr(module, func)(name, fmus), list(getattr(module, "NOT_COVERED", []))
 
 
 def write_report(name: str, results: list[Comparison], json_path: Path, md_path: Path,
                  importer: str | None = None, not_run: str = "", not_covered: list[str] = ()) -> None:
     """One importer's cross-check of one model, as JSON and Markdown; ``not_run`` says why an
     importer did not run here (then ``passed`` is null), ``not_covered`` what it cannot check."""
-    importer = importer or (results[0].importer if results else "?")
-    data = {"model": name, "importer": importer, "ran": not not_run, "not_run_reason": not_run,
+    importer = importer or results[0].importer
+    data = {"model": name, "importer": importer, "covers": IMPORTERS[importer][1], "source": IMPORTERS[importer][2],
+            "ran": not not_run, "not_run_reason": not_run,
             "not_covered": list(not_covered), "passed": None if not_run else all(r.passed for r in results),
             "tolerances": {f"{i} {f}": {"event_time_s": a, "post_event_state_rel": b, "events_compared": c or "all"}
                            for (i, f), (a, b, c) in TOLERANCES.items()},
@@ -222,10 +225,7 @@ def main(argv: list[str] | None = None) -> int:
             write_report(args.model, [], args.json, args.md, args.importer, not_run=status.reason)
             print(f"{args.model} {args.importer}: not run: {status.reason}")
             return 1 if required() else 0
-    results = run_importer(args.importer, args.model, fmus)
-    not_covered = []
-    if args.importer == "libcosim":
-        from .libcosim import NOT_COVERED as not_covered
+    results, not_covered = run_importer(args.importer, args.model, fmus)
     write_report(args.model, results, args.json, args.md, args.importer, not_covered=not_covered)
     for r in results:
         print(f"{args.model} {r.importer} FMI{r.fmi_version} {r.interface}: {r.n_compared} events, max dt {r.max_dt:.3g} s, "
