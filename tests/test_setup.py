@@ -73,7 +73,8 @@ def test_crosscheck_not_run_report(tmp_path):
                              check=False, capture_output=True, text=True, env=env)
         assert res.returncode == rc, res.stdout + res.stderr
         data = json.loads((tmp_path / "r.json").read_text())
-        assert data["ran"] is False and data["passed"] is None and data["not_run_reason"] == status["reason"]
+        assert data["ran"] is False and data["passed"] is None
+        assert data["not_run_reason"] == f"{status['reason']}; then `./run pipeline --forcerun fmu_install_fmisim`"
         assert status["reason"] in (tmp_path / "r.md").read_text()
 
 
@@ -89,7 +90,7 @@ def test_report_fmu_section(tmp_path):
                 ("fmpy", [comparison("fmpy", i, v) for v in (2, 3) for i in ("me", "cs")], {}),
                 ("libcosim", [comparison("libcosim", "cs", 2, model != "biped", "event counts differ")],
                  {"not_covered": ["FMI 3.0"]}),
-                ("fmi-sim", [], {"not_run": "cargo (Rust) is not on PATH"})):
+                ("fmi-sim", [], {"not_run": "cargo (Rust) is not on PATH; then `./run pipeline --forcerun fmu_install_fmisim`"})):
             p = tmp_path / f"{model}_{imp}.json"
             write_report(model, comps, p, tmp_path / f"{model}_{imp}.md", imp, **extra)
             paths.append(str(p))

@@ -80,10 +80,6 @@ def build(papers: list[tuple[str, str, str, str]], extras: list[tuple[str, str]]
     return "\n".join(head + sections)
 
 
-#: how to run an optional importer again once its prerequisite is installed
-RERUN = {"fmi-sim": "./run pipeline --forcerun fmu_install_fmisim"}
-
-
 def fmu_section(paths: list[str]) -> str:
     """The FMU section, from the cross-check results (one JSON per model and importer)."""
     runs = [read_json(p) for p in paths]
@@ -94,8 +90,7 @@ def fmu_section(paths: list[str]) -> str:
         ran = [r for r in mine if r["ran"]]
         if not ran:
             reasons = sorted({r["not_run_reason"] for r in mine})
-            missing.append(f"- **{imp}** did not run: " + "; ".join(reasons)
-                           + (f"; then `{RERUN[imp]}`" if imp in RERUN else "") + ".")
+            missing.append(f"- **{imp}** did not run: " + "; ".join(reasons) + ".")
             rows.append([imp, mine[0]["source"], "—", "not run", "—"])
             continue
         cases = sorted({f"FMI {c['fmi_version']}.0 {c['interface'].upper()}" for r in ran for c in r["comparisons"]})

@@ -191,7 +191,8 @@ def write_report(name: str, results: list[Comparison], json_path: Path, md_path:
         return
     lines = [f"# FMU cross-check: {name} in {importer}", "",
              "Events of each FMU against the Python reference (scipy DOP853, rtol 1e-11, Brent event location), "
-             f"event by event. Relative tolerance given to the FMU: CS {FMU_TOLERANCE['cs']:g}; fmpy ME runs CVode at "
+             f"event by event. Relative tolerance of the FMU's own solver in CS: {FMU_TOLERANCE['cs']:g} (given by fmpy "
+             "and fmi-sim; libcosim gives none, and the FMU's default is the same); fmpy ME runs CVode at "
              f"{FMU_TOLERANCE['me']:g}; fmi-sim ME is explicit Euler with step {EULER_STEP:g} s "
              f"(first {TOLERANCES[('fmi-sim', 'me')][2]} events compared).", "",
              "| importer | FMI | interface | events ref/FMU | max abs event-time difference (s) | "
@@ -219,11 +220,12 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     fmus = {v: p for v, p in ((2, args.fmu2), (3, args.fmu3)) if p is not None}
     if args.status is not None:
-        from .fmisim import read_status, required
+        from .fmisim import RERUN, read_status, required
         status = read_status(args.status)
         if not status.available:
-            write_report(args.model, [], args.json, args.md, args.importer, not_run=status.reason)
-            print(f"{args.model} {args.importer}: not run: {status.reason}")
+            why = f"{status.reason}; then `{RERUN}`"
+            write_report(args.model, [], args.json, args.md, args.importer, not_run=why)
+            print(f"{args.model} {args.importer}: not run: {why}")
             return 1 if required() else 0
     results, not_covered = run_importer(args.importer, args.model, fmus)
     write_report(args.model, results, args.json, args.md, args.importer, not_covered=not_covered)

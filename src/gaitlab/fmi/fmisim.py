@@ -40,6 +40,8 @@ INSTALLER = REPO / "scripts" / "install_fmi_sim.sh"
 REQUIRE_ALL = "GAITLAB_REQUIRE_ALL_IMPORTERS"
 #: the installer's exit status when a prerequisite (cargo, libclang) is missing
 UNAVAILABLE = 3
+#: the pipeline's command to run fmi-sim once its prerequisites are installed
+RERUN = "./run pipeline --forcerun fmu_install_fmisim"
 
 
 def required() -> bool:
