@@ -43,7 +43,7 @@ path=$PATH
 if [[ $mode == no-cargo ]]; then
     path=$(tr ':' '\n' <<<"$PATH" | while read -r d; do [[ -n $d && ! -x $d/cargo ]] && echo "$d"; done | paste -sd:)
 fi
-run_env=(env -u XDG_CACHE_HOME -u FMI_SIM -u FMI_SIM_ROOT -u PYTHONPATH -u VIRTUAL_ENV -u PIP_CACHE_DIR
+run_env=(env -u XDG_CACHE_HOME -u GAITLAB_CACHE_DIR -u GAITLAB_CACHE -u FMI_SIM -u FMI_SIM_ROOT -u PYTHONPATH -u VIRTUAL_ENV -u PIP_CACHE_DIR
          -u GAITLAB_REQUIRE_ALL_IMPORTERS HOME="$tmp/home" PATH="$path")
 if [[ $mode == with-cargo ]]; then  # the Rust toolchain as installed on this machine, not under the empty HOME
     run_env+=(RUSTUP_HOME="${RUSTUP_HOME:-$HOME/.rustup}" CARGO_HOME="${CARGO_HOME:-$HOME/.cargo}")
