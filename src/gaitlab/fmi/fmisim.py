@@ -73,12 +73,14 @@ def install(log: Path | None = None) -> Availability:
     first call builds it with cargo, minutes).  A missing prerequisite is not an error
     here: the caller decides (skip, or fail under ``$GAITLAB_REQUIRE_ALL_IMPORTERS``)."""
     given = os.environ.get("FMI_SIM")
-    if given and Path(given).exists():  # a binary named directly (or installed before): nothing to build
+    ours = default_root() / "bin" / "fmi-sim"
+    if given and Path(given).exists() and Path(given) != ours:  # a binary of the user's own: use it as it is
         return Availability(True, version=_version(given))
     if not INSTALLER.exists():
         return Availability(False, reason=f"its installer {INSTALLER.name} is not here (it ships with the "
                                           "repository, not the package); set FMI_SIM to an fmi-sim binary")
-    res = subprocess.run(["bash", str(INSTALLER)], check=False, capture_output=True, text=True, env={**os.environ, "FMI_SIM_ROOT": str(default_root())})
+    res = subprocess.run(["bash", str(INSTALLER)], check=False, capture_output=True, text=True,
+                         env={**os.environ, "FMI_SIM_ROOT": str(default_root())})
     if log is not None:
         log.parent.mkdir(parents=True, exist_ok=True)
         log.write_text(res.stdout + res.stderr)
