@@ -160,3 +160,27 @@ def test_installer_builds_once_for_two_callers(tmp_path):
     assert [p.returncode for p in procs] == [0, 0], outs
     assert len((tmp_path / "cargo.log").read_text().splitlines()) == 1
     assert all(o.strip().splitlines()[-1] == "fmi-sim 0.7.0" for o in outs), outs
+
+
+def test_fmisim_job_is_never_in_front_of_the_dag(tmp_path):
+    """Only fmi-sim's own checks (its cross-checks, the sanitizer run that uses it) and the
+    report's FMU section wait for fmi-sim's job; every figure, table, notebook and FMU is
+    built without it."""
+    import re
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "src"), PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}")
+    dot = subprocess.run([sys.executable, "-m", "snakemake", "--dag", "-F", "all"], cwd=ROOT, env=env,
+                         check=True, capture_output=True, text=True).stdout
+    label = {n: lab.replace("\\n", " ") for n, lab in re.findall(r'^\s*(\d+)\[label = "([^"]*)"', dot, re.M)}
+    children: dict[str, set[str]] = {}
+    for a, b in re.findall(r"^\s*(\d+) -> (\d+)", dot, re.M):
+        children.setdefault(a, set()).add(b)
+    (job,) = [n for n, lab in label.items() if lab == "fmu_install_fmisim"]
+    waiting, todo = set(), [job]
+    while todo:  # everything downstream of fmi-sim's job
+        for c in children.get(todo.pop(), ()):
+            if c not in waiting:
+                waiting.add(c)
+                todo.append(c)
+    allowed = re.compile(r"^(fmu_crosscheck .* tag: fmisim|fmu_sanitizer .*|report|fmu_all|all)$")
+    assert sorted(label[n] for n in waiting if not allowed.match(label[n])) == []
+    assert sum(label[n].startswith("fmu_crosscheck") for n in waiting) == 3  # rod, biped, hopper

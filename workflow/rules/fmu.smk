@@ -91,8 +91,8 @@ rule fmu_validate:
         "python -m gaitlab.fmi validate {input.fmu2} {input.fmu3} --json {output} > {log} 2>&1"
 
 
-# fmi-sim's own job: builds it once (cargo, ~10 min on 2 cores) into ~/.cache/gaitlab, never
-# in front of the DAG: it starts first (priority) on part of the cores and everything that
+# fmi-sim's own job: builds it once (cargo) into ~/.cache/gaitlab, never in front of the
+# DAG: it starts first (priority) on one core and everything that
 # does not need it runs beside it.  It always succeeds (unless GAITLAB_REQUIRE_ALL_IMPORTERS=1)
 # and records whether fmi-sim is available; the binary itself is outside the clone, so
 # Snakemake never deletes it.
@@ -101,7 +101,9 @@ rule fmu_install_fmisim:
         "scripts/install_fmi_sim.sh",
     output:
         FMISIM_STATUS,
-    threads: max(1, workflow.cores // 2)
+    # one core (cargo is told so), the rest of the DAG keeps the others; on a big machine
+    # `--set-threads fmu_install_fmisim=8` builds it faster
+    threads: 1
     priority: 100
     log:
         main="logs/fmu/fmu_install_fmisim.log",
