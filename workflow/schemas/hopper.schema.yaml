@@ -1,114 +1,1065 @@
-$schema: "https://json-schema.org/draft/2020-12/schema"
-title: hopper configuration (Lee & Oh 2015)
-description: Physical parameters of the SLIP hopper with an upper body, the published gains and the simulation inputs.
-type: object
-$defs:
-  positive:
-    type: object
-    required: [value, unit, source]
-    properties:
-      value: {type: number, exclusiveMinimum: 0}
-      unit: {type: string}
-      source: {type: string}
-  fraction:
-    type: object
-    required: [value, unit, source]
-    properties:
-      value: {type: number, exclusiveMinimum: 0, maximum: 1}
-      unit: {type: string}
-      source: {type: string}
-  vec4:
-    type: array
-    items: {type: number, minimum: -100, maximum: 100}
-    minItems: 4
-    maxItems: 4
-  gait:
-    type: object
-    required: [K_s, K_f]
-    additionalProperties: false
-    properties:
-      K_s: {$ref: "#/$defs/vec4", description: "stance gain on [th1, th1d, th2, dd]"}
-      K_f: {$ref: "#/$defs/vec4", description: "flight gain on [th1, th1d, th2, xd]"}
-required: [plant, published_inputs, controller, simulation, basin, choices]
-additionalProperties: false
-properties:
-  plant:
-    type: object
-    required: [m1, m2, J1, J2, l0, l1, K, g, dd0]
-    additionalProperties: false
-    properties:
-      m1: {$ref: "#/$defs/positive", description: "leg mass (kg) > 0"}
-      m2: {$ref: "#/$defs/positive", description: "torso mass (kg) > 0"}
-      J1: {$ref: "#/$defs/positive", description: "leg inertia (kg m^2) > 0"}
-      J2: {$ref: "#/$defs/positive", description: "torso inertia (kg m^2) > 0"}
-      l0: {$ref: "#/$defs/positive", description: "spring rest length (m) > 0"}
-      l1: {$ref: "#/$defs/positive", description: "leg length (m) > 0"}
-      K: {$ref: "#/$defs/positive", description: "spring constant (N/m) > 0"}
-      g: {$ref: "#/$defs/positive", description: "gravity (m/s^2) > 0"}
-      dd0: {$ref: "#/$defs/positive", description: "design radial touch-down speed (m/s) > 0"}
-  published_inputs:
-    type: object
-    required: [c_f, c_s, gaits]
-    additionalProperties: false
-    properties:
-      c_f:
-        type: object
-        required: [value, source]
-        properties: {value: {$ref: "#/$defs/vec4"}, source: {type: string}}
-      c_s:
-        type: object
-        required: [value, source]
-        properties: {value: {$ref: "#/$defs/vec4"}, source: {type: string}}
-      gaits:
-        type: object
-        required: [hold, mirror, double, upright]
-        additionalProperties: false
-        properties:
-          hold: {$ref: "#/$defs/gait"}
-          mirror: {$ref: "#/$defs/gait"}
-          double: {$ref: "#/$defs/gait"}
-          upright: {$ref: "#/$defs/gait"}
-  controller:
-    type: object
-    required: [kp, kd, sigma_f, sigma_s]
-    additionalProperties: false
-    properties:
-      kp: {$ref: "#/$defs/positive", description: "joint tracking stiffness (1/s^2) > 0"}
-      kd: {$ref: "#/$defs/positive", description: "joint tracking damping (1/s) > 0"}
-      sigma_f: {$ref: "#/$defs/fraction", description: "flight swing fraction in (0, 1]"}
-      sigma_s: {$ref: "#/$defs/fraction", description: "stance swing fraction in (0, 1]"}
-  simulation:
-    type: object
-    required: [hops, perturbation, fd_step, dt_out, sensitivity_sigma_s]
-    additionalProperties: false
-    properties:
-      hops: {type: integer, minimum: 3, maximum: 500, description: "hops simulated per gait"}
-      perturbation: {$ref: "#/$defs/vec4", description: "offset of the start from the fixed point"}
-      fd_step: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "finite-difference step"}
-      dt_out: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "plot sampling (s)"}
-      sensitivity_sigma_s:
-        type: array
-        items: {type: number, exclusiveMinimum: 0, maximum: 1}
-        maxItems: 5
-        description: "stance swing fractions in (0, 1] for the sensitivity of the contraction"
-  basin:
-    type: object
-    required: [r_min, r_max, steps, q, horizon_factor, max_hops, growth, narrow, rtol, atol]
-    additionalProperties: false
-    properties:
-      r_min: {type: number, exclusiveMinimum: 0, maximum: 1, description: "smallest scaled perturbation amplitude in (0, 1]"}
-      r_max: {type: number, exclusiveMinimum: 0, maximum: 10, description: "largest scaled perturbation amplitude in (0, 10]"}
-      steps: {type: integer, minimum: 1, maximum: 12, description: "bisection trials per ray, 1-12"}
-      q: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "Lyapunov contraction level of a converged start, in (0, 1)"}
-      horizon_factor: {type: number, minimum: 1, maximum: 20, description: "horizon in multiples of the linearized hops, 1-20"}
-      max_hops: {type: integer, minimum: 1, maximum: 200, description: "cap of the horizon (hops), 1-200"}
-      growth: {type: number, exclusiveMinimum: 1, maximum: 1000, description: "Lyapunov growth that stops a run as diverging, in (1, 1000]"}
-      narrow: {type: number, exclusiveMinimum: 0, maximum: 1, description: "basin radius (fraction of the state's scale) below which it is narrow, in (0, 1]"}
-      rtol: {type: number, exclusiveMinimum: 0, maximum: 0.001, description: "integrator relative tolerance, in (0, 1e-3]"}
-      atol: {type: number, exclusiveMinimum: 0, maximum: 0.001, description: "integrator absolute tolerance, in (0, 1e-3]"}
-  choices:
-    type: array
-    items:
-      type: object
-      required: [id, text]
-      properties: {id: {type: string}, text: {type: string}}
+{
+ "$comment": "GENERATED by `gaitlab schema --write` from src/gaitlab/hopper/config.schema.yaml and src/gaitlab/hopper/parameters.yaml: do not edit (tests/test_params.py checks it is current). Written as JSON (which is YAML too): Snakemake and gaitlab read it in milliseconds.",
+ "$schema": "https://json-schema.org/draft/2020-12/schema",
+ "title": "hopper configuration (Lee & Oh 2015)",
+ "description": "The published gains and the simulation inputs of the SLIP hopper with an upper body, and overrides of the model's parameters (declared with their ranges in hopper/parameters.yaml); see gaitlab.core.config.",
+ "type": "object",
+ "required": [
+  "published_inputs",
+  "simulation",
+  "basin",
+  "choices"
+ ],
+ "additionalProperties": false,
+ "properties": {
+  "plant": {
+   "type": "object",
+   "properties": {
+    "m1": {
+     "type": "object",
+     "description": "leg mass (kg); valid range (0.0, inf) kg",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "m1",
+     "x-unit": "kg",
+     "default": {
+      "value": 4.09,
+      "unit": "kg",
+      "source": "Table 1 (leg mass)"
+     }
+    },
+    "m2": {
+     "type": "object",
+     "description": "torso mass (kg); valid range (0.0, inf) kg",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "m2",
+     "x-unit": "kg",
+     "default": {
+      "value": 12.3,
+      "unit": "kg",
+      "source": "Table 1 (torso mass)"
+     }
+    },
+    "J1": {
+     "type": "object",
+     "description": "leg inertia about its COM (kg*m^2); valid range (0.0, inf) kg*m^2",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "J1",
+     "x-unit": "kg*m^2",
+     "default": {
+      "value": 0.103,
+      "unit": "kg*m^2",
+      "source": "Table 1 (leg inertia)"
+     }
+    },
+    "J2": {
+     "type": "object",
+     "description": "torso inertia about its COM (the hip) (kg*m^2); valid range (0.0, inf) kg*m^2",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "J2",
+     "x-unit": "kg*m^2",
+     "default": {
+      "value": 0.101,
+      "unit": "kg*m^2",
+      "source": "Table 1 (torso inertia)"
+     }
+    },
+    "l0": {
+     "type": "object",
+     "description": "spring rest length = leg length limit (m); valid range (0.0, inf) m",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "l0",
+     "x-unit": "m",
+     "default": {
+      "value": 0.291,
+      "unit": "m",
+      "source": "Table 1 (spring length; OCR '0.29 lm')"
+     }
+    },
+    "l1": {
+     "type": "object",
+     "description": "leg body length (m); valid range (0.0, inf) m",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "l1",
+     "x-unit": "m",
+     "default": {
+      "value": 0.424,
+      "unit": "m",
+      "source": "Table 1 (leg length)"
+     }
+    },
+    "K": {
+     "type": "object",
+     "description": "spring constant (N/m); valid range (0.0, inf) N/m",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "K",
+     "x-unit": "N/m",
+     "default": {
+      "value": 8000.0,
+      "unit": "N/m",
+      "source": "Table 1 (spring constant)"
+     }
+    },
+    "g": {
+     "type": "object",
+     "description": "gravity (m/s^2); valid range (0.0, inf) m/s^2",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "g",
+     "x-unit": "m/s^2",
+     "default": {
+      "value": 9.8,
+      "unit": "m/s^2",
+      "source": "Table 1"
+     }
+    },
+    "dd0": {
+     "type": "object",
+     "description": "design radial touch-down speed of a vertical hop (sets E_ref, Eq. (8)) (m/s); valid range (0.0, inf) m/s",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "dd0",
+     "x-unit": "m/s",
+     "default": {
+      "value": 1.5,
+      "unit": "m/s",
+      "source": "Table 1 (radial velocity at touch-down)"
+     }
+    }
+   },
+   "additionalProperties": false
+  },
+  "published_inputs": {
+   "type": "object",
+   "required": [
+    "c_f",
+    "c_s",
+    "gaits"
+   ],
+   "additionalProperties": false,
+   "properties": {
+    "c_f": {
+     "type": "object",
+     "required": [
+      "value",
+      "source"
+     ],
+     "properties": {
+      "value": {
+       "type": "array",
+       "minItems": 4,
+       "maxItems": 4,
+       "prefixItems": [
+        {
+         "type": "number",
+         "description": "flight reference c_f (14), entry 1 (rad); valid range [-100.0, 100.0] rad",
+         "minimum": -100.0,
+         "maximum": 100.0,
+         "x-parameter": "cf1",
+         "x-unit": "rad",
+         "x-bare": true
+        },
+        {
+         "type": "number",
+         "description": "flight reference c_f (14), entry 2 (rad/s); valid range [-100.0, 100.0] rad/s",
+         "minimum": -100.0,
+         "maximum": 100.0,
+         "x-parameter": "cf2",
+         "x-unit": "rad/s",
+         "x-bare": true
+        },
+        {
+         "type": "number",
+         "description": "flight reference c_f (14), entry 3 (rad); valid range [-100.0, 100.0] rad",
+         "minimum": -100.0,
+         "maximum": 100.0,
+         "x-parameter": "cf3",
+         "x-unit": "rad",
+         "x-bare": true
+        },
+        {
+         "type": "number",
+         "description": "flight reference c_f (14), entry 4 (m/s); valid range [-100.0, 100.0] m/s",
+         "minimum": -100.0,
+         "maximum": 100.0,
+         "x-parameter": "cf4",
+         "x-unit": "m/s",
+         "x-bare": true
+        }
+       ]
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "additionalProperties": false
+    },
+    "c_s": {
+     "type": "object",
+     "required": [
+      "value",
+      "source"
+     ],
+     "properties": {
+      "value": {
+       "type": "array",
+       "minItems": 4,
+       "maxItems": 4,
+       "prefixItems": [
+        {
+         "type": "number",
+         "description": "stance reference c_s (14), entry 1 (rad); valid range [-100.0, 100.0] rad",
+         "minimum": -100.0,
+         "maximum": 100.0,
+         "x-parameter": "cs1",
+         "x-unit": "rad",
+         "x-bare": true
+        },
+        {
+         "type": "number",
+         "description": "stance reference c_s (14), entry 2 (rad/s); valid range [-100.0, 100.0] rad/s",
+         "minimum": -100.0,
+         "maximum": 100.0,
+         "x-parameter": "cs2",
+         "x-unit": "rad/s",
+         "x-bare": true
+        },
+        {
+         "type": "number",
+         "description": "stance reference c_s (14), entry 3 (rad); valid range [-100.0, 100.0] rad",
+         "minimum": -100.0,
+         "maximum": 100.0,
+         "x-parameter": "cs3",
+         "x-unit": "rad",
+         "x-bare": true
+        },
+        {
+         "type": "number",
+         "description": "stance reference c_s (14), entry 4 (m/s); valid range [-100.0, 100.0] m/s",
+         "minimum": -100.0,
+         "maximum": 100.0,
+         "x-parameter": "cs4",
+         "x-unit": "m/s",
+         "x-bare": true
+        }
+       ]
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "additionalProperties": false
+    },
+    "gaits": {
+     "type": "object",
+     "required": [
+      "hold",
+      "mirror",
+      "double",
+      "upright"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "hold": {
+       "type": "object",
+       "required": [
+        "K_s",
+        "K_f"
+       ],
+       "additionalProperties": false,
+       "properties": {
+        "K_s": {
+         "type": "array",
+         "minItems": 4,
+         "maxItems": 4,
+         "description": "stance gain on [th1, th1d, th2, dd]",
+         "prefixItems": [
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 1 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks1",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 2 (s); valid range [-100.0, 100.0] s",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks2",
+           "x-unit": "s",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 3 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks3",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 4 (rad*s/m); valid range [-100.0, 100.0] rad*s/m",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks4",
+           "x-unit": "rad*s/m",
+           "x-bare": true
+          }
+         ]
+        },
+        "K_f": {
+         "type": "array",
+         "minItems": 4,
+         "maxItems": 4,
+         "description": "flight gain on [th1, th1d, th2, xd]",
+         "prefixItems": [
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 1 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf1",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 2 (s); valid range [-100.0, 100.0] s",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf2",
+           "x-unit": "s",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 3 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf3",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 4 (rad*s/m); valid range [-100.0, 100.0] rad*s/m",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf4",
+           "x-unit": "rad*s/m",
+           "x-bare": true
+          }
+         ]
+        }
+       }
+      },
+      "mirror": {
+       "type": "object",
+       "required": [
+        "K_s",
+        "K_f"
+       ],
+       "additionalProperties": false,
+       "properties": {
+        "K_s": {
+         "type": "array",
+         "minItems": 4,
+         "maxItems": 4,
+         "description": "stance gain on [th1, th1d, th2, dd]",
+         "prefixItems": [
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 1 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks1",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 2 (s); valid range [-100.0, 100.0] s",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks2",
+           "x-unit": "s",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 3 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks3",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 4 (rad*s/m); valid range [-100.0, 100.0] rad*s/m",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks4",
+           "x-unit": "rad*s/m",
+           "x-bare": true
+          }
+         ]
+        },
+        "K_f": {
+         "type": "array",
+         "minItems": 4,
+         "maxItems": 4,
+         "description": "flight gain on [th1, th1d, th2, xd]",
+         "prefixItems": [
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 1 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf1",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 2 (s); valid range [-100.0, 100.0] s",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf2",
+           "x-unit": "s",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 3 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf3",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 4 (rad*s/m); valid range [-100.0, 100.0] rad*s/m",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf4",
+           "x-unit": "rad*s/m",
+           "x-bare": true
+          }
+         ]
+        }
+       }
+      },
+      "double": {
+       "type": "object",
+       "required": [
+        "K_s",
+        "K_f"
+       ],
+       "additionalProperties": false,
+       "properties": {
+        "K_s": {
+         "type": "array",
+         "minItems": 4,
+         "maxItems": 4,
+         "description": "stance gain on [th1, th1d, th2, dd]",
+         "prefixItems": [
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 1 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks1",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 2 (s); valid range [-100.0, 100.0] s",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks2",
+           "x-unit": "s",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 3 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks3",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 4 (rad*s/m); valid range [-100.0, 100.0] rad*s/m",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks4",
+           "x-unit": "rad*s/m",
+           "x-bare": true
+          }
+         ]
+        },
+        "K_f": {
+         "type": "array",
+         "minItems": 4,
+         "maxItems": 4,
+         "description": "flight gain on [th1, th1d, th2, xd]",
+         "prefixItems": [
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 1 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf1",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 2 (s); valid range [-100.0, 100.0] s",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf2",
+           "x-unit": "s",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 3 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf3",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 4 (rad*s/m); valid range [-100.0, 100.0] rad*s/m",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf4",
+           "x-unit": "rad*s/m",
+           "x-bare": true
+          }
+         ]
+        }
+       }
+      },
+      "upright": {
+       "type": "object",
+       "required": [
+        "K_s",
+        "K_f"
+       ],
+       "additionalProperties": false,
+       "properties": {
+        "K_s": {
+         "type": "array",
+         "minItems": 4,
+         "maxItems": 4,
+         "description": "stance gain on [th1, th1d, th2, dd]",
+         "prefixItems": [
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 1 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks1",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 2 (s); valid range [-100.0, 100.0] s",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks2",
+           "x-unit": "s",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 3 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks3",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "stance feedback gain K_s (Sec. 4) on [th1, th1d, th2, dd], entry 4 (rad*s/m); valid range [-100.0, 100.0] rad*s/m",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Ks4",
+           "x-unit": "rad*s/m",
+           "x-bare": true
+          }
+         ]
+        },
+        "K_f": {
+         "type": "array",
+         "minItems": 4,
+         "maxItems": 4,
+         "description": "flight gain on [th1, th1d, th2, xd]",
+         "prefixItems": [
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 1 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf1",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 2 (s); valid range [-100.0, 100.0] s",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf2",
+           "x-unit": "s",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 3 (1); valid range [-100.0, 100.0] 1",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf3",
+           "x-unit": "1",
+           "x-bare": true
+          },
+          {
+           "type": "number",
+           "description": "flight feedback gain K_f (Sec. 4) on [th1, th1d, th2, xd], entry 4 (rad*s/m); valid range [-100.0, 100.0] rad*s/m",
+           "minimum": -100.0,
+           "maximum": 100.0,
+           "x-parameter": "Kf4",
+           "x-unit": "rad*s/m",
+           "x-bare": true
+          }
+         ]
+        }
+       }
+      }
+     }
+    }
+   }
+  },
+  "controller": {
+   "type": "object",
+   "properties": {
+    "kp": {
+     "type": "object",
+     "description": "joint tracking stiffness of the computed-torque law (1/s^2); valid range (0.0, 1000000.0] 1/s^2",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0,
+       "maximum": 1000000.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "kp",
+     "x-unit": "1/s^2",
+     "default": {
+      "value": 400.0,
+      "unit": "1/s^2",
+      "source": "choice joint_tracking"
+     }
+    },
+    "kd": {
+     "type": "object",
+     "description": "joint tracking damping of the computed-torque law (1/s); valid range (0.0, 10000.0] 1/s",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0,
+       "maximum": 10000.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "kd",
+     "x-unit": "1/s",
+     "default": {
+      "value": 40.0,
+      "unit": "1/s",
+      "source": "choice joint_tracking"
+     }
+    },
+    "sigma_f": {
+     "type": "object",
+     "description": "flight swing duration as a fraction of 2 ydot_lo / g (1); valid range (0.0, 1.0] 1",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0,
+       "maximum": 1.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "sigma_f",
+     "x-unit": "1",
+     "default": {
+      "value": 0.9,
+      "unit": "1",
+      "source": "choice swing_duration"
+     }
+    },
+    "sigma_s": {
+     "type": "object",
+     "description": "stance swing duration as a fraction of t_s of (9) (1); valid range (0.0, 1.0] 1",
+     "required": [
+      "value"
+     ],
+     "additionalProperties": false,
+     "properties": {
+      "value": {
+       "type": "number",
+       "exclusiveMinimum": 0.0,
+       "maximum": 1.0
+      },
+      "unit": {
+       "type": "string"
+      },
+      "source": {
+       "type": "string"
+      }
+     },
+     "x-parameter": "sigma_s",
+     "x-unit": "1",
+     "default": {
+      "value": 0.95,
+      "unit": "1",
+      "source": "choice swing_duration"
+     }
+    }
+   },
+   "additionalProperties": false
+  },
+  "simulation": {
+   "type": "object",
+   "required": [
+    "hops",
+    "perturbation",
+    "fd_step",
+    "dt_out",
+    "sensitivity_sigma_s"
+   ],
+   "additionalProperties": false,
+   "properties": {
+    "hops": {
+     "type": "integer",
+     "minimum": 3,
+     "maximum": 500,
+     "description": "hops simulated per gait"
+    },
+    "perturbation": {
+     "type": "array",
+     "items": {
+      "type": "number",
+      "minimum": -100,
+      "maximum": 100
+     },
+     "minItems": 4,
+     "maxItems": 4,
+     "description": "offset of the start from the fixed point"
+    },
+    "fd_step": {
+     "type": "number",
+     "exclusiveMinimum": 0,
+     "maximum": 0.01,
+     "description": "finite-difference step"
+    },
+    "dt_out": {
+     "type": "number",
+     "exclusiveMinimum": 0,
+     "maximum": 0.1,
+     "description": "plot sampling (s)"
+    },
+    "sensitivity_sigma_s": {
+     "type": "array",
+     "items": {
+      "type": "number",
+      "exclusiveMinimum": 0,
+      "maximum": 1
+     },
+     "maxItems": 5,
+     "description": "stance swing fractions in (0, 1] for the sensitivity of the contraction"
+    }
+   }
+  },
+  "basin": {
+   "type": "object",
+   "required": [
+    "r_min",
+    "r_max",
+    "steps",
+    "q",
+    "horizon_factor",
+    "max_hops",
+    "growth",
+    "narrow",
+    "rtol",
+    "atol"
+   ],
+   "x-less-than": [
+    [
+     "r_min",
+     "r_max"
+    ]
+   ],
+   "additionalProperties": false,
+   "properties": {
+    "r_min": {
+     "type": "number",
+     "exclusiveMinimum": 0,
+     "maximum": 1,
+     "description": "smallest scaled perturbation amplitude in (0, 1]"
+    },
+    "r_max": {
+     "type": "number",
+     "exclusiveMinimum": 0,
+     "maximum": 10,
+     "description": "largest scaled perturbation amplitude in (0, 10]"
+    },
+    "steps": {
+     "type": "integer",
+     "minimum": 1,
+     "maximum": 12,
+     "description": "bisection trials per ray, 1-12"
+    },
+    "q": {
+     "type": "number",
+     "exclusiveMinimum": 0,
+     "exclusiveMaximum": 1,
+     "description": "Lyapunov contraction level of a converged start, in (0, 1)"
+    },
+    "horizon_factor": {
+     "type": "number",
+     "minimum": 1,
+     "maximum": 20,
+     "description": "horizon in multiples of the linearized hops, 1-20"
+    },
+    "max_hops": {
+     "type": "integer",
+     "minimum": 1,
+     "maximum": 200,
+     "description": "cap of the horizon (hops), 1-200"
+    },
+    "growth": {
+     "type": "number",
+     "exclusiveMinimum": 1,
+     "maximum": 1000,
+     "description": "Lyapunov growth that stops a run as diverging, in (1, 1000]"
+    },
+    "narrow": {
+     "type": "number",
+     "exclusiveMinimum": 0,
+     "maximum": 1,
+     "description": "basin radius (fraction of the state's scale) below which it is narrow, in (0, 1]"
+    },
+    "rtol": {
+     "type": "number",
+     "exclusiveMinimum": 0,
+     "maximum": 0.001,
+     "description": "integrator relative tolerance, in (0, 1e-3]"
+    },
+    "atol": {
+     "type": "number",
+     "exclusiveMinimum": 0,
+     "maximum": 0.001,
+     "description": "integrator absolute tolerance, in (0, 1e-3]"
+    }
+   }
+  },
+  "choices": {
+   "type": "array",
+   "items": {
+    "type": "object",
+    "required": [
+     "id",
+     "text"
+    ],
+    "properties": {
+     "id": {
+      "type": "string"
+     },
+     "text": {
+      "type": "string"
+     }
+    },
+    "additionalProperties": false
+   }
+  }
+ }
+}
