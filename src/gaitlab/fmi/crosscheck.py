@@ -12,6 +12,8 @@ and every post-event state within ``state_tol * max(1, |x|)``.
 """
 from __future__ import annotations
 
+import math
+
 import argparse
 import json
 from dataclasses import asdict, dataclass, field
@@ -129,7 +131,8 @@ def output_interval(ref: EventSeries, stop_time: float) -> float:
     """Sampling fine enough that every output interval holds at most one event."""
     gaps = np.diff(np.concatenate([[0.0], ref.t]))
     smallest = float(gaps[gaps > 0].min()) if np.any(gaps > 0) else stop_time
-    return min(stop_time / 500.0, smallest / 4.0)
+    # a whole number of intervals to the stop time: an importer never steps past it
+    return stop_time / math.ceil(stop_time / min(stop_time / 500.0, smallest / 4.0))
 
 
 def run_fmpy(model: HybridModel, sc: dict, fmu: Path, interface: str, interval: float) -> EventSeries:

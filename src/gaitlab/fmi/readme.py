@@ -96,7 +96,8 @@ units, angles shown in degrees (`deg` display unit).  Counters and flags are Int
 impact times and post-impact states (this is how the cross-check reads them).
 
 **Cross-checked** against the Python reference simulator (scipy DOP853, rtol 1e-11) event by event,
-in fmpy and fmi-sim, FMI 2.0 and 3.0, ME and CS (`results/fmu/<model>_crosscheck.md`,
+in fmpy (FMI 2.0 and 3.0, ME and CS), libcosim (FMI 2.0 CS) and, where it is installed, fmi-sim
+(FMI 2.0 and 3.0, ME and CS) (`results/fmu/<model>_fmpy.md`, `results/fmu/<model>_libcosim.md`,
 `results/fmu/<model>_fmisim.md`).  Stated tolerances (event time s, post-event state relative
 to max(1,|x|)): {tols}.  FMU relative tolerance: CS {cs}, fmpy ME (CVode) {me}.
 Artefacts in the fmi-cross-check layout (`fmus/<fmi version>/{{me,cs}}/linux64/gaitlab/<version>/<Model>/`

@@ -116,7 +116,12 @@ def sanitize(name: str, build_dir: Path, cycles: int = 50) -> dict:
         result["crosscheck"] = run_crosscheck(name, fmus[2], fmus[3], logs, Path(tmp))
         logs = Path(tmp) / "logs_fmisim"
         logs.mkdir()
-        result["fmisim_cs"] = run_fmisim_cs(name, fmus, logs, Path(tmp))
+        from .fmisim import fmisim_exe
+        try:
+            fmisim_exe()
+            result["fmisim_cs"] = run_fmisim_cs(name, fmus, logs, Path(tmp))
+        except FileNotFoundError as exc:  # the optional importer is not installed here: say so
+            result["fmisim_cs"] = {"runs": {}, "reports": [], "passed": None, "skipped": str(exc)}
         logs = Path(tmp) / "logs_check"
         logs.mkdir()
         exe = build_check(name, build_dir / f"gl_check_{name}")
@@ -124,7 +129,7 @@ def sanitize(name: str, build_dir: Path, cycles: int = 50) -> dict:
         result["leak_check"]["cycles"] = cycles
     cc, lc, fs = result["crosscheck"], result["leak_check"], result["fmisim_cs"]
     result["passed"] = (cc["returncode"] == 0 and cc["crosscheck_passed"] and not cc["reports"]
-                        and lc["returncode"] == 0 and not lc["reports"] and fs["passed"] and not fs["reports"])
+                        and lc["returncode"] == 0 and not lc["reports"] and fs["passed"] is not False and not fs["reports"])
     return result
 
 

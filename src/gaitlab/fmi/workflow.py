@@ -25,5 +25,6 @@ def fmu_pair(ident: str) -> dict[str, str]:
 
 def artefact_paths(ident: str) -> list[str]:
     """The fmi-cross-check files of one FMU (``ident`` may be a wildcard pattern)."""
-    return [f"{XCHECK_ROOT}/fmus/{v}/{i}/linux64/gaitlab/{gaitlab_version()}/{ident}/{ident}{suffix}"
-            for v in ("2.0", "3.0") for i in ("me", "cs") for suffix in (".fmu", "_ref.csv", "_ref.opt")]
+    return [f"{XCHECK_ROOT}/fmus/{v}/{i}/linux64/gaitlab/{gaitlab_version()}/{ident}/{name}"
+            for v in ("2.0", "3.0") for i in ("me", "cs")
+            for name in (f"{ident}.fmu", f"{ident}_ref.csv", f"{ident}_ref.opt", "README.md")]
