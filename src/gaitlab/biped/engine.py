@@ -1,0 +1,107 @@
+"""The biped's sweep engine: many steps of the compiled model, with no per-step Python.
+
+Every robustness sweep (bifurcation, basin, pushes) walks the generated C of the
+FMUs through :class:`gaitlab.fmi.capi.CModel`.  :func:`walk` is the ONE place that
+reads the engine's raw result; when ``CModel.simulate`` returns the shared
+Trajectory type, only this function changes.  ``tests/test_robust_engine.py``
+cross-checks it against the Python reference (:class:`gaitlab.biped.fast.Biped`).
+
+On top of :func:`walk`: the compiled return map on the post-impact section
+(coordinates y = (q1, dq1, dq2), as in :mod:`.returnmap`), its Jacobian by
+central finite differences with Richardson extrapolation, and Newton for
+period-n orbits.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Mapping
+
+import numpy as np
+
+from .model import MAX_STEP_TIME, build_model
+from .returnmap import embed, read
+
+#: integrator tolerances of the sweeps (the Python reference uses 1e-12; see the engine test)
+RTOL = ATOL = 1e-10
+
+
+@lru_cache(maxsize=None)
+def _engine():
+    from ..fmi.capi import CModel  # noqa: PLC0415 (builds the shared library on first use)
+    model = build_model()
+    return CModel(model), [e.name for e in model.events], [p.name for p in model.parameters]
+
+
+@dataclass
+class Walk:
+    """``n`` heel strikes: step periods T[k], post-impact states x_plus[k]; how the walk ended."""
+
+    T: np.ndarray
+    x_plus: np.ndarray
+    outcome: str  # "walking" (all requested steps made), "fall" (hip on the slope) or "stall" (no strike in 5 s)
+
+
+def parameters(psi: float, **overrides: float) -> np.ndarray:
+    """The model's parameter vector (config defaults, range-checked) at slope ``psi`` (rad)."""
+    model = build_model()
+    return model.parameter_vector({"psi": float(psi), **overrides})
+
+
+def walk(p: np.ndarray | Mapping[str, float], x0, n_steps: int, rtol: float = RTOL, atol: float = ATOL) -> Walk:
+    """Up to ``n_steps`` heel strikes from the post-impact state ``x0`` (the single engine adapter)."""
+    cm, events, _ = _engine()
+    n_steps = int(n_steps)
+    if n_steps < 1:
+        raise ValueError(f"n_steps = {n_steps}: must be >= 1")
+    r = cm.simulate(np.asarray(x0, float), p, t_end=(n_steps + 1) * MAX_STEP_TIME + 1.0,
+                    max_events=n_steps + 1, rtol=rtol, atol=atol)
+    names = [events[i] for i in r.index]
+    strikes = [k for k, nm in enumerate(names) if nm == "heel_strike"][:n_steps]
+    t = np.concatenate([[0.0], r.t[strikes]])
+    outcome = "walking" if len(strikes) == n_steps else next(
+        (nm for nm in names if nm in ("fall", "stall")), "stall")
+    return Walk(np.diff(t), r.x_plus[strikes], outcome)
+
+
+class ReturnMap:
+    """The compiled impact-to-impact map P(y) at parameters ``p`` (parameter-vector order of the model)."""
+
+    def __init__(self, p, rtol: float = RTOL):
+        self.p, self.rtol = np.asarray(p, float), float(rtol)
+        _, _, names = _engine()
+        self.psi = float(self.p[names.index("psi")])
+
+    def __call__(self, y, n: int = 1) -> np.ndarray:
+        w = walk(self.p, embed(y, self.psi), n, rtol=self.rtol, atol=self.rtol)
+        if w.outcome != "walking":
+            raise RuntimeError(f"no {n} steps from y = {list(map(float, y))}: {w.outcome}")
+        return read(w.x_plus[-1])
+
+    def jacobian(self, y, n: int = 1, h: float = 1e-4) -> np.ndarray:
+        """D(P^n) by central differences at h and h/2, Richardson-extrapolated (truncation O(h^4))."""
+        y = np.asarray(y, float)
+
+        def central(hh):
+            cols = []
+            for e in np.eye(3) * hh:
+                cols.append((self(y + e, n) - self(y - e, n)) / (2 * hh))
+            return np.column_stack(cols)
+        return (4 * central(h / 2) - central(h)) / 3
+
+    def orbit(self, y0, n: int = 1, tol: float = 1e-11, max_iter: int = 25) -> tuple[np.ndarray, float]:
+        """Newton on P^n(y) - y (Jacobian by forward differences); returns (y, residual)."""
+        y = np.asarray(y0, float)
+        for _ in range(max_iter):
+            r = self(y, n) - y
+            if np.max(np.abs(r)) < tol:
+                return y, float(np.max(np.abs(r)))
+            J = np.column_stack([(self(y + e, n) - y - e - r) / 1e-7 for e in np.eye(3) * 1e-7])
+            y = y - np.linalg.solve(J, r)
+        return y, float(np.max(np.abs(self(y, n) - y)))
+
+
+def multipliers(J) -> np.ndarray:
+    """Eigenvalues sorted by modulus then real part (as :func:`gaitlab.biped.returnmap.multipliers`)."""
+    ev = np.linalg.eigvals(J)
+    return ev[np.lexsort((ev.imag, ev.real, np.abs(ev)))]
