@@ -1,0 +1,75 @@
+"""Basin of attraction of the stable gait on a 2-D slice of the Poincare section.
+
+The section is the post-impact one of :mod:`.returnmap`, y = (q1, dq1, dq2).  The
+slice goes through the fixed point y* along two of its coordinates (config:
+``plane``); the third stays at y*.  Each start walks at most ``max_steps`` heel
+strikes on the compiled engine and is classified:
+
+* ``converges``: walking, and within ``tol`` of y* (max-norm) at the last step;
+* ``other``: walking all the steps but elsewhere (another attractor, or a slow transient);
+* ``falls``: the hip reaches the slope;  ``stalls``: no heel strike within 5 s.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import engine as E
+from .model import stable_gait_start
+from .returnmap import read
+
+COORDS = ("q1", "dq1", "dq2")
+CLASSES = ("converges", "other", "falls", "stalls")
+
+
+def fixed_point(psi_deg: float) -> np.ndarray:
+    P = E.ReturnMap(E.parameters(math.radians(psi_deg)))
+    y, res = P.orbit(read(stable_gait_start()))
+    if res > 1e-9:
+        raise RuntimeError(f"no period-1 gait at psi = {psi_deg} deg (residual {res:.2e})")
+    return y
+
+
+def grid(spec: dict) -> tuple[np.ndarray, np.ndarray]:
+    """The offsets of the slice along its two coordinates (``n`` points each on [-half, half])."""
+    return tuple(np.linspace(-h, h, int(spec["n"])) for h in spec["half_width"])  # type: ignore[return-value]
+
+
+def classify(p, y_star, y0, max_steps: int, tol: float) -> str:
+    psi = float(p[[q.name for q in E.build_model().parameters].index("psi")])
+    w = E.walk(p, E.embed(y0, psi), max_steps)
+    if w.outcome == "fall":
+        return "falls"
+    if w.outcome == "stall":
+        return "stalls"
+    return "converges" if np.max(np.abs(read(w.x_plus[-1]) - y_star)) < tol else "other"
+
+
+def point(spec: dict, i: int, j: int, y_star) -> dict:
+    """Start (i, j) of the slice: the fixed point plus offsets u[i], v[j] along the plane's coordinates."""
+    u, v = grid(spec)
+    ia, ib = (COORDS.index(c) for c in spec["plane"])
+    y0 = np.array(y_star, float)
+    y0[ia] += u[i]
+    y0[ib] += v[j]
+    p = E.parameters(math.radians(float(spec["psi_deg"])))
+    return dict(i=i, j=j, cls=classify(p, y_star, y0, int(spec["max_steps"]), float(spec["tol"])))
+
+
+def summary(spec: dict, rows: list[dict]) -> dict:
+    """Counts, area of the converging set and the smallest distance from y* to a non-converging start."""
+    u, v = grid(spec)
+    cls = np.full((len(u), len(v)), "", dtype=object)
+    for r in rows:
+        cls[r["i"], r["j"]] = r["cls"]
+    du, dv = u[1] - u[0], v[1] - v[0]
+    conv = cls == "converges"
+    U, V = np.meshgrid(u, v, indexing="ij")
+    dist = np.hypot(U, V)
+    outside = ~conv
+    radius = float(dist[outside].min()) if outside.any() else None
+    return dict(counts={c: int(np.sum(cls == c)) for c in CLASSES}, area=float(conv.sum() * du * dv),
+                area_unit=f"({spec['plane'][0]} unit) x ({spec['plane'][1]} unit)",
+                smallest_radius=radius, grid_spacing=[float(du), float(dv)],
+                slice_area=float((u[-1] - u[0] + du) * (v[-1] - v[0] + dv)))

@@ -1,0 +1,81 @@
+"""Pushes and slope changes the stable gait survives.
+
+Push: a horizontal impulse P (N s, positive in the walking direction, +x of
+:mod:`.dynamics`) on the hip, applied just after a heel strike of the gait (the
+stated phase: the start of a step, both feet on the slope).  The hip is at
+l (-sin q1, cos q1), so the velocity jump is M(q) d(dq) = J_hip(q)^T (P, 0).
+Slope change: the gait of slope psi0 meets, from one heel strike on, the slope
+psi0 + d (the angles are measured from the vertical, so the state carries over).
+
+Survives: ``max_steps`` further heel strikes without a fall or a stall.  The largest
+surviving magnitude is found by bisection on [0, max] (assumes survival is an
+interval in the magnitude from 0; a grid of magnitudes in the test checks it at a few points).
+"""
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+
+import numpy as np
+import sympy as sp
+
+from . import dynamics as dyn
+from . import engine as E
+from .basin import fixed_point
+from .returnmap import embed
+
+
+@lru_cache(maxsize=None)
+def _jump():
+    """dq jump per unit horizontal hip impulse: M(q)^-1 J_hip^T e_x, lambdified in (q, params)."""
+    M, _, _ = dyn.euler_lagrange()
+    hip = dyn.points()["hip"]
+    Jh = hip.jacobian(dyn.q)
+    expr = M.LUsolve(Jh.T * sp.Matrix([1, 0]))
+    return sp.lambdify((dyn.q1, dyn.q2, dyn.m, dyn.mH, dyn.a, dyn.b), list(expr), modules="math")
+
+
+def pushed(x, impulse: float, p) -> np.ndarray:
+    """The state right after the hip impulse (positions unchanged)."""
+    names = [q.name for q in E.build_model().parameters]
+    pv = dict(zip(names, p))
+    d = _jump()(x[0], x[1], pv["m"], pv["mH"], pv["a"], pv["b"])
+    return np.array([x[0], x[1], x[2] + impulse * d[0], x[3] + impulse * d[1]])
+
+
+def survives(p, x0, max_steps: int) -> bool:
+    return E.walk(p, x0, max_steps).outcome == "walking"
+
+
+def bisect(test, hi: float, steps: int) -> dict:
+    """Largest m in [0, hi] with test(m) true, to hi / 2^steps."""
+    if test(hi):
+        return dict(largest=hi, bound=None, at_max=True)
+    lo = 0.0
+    for _ in range(steps):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if test(mid) else (lo, mid)
+    return dict(largest=lo, bound=hi, at_max=False)
+
+
+def push_point(psi_deg: float, sign: int, spec: dict) -> dict:
+    """Largest hip impulse in direction ``sign`` (+1 forward, -1 backward) the gait at psi survives."""
+    p = E.parameters(math.radians(psi_deg))
+    x = embed(fixed_point(psi_deg), math.radians(psi_deg))
+    n = int(spec["max_steps"])
+    res = bisect(lambda P: survives(p, pushed(x, sign * P, p), n), float(spec["impulse_max"]), int(spec["bisections"]))
+    return dict(psi_deg=float(psi_deg), sign=int(sign), **res)
+
+
+def slope_step_point(psi_deg: float, sign: int, spec: dict) -> dict:
+    """Largest single step change of slope (deg, up if sign < 0) that the gait at psi survives."""
+    x = embed(fixed_point(psi_deg), math.radians(psi_deg))
+    n = int(spec["max_steps"])
+
+    def ok(d):
+        new = psi_deg + sign * d
+        if new <= 0:
+            return False
+        return survives(E.parameters(math.radians(new)), x, n)
+    res = bisect(ok, float(spec["step_max_deg"]), int(spec["bisections"]))
+    return dict(psi_deg=float(psi_deg), sign=int(sign), **res)

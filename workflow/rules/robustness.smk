@@ -1,0 +1,94 @@
+# Robustness sweeps of the biped (issue 12): every sweep sharded into independent jobs,
+# merged by point index (byte-identical whatever the shard count), then summarised.
+# Runs locally or unchanged on SLURM: snakemake --profile profiles/slurm ...
+# Config file and output folder may be overridden: --config robustness_config=... robustness_out=...
+import yaml as _rob_yaml
+
+ROB_CONFIG = config.get("robustness_config", "config/robustness.yaml")
+ROB_SCHEMA = config.get("robustness_schema", "workflow/schemas/robustness.schema.yaml")
+ROB_OUT = config.get("robustness_out", "results/robustness")
+with open(ROB_CONFIG) as _fh:
+    ROB_SHARDS = int(config.get("robustness_shards", _rob_yaml.safe_load(_fh)["robustness"]["shards"]))
+ROB_TASKS = ["attractor", "chart", "basin", "push", "slope_step"]
+ROB_CLI = "python -m gaitlab.biped.robustness"
+
+
+rule robust_shard:
+    input:
+        config=ROB_CONFIG,
+        schema=ROB_SCHEMA,
+    output:
+        ROB_OUT + "/shards/{task}/{i}_of_{n}.json",
+    wildcard_constraints:
+        task="|".join(ROB_TASKS),
+        i=r"\d+",
+        n=r"\d+",
+    resources:
+        runtime=60,
+        mem_mb=1000,
+    log:
+        "logs/robustness/{task}_{i}_of_{n}.log",
+    shell:
+        ROB_CLI + " shard {wildcards.task} --config {input.config} --schema {input.schema} "
+        "--shard {wildcards.i} --of {wildcards.n} --out {output} > {log} 2>&1"
+
+
+rule robust_merge:
+    input:
+        lambda w: expand(ROB_OUT + "/shards/{task}/{i}_of_{n}.json", task=w.task, i=range(ROB_SHARDS), n=ROB_SHARDS),
+    output:
+        ROB_OUT + "/{task}.json",
+    wildcard_constraints:
+        task="|".join(ROB_TASKS),
+    localrule: True
+    log:
+        "logs/robustness/{task}_merge.log",
+    shell:
+        ROB_CLI + " merge --out {output} {input} > {log} 2>&1"
+
+
+rule robust_cascade:
+    input:
+        config=ROB_CONFIG,
+        schema=ROB_SCHEMA,
+    output:
+        ROB_OUT + "/cascade.json",
+    resources:
+        runtime=60,
+        mem_mb=1000,
+    log:
+        "logs/robustness/cascade.log",
+    shell:
+        ROB_CLI + " cascade --config {input.config} --schema {input.schema} --out {output} > {log} 2>&1"
+
+
+rule robust_summary:
+    input:
+        config=ROB_CONFIG,
+        schema=ROB_SCHEMA,
+        sweeps=expand(ROB_OUT + "/{task}.json", task=ROB_TASKS),
+        cascade=ROB_OUT + "/cascade.json",
+    output:
+        ROB_OUT + "/summary.json",
+    localrule: True
+    log:
+        "logs/robustness/summary.log",
+    shell:
+        ROB_CLI + " summary --config {input.config} --schema {input.schema} --dir " + ROB_OUT + " > {log} 2>&1"
+
+
+rule robust_figures:
+    input:
+        summary=ROB_OUT + "/summary.json",
+    output:
+        expand("figures/robustness/{fig}.png", fig=["bifurcation", "chart", "basin", "push"]),
+    log:
+        "logs/robustness/figures.log",
+    shell:
+        "python -m gaitlab.biped.robustness_figures --dir " + ROB_OUT + " --out figures/robustness > {log} 2>&1"
+
+
+rule robustness_all:
+    input:
+        ROB_OUT + "/summary.json",
+        rules.robust_figures.output,
