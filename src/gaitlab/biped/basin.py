@@ -37,7 +37,7 @@ def grid(spec: dict) -> tuple[np.ndarray, np.ndarray]:
 
 
 def classify(p, y_star, y0, max_steps: int, tol: float) -> str:
-    psi = float(p[[q.name for q in E.build_model().parameters].index("psi")])
+    psi = float(p[E.parameter_names().index("psi")])
     w = E.walk(p, E.embed(y0, psi), max_steps)
     if w.outcome == "fall":
         return "falls"

@@ -115,7 +115,8 @@ def locate_flip(n: int, lo: float, hi: float, y_lo, y_hi, tol_deg: float, overri
     J = P.jacobian(y_mid, n, h=H / n)
     lam, vec = np.linalg.eig(J)
     k = int(np.argmin(np.abs(lam + 1)))
-    return dict(period=n, psi_deg=(lo + hi) / 2, bracket_deg=[lo, hi], width_deg=hi - lo, bisections=it,
+    T = E.walk(P.p, E.embed(y_mid, P.psi), n, rtol=RTOL, atol=RTOL).T
+    return dict(period=n, psi_deg=(lo + hi) / 2, bracket_deg=[lo, hi], T=[float(v) for v in T], width_deg=hi - lo, bisections=it,
                 g_ends=[g_lo, g_hi], jacobian_error_ends=[e_lo, e_hi],
                 verified=bool(g_lo * g_hi < 0 and abs(g_lo) > e_lo and abs(g_hi) > e_hi and hi - lo <= tol_deg),
                 y=[float(v) for v in y_mid], eigenvector=[float(v) for v in np.real(vec[:, k])],

@@ -27,10 +27,20 @@ RTOL = ATOL = 1e-10
 
 
 @lru_cache(maxsize=None)
+def model():
+    """The biped's HybridModel, loaded once per process (build_model() unpickles it at every call)."""
+    return build_model()
+
+
+@lru_cache(maxsize=None)
 def _engine():
     from ..fmi.capi import CModel  # noqa: PLC0415 (builds the shared library on first use)
-    model = build_model()
-    return CModel(model), [e.name for e in model.events], [p.name for p in model.parameters]
+    m = model()
+    return CModel(m), [e.name for e in m.events], [p.name for p in m.parameters]
+
+
+def parameter_names() -> list[str]:
+    return _engine()[2]
 
 
 @dataclass
@@ -44,8 +54,7 @@ class Walk:
 
 def parameters(psi: float, **overrides: float) -> np.ndarray:
     """The model's parameter vector (config defaults, range-checked) at slope ``psi`` (rad)."""
-    model = build_model()
-    return model.parameter_vector({"psi": float(psi), **overrides})
+    return model().parameter_vector({"psi": float(psi), **overrides})
 
 
 def walk(p: np.ndarray | Mapping[str, float], x0, n_steps: int, rtol: float = RTOL, atol: float = ATOL) -> Walk:
@@ -69,8 +78,7 @@ class ReturnMap:
 
     def __init__(self, p, rtol: float = RTOL):
         self.p, self.rtol = np.asarray(p, float), float(rtol)
-        _, _, names = _engine()
-        self.psi = float(self.p[names.index("psi")])
+        self.psi = float(self.p[parameter_names().index("psi")])
 
     def __call__(self, y, n: int = 1) -> np.ndarray:
         w = walk(self.p, embed(y, self.psi), n, rtol=self.rtol, atol=self.rtol)

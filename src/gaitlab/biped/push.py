@@ -37,8 +37,7 @@ def _jump():
 
 def pushed(x, impulse: float, p) -> np.ndarray:
     """The state right after the hip impulse (positions unchanged)."""
-    names = [q.name for q in E.build_model().parameters]
-    pv = dict(zip(names, p))
+    pv = dict(zip(E.parameter_names(), p))
     d = _jump()(x[0], x[1], pv["m"], pv["mH"], pv["a"], pv["b"])
     return np.array([x[0], x[1], x[2] + impulse * d[0], x[3] + impulse * d[1]])
 

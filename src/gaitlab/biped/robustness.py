@@ -104,6 +104,7 @@ def summary(cfg: dict, d: Path) -> dict:
                     f"{cfg['attractor']['n_keep']} steps) still walks",
         attractor_periods={str(k): sum(1 for r in att if r["period"] == k) for k in sorted({r["period"] for r in att})},
         basin=b,
+        basin_spec=cfg["basin"],
         push_forward={str(r["psi_deg"]): r["largest"] for r in pushes if r["sign"] > 0},
         push_backward={str(r["psi_deg"]): r["largest"] for r in pushes if r["sign"] < 0},
         slope_step_down={str(r["psi_deg"]): r["largest"] for r in steps if r["sign"] > 0},

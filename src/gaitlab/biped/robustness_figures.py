@@ -1,0 +1,110 @@
+"""Figures of the robustness sweeps (``python -m gaitlab.biped.robustness_figures --dir D --out F``).
+
+bifurcation: step period against slope, the continued period-1, -2, -4, -8 orbits
+(stable solid, unstable dashed) with the located flips, the brute-force attractor
+diagram on top; chart: the period-1 gait's existence and stability over mH/m and
+b/a; basin: the classified slice with the basin's boundary; push: the largest
+surviving hip impulses and slope steps against slope.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ..core.io import read_json
+from ..core.plotting import save
+from .basin import CLASSES, grid
+
+
+def bifurcation(d: Path, ax) -> None:
+    att = read_json(d / "attractor.json")
+    pts = [(r["psi_deg"], T) for r in att for T in r["T"]]
+    if pts:
+        x, y = np.array(pts).T
+        ax.plot(x, y, ".", ms=1, color="0.3", alpha=0.6, label="brute force (steady step periods)")
+    casc = read_json(d / "cascade.json")
+    colors = {1: "C0", 2: "C1", 4: "C2", 8: "C3"}
+    for br in casc["branches"]:
+        rows = br["rows"]
+        n = br["period"]
+        for k in range(n):
+            psi = np.array([r["psi_deg"] for r in rows])
+            T = np.array([r["T"][k] for r in rows])
+            st = np.array([r["stable"] for r in rows])
+            for mask, ls in ((st, "-"), (~st, "--")):
+                if mask.any():
+                    ax.plot(np.where(mask, psi, np.nan), np.where(mask, T, np.nan), ls, color=colors[n], lw=1,
+                            label=f"period {n}{'' if ls == '-' else ' (unstable)'}" if k == 0 and not br.get("beyond_flip") else None)
+    for f in casc["flips"]:
+        ax.plot([f["psi_deg"]] * len(f["T"]), f["T"], "o", mfc="none", color=colors[f["period"]], ms=5,
+                label=f"flip of period {f['period']}: {f['psi_deg']:.6f} deg")
+    ax.set_xlabel("slope psi (deg)")
+    ax.set_ylabel("step period T (s)")
+    ax.legend(fontsize=7, loc="upper left")
+
+
+def chart(d: Path, ax) -> None:
+    rows = read_json(d / "chart.json")
+    mu = sorted({r["mass_ratio"] for r in rows})
+    be = sorted({r["length_ratio"] for r in rows})
+    code = np.zeros((len(be), len(mu)))
+    for r in rows:
+        v = 0 if not r["period1"] else (2 if r["max_modulus"] < 1 else 1)
+        code[be.index(r["length_ratio"]), mu.index(r["mass_ratio"])] = v
+    ax.pcolormesh(mu, be, code, shading="nearest", cmap=plt.get_cmap("viridis", 3), vmin=-0.5, vmax=2.5)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("mH / m")
+    ax.set_ylabel("b / a")
+    ax.set_title("period-1 gait: none (dark) / unstable / stable (light)", fontsize=8)
+
+
+def basin_fig(d: Path, spec: dict, ax) -> None:
+    rows = read_json(d / "basin.json")
+    u, v = grid(spec)
+    code = np.zeros((len(u), len(v)))
+    for r in rows:
+        code[r["i"], r["j"]] = CLASSES.index(r["cls"])
+    ax.pcolormesh(u, v, code.T, shading="nearest", cmap=plt.get_cmap("tab10", 4), vmin=-0.5, vmax=3.5)
+    ax.contour(u, v, (code.T == 0).astype(float), levels=[0.5], colors="k", linewidths=0.8)
+    ax.set_xlabel(f"offset of {spec['plane'][0]} from the fixed point")
+    ax.set_ylabel(f"offset of {spec['plane'][1]} from the fixed point")
+    ax.set_title(" / ".join(f"{c}" for c in CLASSES) + " (blue, orange, green, red)", fontsize=8)
+
+
+def push_fig(d: Path, ax) -> None:
+    for name, key, unit in (("push", "largest", "N s"), ("slope_step", "largest", "deg")):
+        rows = read_json(d / f"{name}.json")
+        for sgn, ls in ((1, "-"), (-1, "--")):
+            rr = [r for r in rows if r["sign"] == sgn]
+            lab = {("push", 1): "forward push", ("push", -1): "backward push",
+                   ("slope_step", 1): "slope step steeper", ("slope_step", -1): "slope step shallower"}[(name, sgn)]
+            ax.plot([r["psi_deg"] for r in rr], [r[key] for r in rr], ls, marker="o", ms=3,
+                    label=f"{lab} ({unit})", color="C0" if name == "push" else "C1")
+    ax.set_xlabel("slope psi (deg)")
+    ax.set_ylabel("largest surviving magnitude")
+    ax.legend(fontsize=7)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m gaitlab.biped.robustness_figures")
+    ap.add_argument("--dir", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args(argv)
+    d, out = Path(a.dir), Path(a.out)
+    spec = read_json(d / "summary.json")["basin_spec"]
+    for name, draw in (("bifurcation", lambda ax: bifurcation(d, ax)), ("chart", lambda ax: chart(d, ax)),
+                       ("basin", lambda ax: basin_fig(d, spec, ax)), ("push", lambda ax: push_fig(d, ax))):
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        draw(ax)
+        save(fig, out / name)
+        plt.close(fig)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
