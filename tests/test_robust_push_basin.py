@@ -1,0 +1,55 @@
+"""Pushes, slope steps and the basin slice, against hand-checked cases and a second method."""
+import math
+
+import numpy as np
+import sympy as sp
+
+from gaitlab.biped import basin as Bs
+from gaitlab.biped import dynamics as dyn
+from gaitlab.biped import engine as E
+from gaitlab.biped import push as P
+from gaitlab.biped.model import stable_gait_start
+
+X = np.array(stable_gait_start())
+
+
+def test_push_changes_momentum_by_the_impulse():
+    """Generalized momentum dK/d(dq) jumps by J_hip^T (P, 0), J_hip by finite differences of the hip position."""
+    p = E.parameters(math.radians(3.0))
+    pv = dict(zip(E.parameter_names(), p))
+    subs = {getattr(dyn, k): pv[k] for k in ("m", "mH", "a", "b")}
+    K = dyn.kinetic_energy().subs(subs)
+    mom = sp.lambdify((dyn.q1, dyn.q2, dyn.dq1, dyn.dq2), [sp.diff(K, v) for v in (dyn.dq1, dyn.dq2)])
+    hip = sp.lambdify((dyn.q1, dyn.q2), list(dyn.points()["hip"].subs(subs)))
+    x2 = P.pushed(X, 2.0, p)
+    dmom = np.array(mom(*x2)) - np.array(mom(*X))
+    h = 1e-6
+    Jx = [(hip(X[0] + h, X[1])[0] - hip(X[0] - h, X[1])[0]) / (2 * h), 0.0]
+    np.testing.assert_allclose(dmom, 2.0 * np.array(Jx), atol=1e-6)
+    assert np.all(x2[:2] == X[:2])
+
+
+def test_bisection_brackets_survival():
+    spec = dict(max_steps=30, impulse_max=20.0, bisections=8, step_max_deg=5.0)
+    r = P.push_point(3.0, 1, spec)
+    p = E.parameters(math.radians(3.0))
+    assert not r["at_max"] and 0 < r["largest"] < r["bound"]
+    assert P.survives(p, P.pushed(X, r["largest"], p), 30)
+    assert not P.survives(p, P.pushed(X, r["bound"], p), 30)
+    assert r["bound"] - r["largest"] <= 20.0 / 2**8 + 1e-12
+
+
+def test_zero_slope_step_survives():
+    assert P.survives(E.parameters(math.radians(3.0)), X, 30)  # the gait itself: d = 0
+
+
+def test_basin_classes_and_summary_hand_case():
+    spec = dict(psi_deg=3.0, plane=["dq1", "dq2"], half_width=[0.4, 1.2], n=3, max_steps=30, tol=1e-4)
+    y = Bs.fixed_point(3.0)
+    assert Bs.point(spec, 1, 1, y)["cls"] == "converges"  # the centre is the fixed point
+    assert Bs.point(spec, 0, 0, y)["cls"] in ("falls", "stalls")  # 0.4, 1.2 rad/s slower: does not walk on
+    rows = [dict(i=i, j=j, cls="converges" if (i, j) == (1, 1) else "falls") for i in range(3) for j in range(3)]
+    s = Bs.summary(spec, rows)
+    assert s["counts"] == {"converges": 1, "other": 0, "falls": 8, "stalls": 0}
+    assert abs(s["area"] - 0.4 * 1.2) < 1e-12  # one cell of 0.4 x 1.2
+    assert abs(s["smallest_radius"] - 0.4) < 1e-12  # the nearest non-converging start: (+-0.4, 0)
