@@ -51,8 +51,8 @@ def _g(P: E.ReturnMap, y, n: int) -> tuple[float, float, np.ndarray]:
     return min(real) + 1.0, err, lam
 
 
-def _solve(psi_deg: float, y, n: int, overrides: dict):
-    P = E.ReturnMap(E.parameters(math.radians(psi_deg), **overrides), rtol=RTOL)
+def _solve(psi_deg: float, y, n: int, overrides: dict, rtol: float = RTOL):
+    P = E.ReturnMap(E.parameters(math.radians(psi_deg), **overrides), rtol=rtol)
     y, res = P.orbit(y, n)
     if not np.isfinite(res) or res > 1e-9:
         raise RuntimeError(f"period-{n} orbit not found at psi = {psi_deg} deg (residual {res:.2e})")
@@ -177,7 +177,7 @@ def attractor_start(psi_deg: float, overrides: dict | None = None) -> np.ndarray
     """The period-1 orbit at this slope (Newton from the config's 3 deg gait) plus KICK; the 3 deg gait if none."""
     y = read(stable_gait_start())
     try:
-        _, y = _solve(psi_deg, y, 1, overrides or {})
+        _, y = _solve(psi_deg, y, 1, overrides or {}, rtol=E.RTOL)  # a start only: the sweep's tolerance
     except (RuntimeError, np.linalg.LinAlgError):
         pass
     return y + KICK
