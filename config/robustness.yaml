@@ -33,11 +33,13 @@ robustness:
     max_steps: 50
     tol: 1.0e-4
   push:
-    psi_deg: [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0]
+    psi_deg: [1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.25]   # where the period-1 gait is stable
     max_steps: 50
-    impulse_max: 20.0          # N s
-    step_max_deg: 5.0
-    bisections: 12
+    impulse_max: 10.0          # N s
+    impulse_scan: 0.05         # N s: every push up to the reported one survives on this grid
+    step_max_deg: 3.0
+    step_scan_deg: 0.02
+    bisections: 8
   choices:
     - id: robustness.engine
       text: "Every sweep runs the generated C of the FMUs (gaitlab.fmi.capi.CModel, rtol = atol = 1e-10; the continuation and the flips 1e-12); the Python reference simulator cross-checks it on a shared set (tests/test_robust_engine.py)."
@@ -52,4 +54,4 @@ robustness:
     - id: robustness.basin_slice
       text: "The basin slice varies the post-impact velocities (dq1, dq2) with q1 at the fixed point's value (the configuration just after a heel strike, as after a push).  Converges: within 1e-4 (max-norm) of the fixed point after at most 50 steps.  Area: converging cells times the cell area; smallest radius: the smallest distance from the fixed point to a non-converging grid start (so it is resolved to the grid spacing)."
     - id: robustness.push
-      text: "A push is a horizontal impulse on the hip just after a heel strike (positive in the walking direction); a slope step changes the slope from one heel strike on.  Survives: 50 further steps without a fall or a stall.  The largest magnitude is found by 12 bisections on [0, max], assuming survival is an interval from 0."
+      text: "A push is a horizontal impulse on the hip just after a heel strike (positive in the walking direction); a slope step changes the slope from one heel strike on.  Survives: 50 further steps without a fall or a stall.  Surviving magnitudes do not form an interval, so the value reported is the largest M with every magnitude in [0, M] surviving: a scan in steps of 0.05 N s (0.02 deg) to the first failure, then 8 bisections."

@@ -48,8 +48,10 @@ robustness:
     - 2.0
     - 3.0
     max_steps: 20
-    impulse_max: 20.0
-    step_max_deg: 5.0
+    impulse_max: 4.0
+    impulse_scan: 0.5
+    step_max_deg: 2.0
+    step_scan_deg: 0.25
     bisections: 4
   choices:
   - id: robustness.engine

@@ -30,13 +30,24 @@ def test_push_changes_momentum_by_the_impulse():
 
 
 def test_bisection_brackets_survival():
-    spec = dict(max_steps=30, impulse_max=20.0, bisections=8, step_max_deg=5.0)
+    spec = dict(max_steps=30, impulse_max=10.0, impulse_scan=0.25, bisections=6, step_max_deg=5.0)
     r = P.push_point(3.0, 1, spec)
     p = E.parameters(math.radians(3.0))
     assert not r["at_max"] and 0 < r["largest"] < r["bound"]
+    assert r["bound"] - r["largest"] <= 0.25 / 2**6 + 1e-12
+    # every scan point below the reported value survives, the bound does not
+    for m in np.arange(0.0, r["largest"], 0.25):
+        assert P.survives(p, P.pushed(X, m, p), 30)
     assert P.survives(p, P.pushed(X, r["largest"], p), 30)
     assert not P.survives(p, P.pushed(X, r["bound"], p), 30)
-    assert r["bound"] - r["largest"] <= 20.0 / 2**8 + 1e-12
+
+
+def test_largest_interval_hand_case():
+    ok = lambda m: m < 0.3 or 0.5 < m < 0.7  # noqa: E731  (a gap: the second interval is not reported)
+    r = P.largest_interval(ok, 1.0, 0.1, 10)
+    assert abs(r["largest"] - 0.3) < 1e-3 and not r["at_max"]
+    assert P.largest_interval(lambda m: False, 1.0, 0.1, 3)["largest"] is None
+    assert P.largest_interval(lambda m: True, 1.0, 0.1, 3) == dict(largest=1.0, bound=None, at_max=True)
 
 
 def test_zero_slope_step_survives():

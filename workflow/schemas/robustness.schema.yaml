@@ -73,13 +73,15 @@ properties:
       tol: {type: number, exclusiveMinimum: 0, maximum: 1}
   push:
     type: object
-    required: [psi_deg, max_steps, impulse_max, step_max_deg, bisections]
+    required: [psi_deg, max_steps, impulse_max, impulse_scan, step_max_deg, step_scan_deg, bisections]
     additionalProperties: false
     properties:
       psi_deg: {type: array, items: {$ref: "#/$defs/slope"}, minItems: 1}
       max_steps: {$ref: "#/$defs/count"}
       impulse_max: {type: number, exclusiveMinimum: 0, maximum: 10000}
+      impulse_scan: {type: number, exclusiveMinimum: 0, maximum: 10000}
       step_max_deg: {type: number, exclusiveMinimum: 0, maximum: 45}
+      step_scan_deg: {type: number, exclusiveMinimum: 0, maximum: 45}
       bisections: {type: integer, minimum: 1, maximum: 60}
   choices:
     type: array

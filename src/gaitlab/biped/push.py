@@ -7,9 +7,12 @@ l (-sin q1, cos q1), so the velocity jump is M(q) d(dq) = J_hip(q)^T (P, 0).
 Slope change: the gait of slope psi0 meets, from one heel strike on, the slope
 psi0 + d (the angles are measured from the vertical, so the state carries over).
 
-Survives: ``max_steps`` further heel strikes without a fall or a stall.  The largest
-surviving magnitude is found by bisection on [0, max] (assumes survival is an
-interval in the magnitude from 0; a grid of magnitudes in the test checks it at a few points).
+Survives: ``max_steps`` further heel strikes without a fall or a stall.  The set of
+surviving magnitudes is not an interval (a larger push can land the walker back in
+the thin basin), so the reported value is the largest M such that every magnitude in
+[0, M] survives: magnitudes are scanned upwards in steps of ``scan`` up to the first
+failure, then ``bisections`` bisections between the last survivor and that failure
+(so a gap narrower than the scan step can be missed: the value is resolved to it).
 """
 from __future__ import annotations
 
@@ -46,12 +49,23 @@ def survives(p, x0, max_steps: int) -> bool:
     return E.walk(p, x0, max_steps).outcome == "walking"
 
 
-def bisect(test, hi: float, steps: int) -> dict:
-    """Largest m in [0, hi] with test(m) true, to hi / 2^steps."""
-    if test(hi):
-        return dict(largest=hi, bound=None, at_max=True)
+def largest_interval(test, top: float, scan: float, bisections: int) -> dict:
+    """Largest m <= top such that test holds on the scan grid of [0, m], refined by bisection.
+
+    ``largest`` is None when test(0) fails (the unpushed gait itself does not survive)."""
+    if not test(0.0):
+        return dict(largest=None, bound=0.0, at_max=False)
+    n = int(math.ceil(top / scan))
     lo = 0.0
-    for _ in range(steps):
+    for k in range(1, n + 1):
+        m = min(k * scan, top)
+        if not test(m):
+            hi = m
+            break
+        lo = m
+    else:
+        return dict(largest=top, bound=None, at_max=True)
+    for _ in range(bisections):
         mid = (lo + hi) / 2
         lo, hi = (mid, hi) if test(mid) else (lo, mid)
     return dict(largest=lo, bound=hi, at_max=False)
@@ -62,7 +76,8 @@ def push_point(psi_deg: float, sign: int, spec: dict) -> dict:
     p = E.parameters(math.radians(psi_deg))
     x = embed(fixed_point(psi_deg), math.radians(psi_deg))
     n = int(spec["max_steps"])
-    res = bisect(lambda P: survives(p, pushed(x, sign * P, p), n), float(spec["impulse_max"]), int(spec["bisections"]))
+    res = largest_interval(lambda P: survives(p, pushed(x, sign * P, p), n), float(spec["impulse_max"]),
+                           float(spec["impulse_scan"]), int(spec["bisections"]))
     return dict(psi_deg=float(psi_deg), sign=int(sign), **res)
 
 
@@ -76,5 +91,5 @@ def slope_step_point(psi_deg: float, sign: int, spec: dict) -> dict:
         if new <= 0:
             return False
         return survives(E.parameters(math.radians(new)), x, n)
-    res = bisect(ok, float(spec["step_max_deg"]), int(spec["bisections"]))
+    res = largest_interval(ok, float(spec["step_max_deg"]), float(spec["step_scan_deg"]), int(spec["bisections"]))
     return dict(psi_deg=float(psi_deg), sign=int(sign), **res)

@@ -83,7 +83,7 @@ def push_fig(d: Path, ax) -> None:
             rr = [r for r in rows if r["sign"] == sgn]
             lab = {("push", 1): "forward push", ("push", -1): "backward push",
                    ("slope_step", 1): "slope step steeper", ("slope_step", -1): "slope step shallower"}[(name, sgn)]
-            ax.plot([r["psi_deg"] for r in rr], [r[key] for r in rr], ls, marker="o", ms=3,
+            ax.plot([r["psi_deg"] for r in rr], [np.nan if r[key] is None else r[key] for r in rr], ls, marker="o", ms=3,
                     label=f"{lab} ({unit})", color="C0" if name == "push" else "C1")
     ax.set_xlabel("slope psi (deg)")
     ax.set_ylabel("largest surviving magnitude")
