@@ -70,6 +70,7 @@ rule robust_summary:
         cascade=ROB_OUT + "/cascade.json",
     output:
         ROB_OUT + "/summary.json",
+        ROB_OUT + "/claims_values.json",
     localrule: True
     log:
         "logs/robustness/summary.log",

@@ -13,6 +13,7 @@ largest push and slope step (slope x direction).
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from functools import lru_cache
 from pathlib import Path
@@ -115,6 +116,52 @@ def summary(cfg: dict, d: Path) -> dict:
     )
 
 
+def claims_values(cfg: dict, s: dict, d: Path) -> dict:
+    """Our values for claims/robustness.yaml, each with how it was obtained."""
+    att = read_json(d / "attractor.json")
+    flips = s["flips"]
+    out: dict = {}
+    if flips:
+        f1 = flips[0]
+        out["robustness.flip_onset_deg"] = dict(
+            value=f1["psi_deg"], how=f"first flip of the period-1 orbit, {s['flip_method']}; bracket "
+                                     f"{f1['width_deg']:.1e} deg, verified: {f1['verified']}")
+    else:
+        out["robustness.flip_onset_deg"] = dict(not_reproducible="no flip found on the continued range")
+    near5 = min(att, key=lambda r: abs(r["psi_deg"] - 5.0))
+    out["robustness.period4_at_5deg"] = dict(
+        value=near5["period"], how=f"brute-force attractor diagram at the grid slope {near5['psi_deg']:.4f} deg "
+                                   f"(steady period of {cfg['attractor']['n_keep']} steps after "
+                                   f"{cfg['attractor']['n_transient']}); the flips bracket it: "
+                                   + ", ".join(f"period {f['period']} at {f['psi_deg']:.6f}" for f in flips))
+    last_flip = flips[-1]["psi_deg"] if flips else math.inf
+    chaotic = [r["psi_deg"] for r in att if r["outcome"] == "walking" and r["period"] == 0 and r["psi_deg"] > last_flip]
+    out["robustness.cascade_then_chaos"] = dict(
+        value=bool(len(flips) >= 3 and chaotic),
+        how=f"flips of periods {[f['period'] for f in flips]} at increasing slopes (Feigenbaum ratios "
+            f"{', '.join(f'{r:.3f}' for r in s['feigenbaum_ratios'])}, delta = 4.669); {len(chaotic)} grid slopes "
+            f"beyond the last flip walk without a period <= 64 "
+            + (f"(from {min(chaotic):.3f} deg); the walker falls from {s['fall']['psi_deg']} deg" if chaotic else ""))
+    up, down = s["slope_step_up"], s["slope_step_down"]
+    k = str(float(cfg["basin"]["psi_deg"]))
+    ok_slope = bool(up.get(k) and down.get(k) and up[k] > 0 and down[k] > 0)
+    out["robustness.survives_small_slope_changes"] = dict(
+        value=ok_slope, how=f"at {k} deg the gait survives every single step change of the slope up to "
+                            f"{down.get(k)} deg steeper and {up.get(k)} deg shallower (50 further steps)")
+    fw, bw = s["push_forward"], s["push_backward"]
+    out["robustness.survives_small_impulses"] = dict(
+        value=bool(fw.get(k) and bw.get(k)),
+        how=f"at {k} deg: every horizontal hip impulse just after a heel strike up to {fw.get(k)} N s forward and "
+            f"{bw.get(k)} N s backward survives 50 steps")
+    b = s["basin"]
+    out["robustness.region_of_attraction"] = dict(
+        value=b["counts"]["converges"] > 1,
+        how=f"slice {cfg['basin']['plane']} through the fixed point, {cfg['basin']['n']}^2 starts, <= "
+            f"{cfg['basin']['max_steps']} steps: {b['counts']['converges']} converge, area {b['area']:.4f} "
+            f"(rad/s)^2, smallest distance to a non-converging start {b['smallest_radius']:.4f} rad/s")
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m gaitlab.biped.robustness", description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -146,7 +193,9 @@ def main(argv=None) -> int:
             write_json(a.out, bifurcation.cascade(cfg))
         else:
             d = Path(a.dir)
-            write_json(d / "summary.json", summary(cfg, d))
+            s = summary(cfg, d)
+            write_json(d / "claims_values.json", claims_values(cfg, s, d))
+            write_json(d / "summary.json", s)
     except (ConfigError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
