@@ -28,7 +28,7 @@ robustness:
   basin:
     psi_deg: 3.0
     plane: [dq1, dq2]
-    half_width: [0.4, 1.2]     # rad/s either side of the fixed point
+    half_width: [0.5, 2.5]     # rad/s either side of the fixed point
     n: 200
     max_steps: 50
     tol: 1.0e-4

@@ -14,10 +14,14 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.colors import ListedColormap
 
 from ..core.io import read_json
 from ..core.plotting import save
 from .basin import CLASSES, grid
+
+#: colours of the basin classes converges, other, falls, stalls
+BASIN_COLORS = ["tab:blue", "tab:orange", "lightgray", "tab:red"]
 
 
 def bifurcation(d: Path, ax) -> None:
@@ -69,11 +73,12 @@ def basin_fig(d: Path, spec: dict, ax) -> None:
     code = np.zeros((len(u), len(v)))
     for r in rows:
         code[r["i"], r["j"]] = CLASSES.index(r["cls"])
-    ax.pcolormesh(u, v, code.T, shading="nearest", cmap=plt.get_cmap("tab10", 4), vmin=-0.5, vmax=3.5)
+    ax.pcolormesh(u, v, code.T, shading="nearest", cmap=ListedColormap(BASIN_COLORS), vmin=-0.5, vmax=3.5)
     ax.contour(u, v, (code.T == 0).astype(float), levels=[0.5], colors="k", linewidths=0.8)
     ax.set_xlabel(f"offset of {spec['plane'][0]} from the fixed point")
     ax.set_ylabel(f"offset of {spec['plane'][1]} from the fixed point")
-    ax.set_title(" / ".join(f"{c}" for c in CLASSES) + " (blue, orange, green, red)", fontsize=8)
+    ax.set_title(", ".join(f"{c} ({col})" for c, col in zip(CLASSES, BASIN_COLORS)) + "; black: the basin's boundary",
+                 fontsize=8)
 
 
 def push_fig(d: Path, ax) -> None:

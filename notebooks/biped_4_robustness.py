@@ -1,0 +1,148 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+# ---
+
+# %% [markdown]
+# # Compass-gait biped — 4. Robustness: bifurcations, basin, pushes
+#
+# The thesis is titled *Analysis and Robustness of Stable Gait*; its problem description asks
+# for the gait's region of attraction and its sensitivity to small slope changes and
+# impulse-like forces, and Sec. 7.4 states that period doubling starts at psi ~ 4.4 deg and
+# ends in chaos.  This notebook computes those answers at a small scale with
+# `gaitlab.biped.{engine, bifurcation, basin, push}`; the full sweeps (1000 slopes, a
+# 200 x 200 basin, the mH/m x b/a chart) are the sharded rules of
+# `workflow/rules/robustness.smk`, and their headline numbers enter the report
+# (`claims/robustness.yaml`).  Every `assert` is a real check against a second method.
+
+# %%
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from gaitlab.biped import basin as Bs
+from gaitlab.biped import bifurcation as Bf
+from gaitlab.biped import engine as E
+from gaitlab.biped import push as Pu
+from gaitlab.biped import returnmap as rm
+from gaitlab.biped.fast import Biped
+from gaitlab.biped.model import stable_gait_start
+
+X3 = np.array(stable_gait_start())
+
+# %% [markdown]
+# ## The engine: the FMUs' generated C, checked against the Python reference
+# `engine.walk` runs many heel strikes in one call of the compiled model (`gaitlab.fmi.capi`).
+# Against `fast.Biped` (scipy DOP853 at 1e-12), ten steps from the perturbed start (7.7):
+
+# %%
+x0 = X3 + 0.01
+w = E.walk(E.parameters(math.radians(3.0)), x0, 10)
+ref = Biped.default().walk(x0, 10)
+dT = np.max(np.abs(w.T - [s.T for s in ref]))
+dx = np.max(np.abs(w.x_plus - [s.x_plus for s in ref]))
+print(f"max |dT| = {dT:.1e} s, max |dx+| = {dx:.1e}")
+assert dT < 1e-8 and dx < 1e-8
+
+# %% [markdown]
+# ## The period-doubling cascade
+# The period-1 orbit is continued in psi by Newton on the compiled return map; a flip is
+# located by bisection on lambda_min + 1 (the most negative real multiplier, by
+# Richardson-extrapolated differences) to a bracket below 1e-6 deg, and from each flip the
+# period-2n orbit is started on the flip's eigenvector and continued to its own flip.
+
+# %%
+cfg = {"bifurcation": dict(psi_start_deg=3.0, psi_max_deg=6.0, dpsi_deg=0.1, steps_per_interval=20, levels=4,
+                           flip_tol_deg=1e-6)}
+casc = Bf.cascade(cfg)
+for f in casc["flips"]:
+    print(f"period {f['period']} -> {2 * f['period']}: psi = {f['psi_deg']:.7f} deg, bracket {f['width_deg']:.1e} deg,"
+          f" verified {f['verified']}, multiplier there {f['multiplier']:.7f}")
+print("ratios of successive flip intervals:", [round(r, 3) for r in casc["feigenbaum_ratios"]], "(Feigenbaum 4.669)")
+assert all(f["verified"] for f in casc["flips"])
+
+# %% [markdown]
+# A second method for the first flip: the Python variational equations with the saltation
+# matrix (`returnmap.jacobian_variational`) on either side of it, 1e-6 deg away.
+
+# %%
+f1 = casc["flips"][0]
+
+
+def lam_min_variational(psi_deg):
+    B = Biped.default(psi=math.radians(psi_deg))
+    y, _ = rm.periodic_orbit(B, np.array(f1["y"]))
+    J, _ = rm.jacobian_variational(B, y)
+    return min(v.real for v in rm.multipliers(J) if abs(v.imag) < 1e-12)
+
+
+below, above = lam_min_variational(f1["psi_deg"] - 1e-6), lam_min_variational(f1["psi_deg"] + 1e-6)
+print(f"variational lambda_min: {below:.9f} at -1e-6 deg, {above:.9f} at +1e-6 deg")
+assert below > -1 > above
+
+# %% [markdown]
+# ## Brute force on top: the steady step periods at each slope
+# Each slope is an independent run from its period-1 orbit plus 1e-4 (so the sweep
+# shards); 200 transient steps, the next 64 kept.  A small grid here; the pipeline's has 1000
+# slopes and 400 steps.
+
+# %%
+psis = np.linspace(4.0, 5.3, 131)
+att = [Bf.attractor_point(p, 200, 64, 1e-6) for p in psis]
+fig, ax = plt.subplots(figsize=(7, 4))
+for r in att:
+    ax.plot([r["psi_deg"]] * len(r["T"]), r["T"], "k.", ms=1.5)
+for br in casc["branches"]:
+    for k in range(br["period"]):
+        ax.plot([r["psi_deg"] for r in br["rows"]], [r["T"][k] for r in br["rows"]],
+                "-" if not br.get("beyond_flip") else "--", lw=1, color=f"C{int(math.log2(br['period']))}")
+for f in casc["flips"]:
+    ax.plot([f["psi_deg"]] * len(f["T"]), f["T"], "o", mfc="none", ms=5)
+ax.set_xlim(4.0, 5.3)
+ax.set_xlabel("slope psi (deg)")
+ax.set_ylabel("step period (s)")
+at5 = min(att, key=lambda r: abs(r["psi_deg"] - 5.0))
+print(f"period at {at5['psi_deg']:.3f} deg: {at5['period']}; fall from", Bf.fall_slope(att)["psi_deg"], "deg on this grid")
+assert at5["period"] == 4  # 5 deg lies between the period-2 and period-4 flips
+
+# %% [markdown]
+# ## Basin of attraction on a slice of the Poincare section
+# Post-impact velocities (dq1, dq2) around the fixed point at 3 deg, q1 at its value; at most
+# 50 steps per start.  The basin is a thin, branched set: velocity errors of a few hundredths
+# of a rad/s in the wrong direction make the walker fall.
+
+# %%
+spec = dict(psi_deg=3.0, plane=["dq1", "dq2"], half_width=[0.5, 2.5], n=61, max_steps=50, tol=1e-4)
+ystar = Bs.fixed_point(3.0)
+rows = [Bs.point(spec, i, j, ystar) for i in range(spec["n"]) for j in range(spec["n"])]
+summ = Bs.summary(spec, rows)
+print(summ)
+u, v = Bs.grid(spec)
+conv = np.zeros((len(u), len(v)))
+for r in rows:
+    conv[r["i"], r["j"]] = r["cls"] == "converges"
+fig, ax = plt.subplots(figsize=(6, 4))
+ax.pcolormesh(u, v, conv.T, shading="nearest", cmap="Blues")
+ax.contour(u, v, conv.T, levels=[0.5], colors="k", linewidths=0.8)
+ax.set_xlabel("dq1 offset (rad/s)")
+ax.set_ylabel("dq2 offset (rad/s)")
+assert conv[spec["n"] // 2, spec["n"] // 2] == 1  # the fixed point itself converges
+
+# %% [markdown]
+# ## Pushes and slope steps at 3 deg
+# A horizontal hip impulse just after a heel strike; the reported value is the largest with
+# every smaller one (on a 0.05 N s scan, then bisection) surviving 50 steps.  Likewise for a
+# single step change of the slope.
+
+# %%
+ps = dict(max_steps=50, impulse_max=10.0, impulse_scan=0.05, step_max_deg=3.0, step_scan_deg=0.02, bisections=8)
+res = {name: fn(3.0, s, ps)["largest"] for name, fn, s in
+       (("forward push (N s)", Pu.push_point, 1), ("backward push (N s)", Pu.push_point, -1),
+        ("steeper slope step (deg)", Pu.slope_step_point, 1), ("shallower slope step (deg)", Pu.slope_step_point, -1))}
+for k, v in res.items():
+    print(f"{k:28s} {v:.4f}")
+assert all(v > 0 for v in res.values())
