@@ -33,7 +33,7 @@ def _shard(args):
 
 def run(task: str, overrides: dict, workers: int) -> tuple[int, float, float]:
     with ProcessPoolExecutor(workers) as ex:
-        list(ex.map(_shard, [(task, dict(n=2), 0, 1)] * workers))  # warm-up: load the model and the library
+        list(ex.map(_shard, [(task, {"n": 2}, 0, 1)] * workers))  # warm-up: load the model and the library
         t = time.perf_counter()
         res = list(ex.map(_shard, [(task, overrides, i, workers) for i in range(workers)]))
     return sum(r[0] for r in res), time.perf_counter() - t, sum(r[1] for r in res)
@@ -47,8 +47,8 @@ def main() -> None:
     f = 10 if a.quick else 1
     print(f"cores: {os.cpu_count()}, workers: {a.workers}, load average before: {os.getloadavg()}")
     nb = 200 if f == 1 else 63  # 63^2 ~ 200^2 / 10
-    cases = [("attractor", dict(n=1000 // f, n_transient=300, n_keep=100), f"{1000 // f} slopes x 400 steps"),
-             ("basin", dict(n=nb, max_steps=50), f"{nb} x {nb} starts x <= 50 steps")]
+    cases = [("attractor", {"n": 1000 // f, "n_transient": 300, "n_keep": 100}, f"{1000 // f} slopes x 400 steps"),
+             ("basin", {"n": nb, "max_steps": 50}, f"{nb} x {nb} starts x <= 50 steps")]
     for task, ov, what in cases:
         n, wall, cpu = run(task, ov, a.workers)
         print(f"{task:10s} {what:32s} points {n:6d}  wall {wall:7.1f} s  (target <= 60 s: "

@@ -40,6 +40,12 @@ robustness:
     step_max_deg: 3.0
     step_scan_deg: 0.02
     bisections: 8
+  rod_survival:                # starts near the rod's unstable fixed point (running bar, Sec. III-A)
+    rod_config: config/rod.yaml
+    n: 101
+    half_width: [0.01, 0.1]    # d theta+ (rad), d dtheta+ (rad/s) either side of the fixed point
+    n_collisions: 20
+    upright_limit_deg: 45.0    # the convention of the simulated Fig. 6 (config/rod.yaml fig6)
   choices:
     - id: robustness.engine
       text: "Every sweep runs the generated C of the FMUs (gaitlab.fmi.capi.CModel, rtol = atol = 1e-10; the continuation and the flips 1e-12); the Python reference simulator cross-checks it on a shared set (tests/test_robust_engine.py)."
@@ -53,5 +59,7 @@ robustness:
       text: "The existence/stability chart varies mH/m (m = 5 kg fixed) and b/a (a + b = 1 m fixed) at 3 deg; the walker starts from the 3 deg gait of Table 1, and the period-1 gait is sought by Newton from the run's last state, then from the start."
     - id: robustness.basin_slice
       text: "The basin slice varies the post-impact velocities (dq1, dq2) with q1 at the fixed point's value (the configuration just after a heel strike, as after a push).  Converges: within 1e-4 (max-norm) of the fixed point after at most 50 steps.  Area: converging cells times the cell area; smallest radius: the smallest distance from the fixed point to a non-converging grid start (so it is resolved to the grid spacing)."
+    - id: robustness.rod_survival
+      text: "Rod: starts are the closed-form fixed point of the running bar plus a grid of (d theta+, d dtheta+); a collision counts while the posture stays within 45 deg of vertical (as for the simulated Fig. 6); the run ends at a fall, a rest, or N = 20 collisions.  Reported: the fraction of the grid that survives all N, and the largest box (in units of the half widths) that does."
     - id: robustness.push
       text: "A push is a horizontal impulse on the hip just after a heel strike (positive in the walking direction); a slope step changes the slope from one heel strike on.  Survives: 50 further steps without a fall or a stall.  Surviving magnitudes do not form an interval, so the value reported is the largest M with every magnitude in [0, M] surviving: a scan in steps of 0.05 N s (0.02 deg) to the first failure, then 8 bisections."

@@ -53,6 +53,12 @@ robustness:
     step_max_deg: 2.0
     step_scan_deg: 0.25
     bisections: 4
+  rod_survival:
+    rod_config: config/rod.yaml
+    n: 5
+    half_width: [0.01, 0.1]
+    n_collisions: 10
+    upright_limit_deg: 45.0
   choices:
   - id: robustness.engine
     text: Every sweep runs the generated C of the FMUs (gaitlab.fmi.capi.CModel, rtol = atol = 1e-10; the continuation and the flips 1e-12); the Python reference simulator cross-checks it on a shared set

@@ -56,8 +56,8 @@ assert dT < 1e-8 and dx < 1e-8
 # period-2n orbit is started on the flip's eigenvector and continued to its own flip.
 
 # %%
-cfg = {"bifurcation": dict(psi_start_deg=3.0, psi_max_deg=6.0, dpsi_deg=0.1, steps_per_interval=20, levels=4,
-                           flip_tol_deg=1e-6)}
+cfg = {"bifurcation": {"psi_start_deg": 3.0, "psi_max_deg": 6.0, "dpsi_deg": 0.1, "steps_per_interval": 20, "levels": 4,
+                           "flip_tol_deg": 1e-6}}
 casc = Bf.cascade(cfg)
 for f in casc["flips"]:
     print(f"period {f['period']} -> {2 * f['period']}: psi = {f['psi_deg']:.7f} deg, bracket {f['width_deg']:.1e} deg,"
@@ -116,7 +116,7 @@ assert at5["period"] == 4  # 5 deg lies between the period-2 and period-4 flips
 # of a rad/s in the wrong direction make the walker fall.
 
 # %%
-spec = dict(psi_deg=3.0, plane=["dq1", "dq2"], half_width=[0.5, 2.5], n=61, max_steps=50, tol=1e-4)
+spec = {"psi_deg": 3.0, "plane": ["dq1", "dq2"], "half_width": [0.5, 2.5], "n": 61, "max_steps": 50, "tol": 1e-4}
 ystar = Bs.fixed_point(3.0)
 rows = [Bs.point(spec, i, j, ystar) for i in range(spec["n"]) for j in range(spec["n"])]
 summ = Bs.summary(spec, rows)
@@ -139,7 +139,7 @@ assert conv[spec["n"] // 2, spec["n"] // 2] == 1  # the fixed point itself conve
 # single step change of the slope.
 
 # %%
-ps = dict(max_steps=50, impulse_max=10.0, impulse_scan=0.05, step_max_deg=3.0, step_scan_deg=0.02, bisections=8)
+ps = {"max_steps": 50, "impulse_max": 10.0, "impulse_scan": 0.05, "step_max_deg": 3.0, "step_scan_deg": 0.02, "bisections": 8}
 res = {name: fn(3.0, s, ps)["largest"] for name, fn, s in
        (("forward push (N s)", Pu.push_point, 1), ("backward push (N s)", Pu.push_point, -1),
         ("steeper slope step (deg)", Pu.slope_step_point, 1), ("shallower slope step (deg)", Pu.slope_step_point, -1))}

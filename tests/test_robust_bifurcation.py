@@ -44,7 +44,7 @@ def test_period_two_born_at_the_flip(flip1):
     P = E.ReturnMap(E.parameters(math.radians(flip1["bracket_deg"][1] + 0.01)), rtol=B.RTOL)
     assert np.max(np.abs(P(y2, 2) - y2)) < 1e-9
     assert np.max(np.abs(P(y2, 1) - y2)) > 1e-4  # a genuine 2-cycle, not the period-1 orbit
-    g, _, lam = B._g(P, y2, 2)
+    _g, _, lam = B._g(P, y2, 2)
     assert np.max(np.abs(lam)) < 1  # stable just after a supercritical flip
 
 
@@ -69,6 +69,6 @@ def test_detect_period_hand_cases():
 
 
 def test_fall_slope_hand_case():
-    rows = [dict(psi_deg=p, outcome=o) for p, o in [(1.0, "walking"), (2.0, "fall"), (3.0, "walking"), (4.0, "fall")]]
+    rows = [{"psi_deg": p, "outcome": o} for p, o in [(1.0, "walking"), (2.0, "fall"), (3.0, "walking"), (4.0, "fall")]]
     f = B.fall_slope(rows)
     assert f["last_walking_deg"] == 3.0 and f["psi_deg"] == 4.0 and f["grid_step_deg"] == 1.0

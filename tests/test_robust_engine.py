@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from gaitlab.biped import engine as E
-from gaitlab.biped.bifurcation import attractor_start
 from gaitlab.biped import returnmap as rm
+from gaitlab.biped.bifurcation import attractor_start
 from gaitlab.biped.fast import Biped
 from gaitlab.biped.model import load_config, stable_gait_start
 

@@ -1,5 +1,6 @@
 """Pushes, slope steps and the basin slice, against hand-checked cases and a second method."""
 import math
+from pathlib import Path
 
 import numpy as np
 import sympy as sp
@@ -30,7 +31,7 @@ def test_push_changes_momentum_by_the_impulse():
 
 
 def test_bisection_brackets_survival():
-    spec = dict(max_steps=30, impulse_max=10.0, impulse_scan=0.25, bisections=6, step_max_deg=5.0)
+    spec = {"max_steps": 30, "impulse_max": 10.0, "impulse_scan": 0.25, "bisections": 6, "step_max_deg": 5.0}
     r = P.push_point(3.0, 1, spec)
     p = E.parameters(math.radians(3.0))
     assert not r["at_max"] and 0 < r["largest"] < r["bound"]
@@ -43,11 +44,11 @@ def test_bisection_brackets_survival():
 
 
 def test_largest_interval_hand_case():
-    ok = lambda m: m < 0.3 or 0.5 < m < 0.7  # noqa: E731  (a gap: the second interval is not reported)
+    ok = lambda m: m < 0.3 or 0.5 < m < 0.7
     r = P.largest_interval(ok, 1.0, 0.1, 10)
     assert abs(r["largest"] - 0.3) < 1e-3 and not r["at_max"]
     assert P.largest_interval(lambda m: False, 1.0, 0.1, 3)["largest"] is None
-    assert P.largest_interval(lambda m: True, 1.0, 0.1, 3) == dict(largest=1.0, bound=None, at_max=True)
+    assert P.largest_interval(lambda m: True, 1.0, 0.1, 3) == {"largest": 1.0, "bound": None, "at_max": True}
 
 
 def test_zero_slope_step_survives():
@@ -55,12 +56,37 @@ def test_zero_slope_step_survives():
 
 
 def test_basin_classes_and_summary_hand_case():
-    spec = dict(psi_deg=3.0, plane=["dq1", "dq2"], half_width=[0.4, 1.2], n=3, max_steps=30, tol=1e-4)
+    spec = {"psi_deg": 3.0, "plane": ["dq1", "dq2"], "half_width": [0.4, 1.2], "n": 3, "max_steps": 30, "tol": 1e-4}
     y = Bs.fixed_point(3.0)
     assert Bs.point(spec, 1, 1, y)["cls"] == "converges"  # the centre is the fixed point
     assert Bs.point(spec, 0, 0, y)["cls"] in ("falls", "stalls")  # 0.4, 1.2 rad/s slower: does not walk on
-    rows = [dict(i=i, j=j, cls="converges" if (i, j) == (1, 1) else "falls") for i in range(3) for j in range(3)]
+    rows = [{"i": i, "j": j, "cls": "converges" if (i, j) == (1, 1) else "falls"} for i in range(3) for j in range(3)]
     s = Bs.summary(spec, rows)
     assert s["counts"] == {"converges": 1, "other": 0, "falls": 8, "stalls": 0}
     assert abs(s["area"] - 0.4 * 1.2) < 1e-12  # one cell of 0.4 x 1.2
     assert abs(s["smallest_radius"] - 0.4) < 1e-12  # the nearest non-converging start: (+-0.4, 0)
+
+
+def test_rod_survival_against_reference_simulator():
+    """Collisions survived on the compiled rod against the Python reference (gaitlab.rod.analysis.passive_run)."""
+    import yaml
+
+    from gaitlab.rod import analysis as ra
+    from gaitlab.rod import survival as S
+    from gaitlab.rod.analysis import bar_params
+    cfg = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "rod.yaml").read_text())["rod"]
+    params = bar_params(cfg, "running_bar")
+    assert S.running_bar(cfg) == params
+    for d in (1e-4, 1e-2):
+        tr, postures, _ = ra.passive_run(params, d, 20, 45.0)
+        # the reference counts a final rest as a step; a rest ends the run here (the rod stops running)
+        impacts = [ev.name.startswith("impact") for ev in tr.events if ev.name != "fall"]
+        ref = 0
+        for is_impact, phi in zip(impacts, postures):
+            if not is_impact or abs(math.degrees(phi)) > 45.0:
+                break
+            ref += 1
+        assert S.survived(params, (d, 0.0), 20, 45.0) == ref
+    rows = [{"i": i, "j": j, "survived": 20 if (i, j) == (1, 1) else 3} for i in range(3) for j in range(3)]
+    s = S.summary({"n": 3, "half_width": [0.01, 0.1], "n_collisions": 20}, rows)
+    assert s["fraction_all"] == 1 / 9 and s["scaled_box_radius_all"] == 1.0 and s["max_survived"] == 20

@@ -31,7 +31,7 @@ def test_bad_shard_refused():
 
 def test_merge_requires_every_point_once():
     pts = list(range(5))
-    shards = [run_shard(pts, lambda k: dict(v=k * k), s, 2) for s in range(2)]
+    shards = [run_shard(pts, lambda k: {"v": k * k}, s, 2) for s in range(2)]
     assert [r["v"] for r in merge(shards[::-1])] == [0, 1, 4, 9, 16]
     with pytest.raises(ValueError, match="missing"):
         merge(shards[:1])
@@ -41,7 +41,7 @@ def test_merge_requires_every_point_once():
 
 def _cli(*args):
     return subprocess.run([sys.executable, "-m", "gaitlab.biped.robustness", *map(str, args)],
-                          capture_output=True, text=True, cwd=ROOT)
+                          check=False, capture_output=True, text=True, cwd=ROOT)
 
 
 @pytest.mark.parametrize("task", ["attractor", "basin"])

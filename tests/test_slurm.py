@@ -29,11 +29,11 @@ def _snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src"), PYTHONHASHSEED="0", MPLBACKEND="Agg",
                PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}")
     return subprocess.run([sys.executable, "-m", "snakemake", "-s", "Snakefile", *args],
-                          cwd=workdir, env=env, capture_output=True, text=True, timeout=900)
+                          check=False, cwd=workdir, env=env, capture_output=True, text=True, timeout=900)
 
 
 def test_slurm_sweep_equals_local(tmp_path):
-    up = subprocess.run(["bash", str(ROOT / "scripts" / "slurm_single_node.sh")], capture_output=True, text=True,
+    up = subprocess.run(["bash", str(ROOT / "scripts" / "slurm_single_node.sh")], check=False, capture_output=True, text=True,
                         timeout=900)
     assert up.returncode == 0, up.stdout + up.stderr
     local = _snakemake(tmp_path / "local", "-c", "1", TARGET, "--config", *CONFIG, "robustness_shards=1")

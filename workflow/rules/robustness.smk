@@ -9,7 +9,7 @@ ROB_SCHEMA = config.get("robustness_schema", "workflow/schemas/robustness.schema
 ROB_OUT = config.get("robustness_out", "results/robustness")
 with open(ROB_CONFIG) as _fh:
     ROB_SHARDS = int(config.get("robustness_shards", _rob_yaml.safe_load(_fh)["robustness"]["shards"]))
-ROB_TASKS = ["attractor", "chart", "basin", "push", "slope_step"]
+ROB_TASKS = ["attractor", "chart", "basin", "push", "slope_step", "rod_survival"]
 ROB_CLI = "python -m gaitlab.biped.robustness"
 
 
@@ -82,7 +82,7 @@ rule robust_figures:
     input:
         summary=ROB_OUT + "/summary.json",
     output:
-        expand("figures/robustness/{fig}.png", fig=["bifurcation", "chart", "basin", "push"]),
+        expand("figures/robustness/{fig}.png", fig=["bifurcation", "chart", "basin", "push", "rod_survival"]),
     log:
         "logs/robustness/figures.log",
     shell:

@@ -13,7 +13,7 @@ $defs:
       max: {type: number, exclusiveMinimum: 0}
       n: {type: integer, minimum: 2, maximum: 1000}
       log: {type: boolean}
-required: [shards, bifurcation, attractor, chart, basin, push, choices]
+required: [shards, bifurcation, attractor, chart, basin, push, rod_survival, choices]
 additionalProperties: false
 properties:
   shards: {type: integer, minimum: 1, maximum: 10000, description: "jobs per sweep"}
@@ -83,6 +83,20 @@ properties:
       step_max_deg: {type: number, exclusiveMinimum: 0, maximum: 45}
       step_scan_deg: {type: number, exclusiveMinimum: 0, maximum: 45}
       bisections: {type: integer, minimum: 1, maximum: 60}
+  rod_survival:
+    type: object
+    required: [rod_config, n, half_width, n_collisions, upright_limit_deg]
+    additionalProperties: false
+    properties:
+      rod_config: {type: string}
+      n: {type: integer, minimum: 2, maximum: 4000}
+      half_width:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 100}
+        minItems: 2
+        maxItems: 2
+      n_collisions: {type: integer, minimum: 1, maximum: 100000}
+      upright_limit_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
   choices:
     type: array
     items:

@@ -54,7 +54,7 @@ def point(spec: dict, i: int, j: int, y_star) -> dict:
     y0[ia] += u[i]
     y0[ib] += v[j]
     p = E.parameters(math.radians(float(spec["psi_deg"])))
-    return dict(i=i, j=j, cls=classify(p, y_star, y0, int(spec["max_steps"]), float(spec["tol"])))
+    return {"i": i, "j": j, "cls": classify(p, y_star, y0, int(spec["max_steps"]), float(spec["tol"]))}
 
 
 def summary(spec: dict, rows: list[dict]) -> dict:
@@ -69,7 +69,7 @@ def summary(spec: dict, rows: list[dict]) -> dict:
     dist = np.hypot(U, V)
     outside = ~conv
     radius = float(dist[outside].min()) if outside.any() else None
-    return dict(counts={c: int(np.sum(cls == c)) for c in CLASSES}, area=float(conv.sum() * du * dv),
-                area_unit=f"({spec['plane'][0]} unit) x ({spec['plane'][1]} unit)",
-                smallest_radius=radius, grid_spacing=[float(du), float(dv)],
-                slice_area=float((u[-1] - u[0] + du) * (v[-1] - v[0] + dv)))
+    return {"counts": {c: int(np.sum(cls == c)) for c in CLASSES}, "area": float(conv.sum() * du * dv),
+                "area_unit": f"({spec['plane'][0]} unit) x ({spec['plane'][1]} unit)",
+                "smallest_radius": radius, "grid_spacing": [float(du), float(dv)],
+                "slice_area": float((u[-1] - u[0] + du) * (v[-1] - v[0] + dv))}

@@ -61,9 +61,9 @@ def _solve(psi_deg: float, y, n: int, overrides: dict, rtol: float = RTOL):
 
 def _row(psi_deg, y, n, g, lam, P):
     T = E.walk(P.p, E.embed(y, P.psi), n).T
-    return dict(psi_deg=float(psi_deg), period=n, y=[float(v) for v in y], T=[float(v) for v in T],
-                multipliers=[[float(v.real), float(v.imag)] for v in lam],
-                max_modulus=float(np.max(np.abs(lam))), stable=bool(np.max(np.abs(lam)) < 1.0), g=float(g))
+    return {"psi_deg": float(psi_deg), "period": n, "y": [float(v) for v in y], "T": [float(v) for v in T],
+                "multipliers": [[float(v.real), float(v.imag)] for v in lam],
+                "max_modulus": float(np.max(np.abs(lam))), "stable": bool(np.max(np.abs(lam)) < 1.0), "g": float(g)}
 
 
 def continue_orbit(n: int, y0, psi0: float, psi1: float, dpsi: float, overrides: dict | None = None) -> dict:
@@ -88,7 +88,7 @@ def continue_orbit(n: int, y0, psi0: float, psi1: float, dpsi: float, overrides:
             flip_bracket = (rows[-2]["psi_deg"], psi, hist[-2][1], y.copy())
             break
         psi = psi + sgn * dpsi
-    return dict(period=n, rows=rows, flip_bracket=flip_bracket)
+    return {"period": n, "rows": rows, "flip_bracket": flip_bracket}
 
 
 def locate_flip(n: int, lo: float, hi: float, y_lo, y_hi, tol_deg: float, overrides: dict | None = None) -> dict:
@@ -116,11 +116,11 @@ def locate_flip(n: int, lo: float, hi: float, y_lo, y_hi, tol_deg: float, overri
     lam, vec = np.linalg.eig(J)
     k = int(np.argmin(np.abs(lam + 1)))
     T = E.walk(P.p, E.embed(y_mid, P.psi), n, rtol=RTOL, atol=RTOL).T
-    return dict(period=n, psi_deg=(lo + hi) / 2, bracket_deg=[lo, hi], T=[float(v) for v in T], width_deg=hi - lo, bisections=it,
-                g_ends=[g_lo, g_hi], jacobian_error_ends=[e_lo, e_hi],
-                verified=bool(g_lo * g_hi < 0 and abs(g_lo) > e_lo and abs(g_hi) > e_hi and hi - lo <= tol_deg),
-                y=[float(v) for v in y_mid], eigenvector=[float(v) for v in np.real(vec[:, k])],
-                multiplier=float(lam[k].real))
+    return {"period": n, "psi_deg": (lo + hi) / 2, "bracket_deg": [lo, hi], "T": [float(v) for v in T], "width_deg": hi - lo, "bisections": it,
+                "g_ends": [g_lo, g_hi], "jacobian_error_ends": [e_lo, e_hi],
+                "verified": bool(g_lo * g_hi < 0 and abs(g_lo) > e_lo and abs(g_hi) > e_hi and hi - lo <= tol_deg),
+                "y": [float(v) for v in y_mid], "eigenvector": [float(v) for v in np.real(vec[:, k])],
+                "multiplier": float(lam[k].real)}
 
 
 def _double(flip: dict, dpsi: float, overrides: dict) -> np.ndarray:
@@ -150,7 +150,7 @@ def cascade(cfg: dict) -> dict:
     dpsi = float(c["dpsi_deg"])
     for n in (1, 2, 4, 8)[: int(c["levels"])]:
         br = continue_orbit(n, y, psi0, float(c["psi_max_deg"]), dpsi)
-        branches.append(dict(period=n, rows=br["rows"]))
+        branches.append({"period": n, "rows": br["rows"]})
         if br["flip_bracket"] is None:
             break
         lo, hi, y_lo, y_hi = br["flip_bracket"]
@@ -165,10 +165,10 @@ def cascade(cfg: dict) -> dict:
         f1 = flips[0]
         br = continue_orbit(1, np.array(f1["y"]), f1["bracket_deg"][1], float(c["psi_max_deg"]),
                             float(c["dpsi_deg"]))
-        branches.append(dict(period=1, rows=br["rows"], beyond_flip=True))
+        branches.append({"period": 1, "rows": br["rows"], "beyond_flip": True})
     psis = [f["psi_deg"] for f in flips]
     ratios = [(psis[k + 1] - psis[k]) / (psis[k + 2] - psis[k + 1]) for k in range(len(psis) - 2)]
-    return dict(branches=branches, flips=flips, feigenbaum_ratios=ratios, feigenbaum_delta=4.669201609102990)
+    return {"branches": branches, "flips": flips, "feigenbaum_ratios": ratios, "feigenbaum_delta": 4.669201609102990}
 
 
 # --- brute force: one independent run per slope -------------------------------------------------
@@ -204,7 +204,7 @@ def attractor_point(psi_deg: float, n_transient: int, n_keep: int, tol: float, o
     p = E.parameters(math.radians(psi_deg), **(overrides or {}))
     y = attractor_start(psi_deg, overrides)
     w = E.walk(p, E.embed(y, math.radians(psi_deg)), n_transient + n_keep)
-    row = dict(psi_deg=float(psi_deg), outcome=w.outcome, steps=int(len(w.T)))
+    row = {"psi_deg": float(psi_deg), "outcome": w.outcome, "steps": len(w.T)}
     if w.outcome != "walking":
         return {**row, "period": -1, "T": []}
     tail = w.T[n_transient:]
@@ -216,11 +216,11 @@ def fall_slope(rows: list[dict]) -> dict:
     rows = sorted(rows, key=lambda r: r["psi_deg"])
     walking = [r["psi_deg"] for r in rows if r["outcome"] == "walking"]
     if not walking:
-        return dict(psi_deg=None, last_walking_deg=None)
+        return {"psi_deg": None, "last_walking_deg": None}
     last = max(walking)
     after = [r["psi_deg"] for r in rows if r["psi_deg"] > last]
-    return dict(last_walking_deg=last, psi_deg=after[0] if after else None,
-                grid_step_deg=float(np.min(np.diff([r["psi_deg"] for r in rows]))) if len(rows) > 1 else None)
+    return {"last_walking_deg": last, "psi_deg": after[0] if after else None,
+                "grid_step_deg": float(np.min(np.diff([r["psi_deg"] for r in rows]))) if len(rows) > 1 else None}
 
 
 def chart_point(mass_ratio: float, length_ratio: float, psi_deg: float, n_steps: int, tol: float,
@@ -230,14 +230,14 @@ def chart_point(mass_ratio: float, length_ratio: float, psi_deg: float, n_steps:
     The walker starts from the 3 deg gait of the config; the period-1 orbit is sought by
     Newton from the run's last state (or from the start if the run falls)."""
     a = leg / (1.0 + length_ratio)
-    ov = dict(m=m, mH=mass_ratio * m, a=a, b=leg - a)
+    ov = {"m": m, "mH": mass_ratio * m, "a": a, "b": leg - a}
     p = E.parameters(math.radians(psi_deg), **ov)
     P = E.ReturnMap(p)
     y0 = read(stable_gait_start())
     w = E.walk(p, E.embed(y0, P.psi), n_steps)
     period = detect_period(w.T[-32:], tol) if w.outcome == "walking" else -1
-    row = dict(mass_ratio=float(mass_ratio), length_ratio=float(length_ratio), outcome=w.outcome,
-               attractor_period=int(period), period1=False, max_modulus=None)
+    row = {"mass_ratio": float(mass_ratio), "length_ratio": float(length_ratio), "outcome": w.outcome,
+               "attractor_period": int(period), "period1": False, "max_modulus": None}
     for guess in ([read(w.x_plus[-1])] if len(w.T) else []) + [y0]:
         try:
             y, res = P.orbit(guess, 1)

@@ -13,9 +13,9 @@ period-n orbits.
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from functools import lru_cache
-from typing import Mapping
+from functools import cache
 
 import numpy as np
 
@@ -26,15 +26,15 @@ from .returnmap import embed, read
 RTOL = ATOL = 1e-10
 
 
-@lru_cache(maxsize=None)
+@cache
 def model():
     """The biped's HybridModel, loaded once per process (build_model() unpickles it at every call)."""
     return build_model()
 
 
-@lru_cache(maxsize=None)
+@cache
 def _engine():
-    from ..fmi.capi import CModel  # noqa: PLC0415 (builds the shared library on first use)
+    from ..fmi.capi import CModel
     m = model()
     return CModel(m), [e.name for e in m.events], [p.name for p in m.parameters]
 

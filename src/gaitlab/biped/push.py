@@ -17,7 +17,7 @@ failure, then ``bisections`` bisections between the last survivor and that failu
 from __future__ import annotations
 
 import math
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import sympy as sp
@@ -28,7 +28,7 @@ from .basin import fixed_point
 from .returnmap import embed
 
 
-@lru_cache(maxsize=None)
+@cache
 def _jump():
     """dq jump per unit horizontal hip impulse: M(q)^-1 J_hip^T e_x, lambdified in (q, params)."""
     M, _, _ = dyn.euler_lagrange()
@@ -54,8 +54,8 @@ def largest_interval(test, top: float, scan: float, bisections: int) -> dict:
 
     ``largest`` is None when test(0) fails (the unpushed gait itself does not survive)."""
     if not test(0.0):
-        return dict(largest=None, bound=0.0, at_max=False)
-    n = int(math.ceil(top / scan))
+        return {"largest": None, "bound": 0.0, "at_max": False}
+    n = math.ceil(top / scan)
     lo = 0.0
     for k in range(1, n + 1):
         m = min(k * scan, top)
@@ -64,11 +64,11 @@ def largest_interval(test, top: float, scan: float, bisections: int) -> dict:
             break
         lo = m
     else:
-        return dict(largest=top, bound=None, at_max=True)
+        return {"largest": top, "bound": None, "at_max": True}
     for _ in range(bisections):
         mid = (lo + hi) / 2
         lo, hi = (mid, hi) if test(mid) else (lo, mid)
-    return dict(largest=lo, bound=hi, at_max=False)
+    return {"largest": lo, "bound": hi, "at_max": False}
 
 
 def push_point(psi_deg: float, sign: int, spec: dict) -> dict:

@@ -15,7 +15,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -32,7 +32,7 @@ def _axis(spec: dict) -> np.ndarray:
     return np.linspace(spec["min"], spec["max"], int(spec["n"]))
 
 
-@lru_cache(maxsize=None)
+@cache
 def _basin_fixed_point(psi_deg: float) -> tuple[float, ...]:
     return tuple(basin.fixed_point(psi_deg))
 
@@ -69,8 +69,33 @@ def _slope_step(c):
     return pts, lambda pt: push.slope_step_point(pt[0], pt[1], s)
 
 
+REPO = Path(__file__).resolve().parents[3]
+
+
+@cache
+def _rod_params(path: str) -> dict:
+    import yaml
+
+    from ..rod import survival
+    p = Path(path)
+    p = p if p.is_absolute() else REPO / p
+    return survival.running_bar(yaml.safe_load(p.read_text())["rod"])
+
+
+def _rod_survival(c):
+    from ..rod import survival
+    s = c["rod_survival"]
+    n = int(s["n"])
+    u = np.linspace(-s["half_width"][0], s["half_width"][0], n)
+    v = np.linspace(-s["half_width"][1], s["half_width"][1], n)
+    pts = [(i, j) for i in range(n) for j in range(n)]
+    return pts, lambda ij: {"i": ij[0], "j": ij[1], "survived": survival.survived(
+        _rod_params(s["rod_config"]), (u[ij[0]], v[ij[1]]), int(s["n_collisions"]), float(s["upright_limit_deg"]))}
+
+
 #: sweep name -> config -> (points, evaluate(point) -> row)
-TASKS = {"attractor": _attractor, "chart": _chart, "basin": _basin, "push": _push, "slope_step": _slope_step}
+TASKS = {"attractor": _attractor, "chart": _chart, "basin": _basin, "push": _push, "slope_step": _slope_step,
+         "rod_survival": _rod_survival}
 
 
 def load_config(config: str, schema: str) -> dict:
@@ -88,32 +113,35 @@ def summary(cfg: dict, d: Path) -> dict:
     """Headline numbers of every sweep, each with its method; the inputs of the claims' verdicts."""
     casc = read_json(d / "cascade.json")
     att = read_json(d / "attractor.json")
-    flips = [dict(period=f["period"], psi_deg=f["psi_deg"], width_deg=f["width_deg"], verified=f["verified"])
+    flips = [{"period": f["period"], "psi_deg": f["psi_deg"], "width_deg": f["width_deg"], "verified": f["verified"]}
              for f in casc["flips"]]
     b = basin.summary(cfg["basin"], read_json(d / "basin.json"))
     pushes = read_json(d / "push.json")
     steps = read_json(d / "slope_step.json")
     chart = read_json(d / "chart.json")
     stable_p1 = [r for r in chart if r["period1"] and r["max_modulus"] < 1]
-    return dict(
-        flips=flips, feigenbaum_ratios=casc["feigenbaum_ratios"],
-        flip_method="bisection on lambda_min(psi) + 1 of the period-n orbit (Newton at each trial slope, "
+    from ..rod import survival
+    return {
+        "rod_survival": survival.summary(cfg["rod_survival"], read_json(d / "rod_survival.json")),
+        "flips": flips, "feigenbaum_ratios": casc["feigenbaum_ratios"],
+        "flip_method": "bisection on lambda_min(psi) + 1 of the period-n orbit (Newton at each trial slope, "
                     "multipliers by Richardson-extrapolated central differences of the compiled return map)",
-        fall=bifurcation.fall_slope(att),
-        fall_method="brute-force attractor diagram: the grid slope after the last slope at which the run "
+        "fall": bifurcation.fall_slope(att),
+        "fall_method": "brute-force attractor diagram: the grid slope after the last slope at which the run "
                     f"(period-1 orbit + {bifurcation.KICK:g}, {cfg['attractor']['n_transient']} + "
                     f"{cfg['attractor']['n_keep']} steps) still walks",
-        attractor_periods={str(k): sum(1 for r in att if r["period"] == k) for k in sorted({r["period"] for r in att})},
-        basin=b,
-        basin_spec=cfg["basin"],
-        push_forward={str(r["psi_deg"]): r["largest"] for r in pushes if r["sign"] > 0},
-        push_backward={str(r["psi_deg"]): r["largest"] for r in pushes if r["sign"] < 0},
-        slope_step_down={str(r["psi_deg"]): r["largest"] for r in steps if r["sign"] > 0},
-        slope_step_up={str(r["psi_deg"]): r["largest"] for r in steps if r["sign"] < 0},
-        chart=dict(points=len(chart), stable_period1=len(stable_p1),
-                   period1_found=sum(1 for r in chart if r["period1"]),
-                   walking=sum(1 for r in chart if r["outcome"] == "walking")),
-    )
+        "attractor_periods": {str(k): sum(1 for r in att if r["period"] == k) for k in sorted({r["period"] for r in att})},
+        "basin": b,
+        "basin_spec": cfg["basin"],
+        "rod_survival_spec": cfg["rod_survival"],
+        "push_forward": {str(r["psi_deg"]): r["largest"] for r in pushes if r["sign"] > 0},
+        "push_backward": {str(r["psi_deg"]): r["largest"] for r in pushes if r["sign"] < 0},
+        "slope_step_down": {str(r["psi_deg"]): r["largest"] for r in steps if r["sign"] > 0},
+        "slope_step_up": {str(r["psi_deg"]): r["largest"] for r in steps if r["sign"] < 0},
+        "chart": {"points": len(chart), "stable_period1": len(stable_p1),
+                   "period1_found": sum(1 for r in chart if r["period1"]),
+                   "walking": sum(1 for r in chart if r["outcome"] == "walking")},
+    }
 
 
 def claims_values(cfg: dict, s: dict, d: Path) -> dict:
@@ -123,42 +151,42 @@ def claims_values(cfg: dict, s: dict, d: Path) -> dict:
     out: dict = {}
     if flips:
         f1 = flips[0]
-        out["robustness.flip_onset_deg"] = dict(
-            value=f1["psi_deg"], how=f"first flip of the period-1 orbit, {s['flip_method']}; bracket "
-                                     f"{f1['width_deg']:.1e} deg, verified: {f1['verified']}")
+        out["robustness.flip_onset_deg"] = {
+            "value": f1["psi_deg"], "how": f"first flip of the period-1 orbit, {s['flip_method']}; bracket "
+                                     f"{f1['width_deg']:.1e} deg, verified: {f1['verified']}"}
     else:
-        out["robustness.flip_onset_deg"] = dict(not_reproducible="no flip found on the continued range")
+        out["robustness.flip_onset_deg"] = {"not_reproducible": "no flip found on the continued range"}
     near5 = min(att, key=lambda r: abs(r["psi_deg"] - 5.0))
-    out["robustness.period4_at_5deg"] = dict(
-        value=near5["period"], how=f"brute-force attractor diagram at the grid slope {near5['psi_deg']:.4f} deg "
+    out["robustness.period4_at_5deg"] = {
+        "value": near5["period"], "how": f"brute-force attractor diagram at the grid slope {near5['psi_deg']:.4f} deg "
                                    f"(steady period of {cfg['attractor']['n_keep']} steps after "
                                    f"{cfg['attractor']['n_transient']}); the flips bracket it: "
-                                   + ", ".join(f"period {f['period']} at {f['psi_deg']:.6f}" for f in flips))
+                                   + ", ".join(f"period {f['period']} at {f['psi_deg']:.6f}" for f in flips)}
     last_flip = flips[-1]["psi_deg"] if flips else math.inf
     chaotic = [r["psi_deg"] for r in att if r["outcome"] == "walking" and r["period"] == 0 and r["psi_deg"] > last_flip]
-    out["robustness.cascade_then_chaos"] = dict(
-        value=bool(len(flips) >= 3 and chaotic),
-        how=f"flips of periods {[f['period'] for f in flips]} at increasing slopes (Feigenbaum ratios "
+    out["robustness.cascade_then_chaos"] = {
+        "value": bool(len(flips) >= 3 and chaotic),
+        "how": f"flips of periods {[f['period'] for f in flips]} at increasing slopes (Feigenbaum ratios "
             f"{', '.join(f'{r:.3f}' for r in s['feigenbaum_ratios'])}, delta = 4.669); {len(chaotic)} grid slopes "
             f"beyond the last flip walk without a period <= 64 "
-            + (f"(from {min(chaotic):.3f} deg); the walker falls from {s['fall']['psi_deg']} deg" if chaotic else ""))
+            + (f"(from {min(chaotic):.3f} deg); the walker falls from {s['fall']['psi_deg']} deg" if chaotic else "")}
     up, down = s["slope_step_up"], s["slope_step_down"]
     k = str(float(cfg["basin"]["psi_deg"]))
     ok_slope = bool(up.get(k) and down.get(k) and up[k] > 0 and down[k] > 0)
-    out["robustness.survives_small_slope_changes"] = dict(
-        value=ok_slope, how=f"at {k} deg the gait survives every single step change of the slope up to "
-                            f"{down.get(k)} deg steeper and {up.get(k)} deg shallower (50 further steps)")
+    out["robustness.survives_small_slope_changes"] = {
+        "value": ok_slope, "how": f"at {k} deg the gait survives every single step change of the slope up to "
+                            f"{down.get(k)} deg steeper and {up.get(k)} deg shallower (50 further steps)"}
     fw, bw = s["push_forward"], s["push_backward"]
-    out["robustness.survives_small_impulses"] = dict(
-        value=bool(fw.get(k) and bw.get(k)),
-        how=f"at {k} deg: every horizontal hip impulse just after a heel strike up to {fw.get(k)} N s forward and "
-            f"{bw.get(k)} N s backward survives 50 steps")
+    out["robustness.survives_small_impulses"] = {
+        "value": bool(fw.get(k) and bw.get(k)),
+        "how": f"at {k} deg: every horizontal hip impulse just after a heel strike up to {fw.get(k)} N s forward and "
+            f"{bw.get(k)} N s backward survives 50 steps"}
     b = s["basin"]
-    out["robustness.region_of_attraction"] = dict(
-        value=b["counts"]["converges"] > 1,
-        how=f"slice {cfg['basin']['plane']} through the fixed point, {cfg['basin']['n']}^2 starts, <= "
+    out["robustness.region_of_attraction"] = {
+        "value": b["counts"]["converges"] > 1,
+        "how": f"slice {cfg['basin']['plane']} through the fixed point, {cfg['basin']['n']}^2 starts, <= "
             f"{cfg['basin']['max_steps']} steps: {b['counts']['converges']} converge, area {b['area']:.4f} "
-            f"(rad/s)^2, smallest distance to a non-converging start {b['smallest_radius']:.4f} rad/s")
+            f"(rad/s)^2, smallest distance to a non-converging start {b['smallest_radius']:.4f} rad/s"}
     return out
 
 

@@ -95,15 +95,31 @@ def push_fig(d: Path, ax) -> None:
     ax.legend(fontsize=7)
 
 
+def rod_fig(d: Path, spec: dict, ax) -> None:
+    rows = read_json(d / "rod_survival.json")
+    n = int(spec["n"])
+    u = np.linspace(-spec["half_width"][0], spec["half_width"][0], n)
+    v = np.linspace(-spec["half_width"][1], spec["half_width"][1], n)
+    S = np.zeros((n, n))
+    for r in rows:
+        S[r["i"], r["j"]] = r["survived"]
+    m = ax.pcolormesh(u, v, S.T, shading="nearest", cmap="magma", vmin=0, vmax=int(spec["n_collisions"]))
+    plt.colorbar(m, ax=ax, label="collisions survived")
+    ax.set_xlabel("d theta+ from the fixed point (rad)")
+    ax.set_ylabel("d dtheta+ from the fixed point (rad/s)")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m gaitlab.biped.robustness_figures")
     ap.add_argument("--dir", required=True)
     ap.add_argument("--out", required=True)
     a = ap.parse_args(argv)
     d, out = Path(a.dir), Path(a.out)
-    spec = read_json(d / "summary.json")["basin_spec"]
+    summ = read_json(d / "summary.json")
+    spec, rod_spec = summ["basin_spec"], summ["rod_survival_spec"]
     for name, draw in (("bifurcation", lambda ax: bifurcation(d, ax)), ("chart", lambda ax: chart(d, ax)),
-                       ("basin", lambda ax: basin_fig(d, spec, ax)), ("push", lambda ax: push_fig(d, ax))):
+                       ("basin", lambda ax: basin_fig(d, spec, ax)), ("push", lambda ax: push_fig(d, ax)),
+                       ("rod_survival", lambda ax: rod_fig(d, rod_spec, ax))):
         fig, ax = plt.subplots(figsize=(7, 4.5))
         draw(ax)
         save(fig, out / name)

@@ -7,7 +7,7 @@ file is byte-identical whatever the shard count (tests/test_robust_sweep.py).
 """
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 from .io import read_json, write_json
 
@@ -25,7 +25,7 @@ def shard_range(n_points: int, shard: int, n_shards: int) -> range:
 
 def run_shard(points: Sequence, evaluate: Callable[[object], dict], shard: int, n_shards: int) -> dict:
     rows = [dict(index=k, **evaluate(points[k])) for k in shard_range(len(points), shard, n_shards)]
-    return dict(n_points=len(points), shard=shard, n_shards=n_shards, rows=rows)
+    return {"n_points": len(points), "shard": shard, "n_shards": n_shards, "rows": rows}
 
 
 def merge(shards: Sequence[dict]) -> list[dict]:

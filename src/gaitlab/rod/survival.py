@@ -9,7 +9,7 @@ the simulated Fig. 6, config/rod.yaml ``fig6``); a fall or a rest ends the run.
 from __future__ import annotations
 
 import math
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -18,17 +18,17 @@ from . import fixed_point as fp
 from .model import build_model
 
 
-@lru_cache(maxsize=None)
+@cache
 def _engine():
-    from ..fmi.capi import CModel  # noqa: PLC0415
+    from ..fmi.capi import CModel
     m = build_model()
     return CModel(m), m
 
 
 def running_bar(rod_cfg: dict) -> dict[str, float]:
     b = rod_cfg["running_bar"]
-    return dict(M=value(b["M"]), I=value(b["I"]), L=value(b["L"]), e=value(b["e"]),
-                gamma=math.radians(value(rod_cfg["slope"])), g=value(rod_cfg["g"]))
+    return {"M": value(b["M"]), "I": value(b["I"]), "L": value(b["L"]), "e": value(b["e"]),
+                "gamma": math.radians(value(rod_cfg["slope"])), "g": value(rod_cfg["g"])}
 
 
 def survived(params: dict, offset, n_collisions: int, upright_limit_deg: float) -> int:
@@ -66,6 +66,6 @@ def summary(spec: dict, rows: list[dict]) -> dict:
     U, V = np.meshgrid(u / spec["half_width"][0], v / spec["half_width"][1], indexing="ij")
     rad = np.maximum(np.abs(U), np.abs(V))
     fails = rad[S < n]
-    return dict(n_collisions=n, fraction_all=float(np.mean(S == n)), mean_survived=float(S.mean()),
-                max_survived=int(S.max()),
-                scaled_box_radius_all=float(fails.min()) if fails.size else None)
+    return {"n_collisions": n, "fraction_all": float(np.mean(S == n)), "mean_survived": float(S.mean()),
+                "max_survived": int(S.max()),
+                "scaled_box_radius_all": float(fails.min()) if fails.size else None}
