@@ -5,6 +5,7 @@ robustness:
   shards: 4                    # every sweep is split into this many independent jobs
   bifurcation:
     psi_start_deg: 3.0         # the period-1 family starts at the thesis' gait (Sec. 7.2)
+    psi_min_deg: 0.5           # the period-1 orbit is also continued down to this slope
     psi_max_deg: 6.0
     dpsi_deg: 0.1              # continuation step of the period-1 orbit
     steps_per_interval: 20     # period 2n: step = (previous flip interval) / this

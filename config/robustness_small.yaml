@@ -4,6 +4,7 @@ robustness:
   shards: 3
   bifurcation:
     psi_start_deg: 3.0
+    psi_min_deg: 2.5
     psi_max_deg: 5.2
     dpsi_deg: 0.1
     steps_per_interval: 20

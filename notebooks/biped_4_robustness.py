@@ -56,7 +56,7 @@ assert dT < 1e-8 and dx < 1e-8
 # period-2n orbit is started on the flip's eigenvector and continued to its own flip.
 
 # %%
-cfg = {"bifurcation": {"psi_start_deg": 3.0, "psi_max_deg": 6.0, "dpsi_deg": 0.1, "steps_per_interval": 20, "levels": 4,
+cfg = {"bifurcation": {"psi_start_deg": 3.0, "psi_min_deg": 2.0, "psi_max_deg": 6.0, "dpsi_deg": 0.1, "steps_per_interval": 20, "levels": 4,
                            "flip_tol_deg": 1e-6}}
 casc = Bf.cascade(cfg)
 for f in casc["flips"]:

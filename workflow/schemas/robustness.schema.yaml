@@ -19,10 +19,11 @@ properties:
   shards: {type: integer, minimum: 1, maximum: 10000, description: "jobs per sweep"}
   bifurcation:
     type: object
-    required: [psi_start_deg, psi_max_deg, dpsi_deg, steps_per_interval, levels, flip_tol_deg]
+    required: [psi_start_deg, psi_min_deg, psi_max_deg, dpsi_deg, steps_per_interval, levels, flip_tol_deg]
     additionalProperties: false
     properties:
       psi_start_deg: {$ref: "#/$defs/slope"}
+      psi_min_deg: {$ref: "#/$defs/slope"}
       psi_max_deg: {$ref: "#/$defs/slope"}
       dpsi_deg: {type: number, exclusiveMinimum: 0, maximum: 1}
       steps_per_interval: {type: integer, minimum: 2, maximum: 1000}

@@ -23,11 +23,19 @@ COORDS = ("q1", "dq1", "dq2")
 CLASSES = ("converges", "other", "falls", "stalls")
 
 
+#: slope (deg) of the config's gait, and the largest continuation step from it to another slope
+GAIT_PSI_DEG, MAX_STEP_DEG = 3.0, 0.25
+
+
 def fixed_point(psi_deg: float) -> np.ndarray:
-    P = E.ReturnMap(E.parameters(math.radians(psi_deg)))
-    y, res = P.orbit(read(stable_gait_start()))
-    if res > 1e-9:
-        raise RuntimeError(f"no period-1 gait at psi = {psi_deg} deg (residual {res:.2e})")
+    """The stable family's period-1 orbit at psi: Newton from the config's 3 deg gait, continued in
+    steps of at most 0.25 deg (Newton straight from the 3 deg gait can land on the unstable family)."""
+    n = max(1, math.ceil(abs(psi_deg - GAIT_PSI_DEG) / MAX_STEP_DEG - 1e-12))
+    y = read(stable_gait_start())
+    for psi in np.linspace(GAIT_PSI_DEG, psi_deg, n + 1)[1:] if psi_deg != GAIT_PSI_DEG else [psi_deg]:
+        y, res = E.ReturnMap(E.parameters(math.radians(psi))).orbit(y)
+        if res > 1e-9:
+            raise RuntimeError(f"no period-1 gait at psi = {psi} deg (residual {res:.2e})")
     return y
 
 

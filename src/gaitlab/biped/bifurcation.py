@@ -160,6 +160,10 @@ def cascade(cfg: dict) -> dict:
         dpsi = max(interval / float(c["steps_per_interval"]), 10 * tol)
         psi0 = fl["bracket_deg"][1] + dpsi
         y = _double(fl, dpsi, {})
+    # the period-1 orbit below the start slope (stable there), down to the bottom of the range
+    down = continue_orbit(1, read(stable_gait_start()), float(c["psi_start_deg"]), float(c["psi_min_deg"]),
+                          float(c["dpsi_deg"]))
+    branches.insert(0, dict(period=1, rows=down["rows"][::-1], below_start=True))
     # the period-1 orbit beyond its flip: unstable, continued to the end of the range
     if flips:
         f1 = flips[0]

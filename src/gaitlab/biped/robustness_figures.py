@@ -42,7 +42,7 @@ def bifurcation(d: Path, ax) -> None:
             for mask, ls in ((st, "-"), (~st, "--")):
                 if mask.any():
                     ax.plot(np.where(mask, psi, np.nan), np.where(mask, T, np.nan), ls, color=colors[n], lw=1,
-                            label=f"period {n}{'' if ls == '-' else ' (unstable)'}" if k == 0 and not br.get("beyond_flip") else None)
+                            label=f"period {n}{'' if ls == '-' else ' (unstable)'}" if k == 0 and not br.get("beyond_flip") and not br.get("below_start") else None)
     for f in casc["flips"]:
         ax.plot([f["psi_deg"]] * len(f["T"]), f["T"], "o", mfc="none", color=colors[f["period"]], ms=5,
                 label=f"flip of period {f['period']}: {f['psi_deg']:.6f} deg")
