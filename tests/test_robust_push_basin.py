@@ -10,6 +10,7 @@ from gaitlab.biped import dynamics as dyn
 from gaitlab.biped import engine as E
 from gaitlab.biped import push as P
 from gaitlab.biped.model import stable_gait_start
+from gaitlab.biped.returnmap import embed as rm_embed
 
 X = np.array(stable_gait_start())
 
@@ -90,3 +91,12 @@ def test_rod_survival_against_reference_simulator():
     rows = [{"i": i, "j": j, "survived": 20 if (i, j) == (1, 1) else 3} for i in range(3) for j in range(3)]
     s = S.summary({"n": 3, "half_width": [0.01, 0.1], "n_collisions": 20}, rows)
     assert s["fraction_all"] == 1 / 9 and s["scaled_box_radius_all"] == 1.0 and s["max_survived"] == 20
+
+
+def test_fixed_point_is_on_the_stable_family():
+    """At 1 deg Newton straight from the 3 deg gait can find the unstable family; the continuation must not."""
+    y = Bs.fixed_point(1.0)
+    P = E.ReturnMap(E.parameters(math.radians(1.0)))
+    assert np.max(np.abs(P(y) - y)) < 1e-9
+    assert np.max(np.abs(E.multipliers(P.jacobian(y)))) < 1
+    assert E.walk(P.p, rm_embed(y, P.psi), 60).outcome == "walking"
