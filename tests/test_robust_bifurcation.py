@@ -8,7 +8,8 @@ from gaitlab.biped import bifurcation as B
 from gaitlab.biped import engine as E
 from gaitlab.biped import returnmap as rm
 from gaitlab.biped.fast import Biped
-from gaitlab.biped.model import load_config, stable_gait_start
+from gaitlab.biped.model import stable_gait_start
+from gaitlab.core.params import data as model_data
 
 Y3 = rm.read(stable_gait_start())
 
@@ -51,7 +52,7 @@ def test_period_two_born_at_the_flip(flip1):
 def test_attractor_at_3deg_is_the_config_gait():
     r = B.attractor_point(3.0, 40, 20, 1e-6)
     assert r["outcome"] == "walking" and r["period"] == 1
-    assert abs(r["T"][0] - load_config()["stable_gait"]["step_period"]) < 1e-8
+    assert abs(r["T"][0] - model_data("gaitlab.biped")["stable_gait"]["step_period"]) < 1e-8
 
 
 def test_attractor_at_5deg_has_period_four():

@@ -8,12 +8,13 @@ from gaitlab.biped import engine as E
 from gaitlab.biped import returnmap as rm
 from gaitlab.biped.bifurcation import attractor_start
 from gaitlab.biped.fast import Biped
-from gaitlab.biped.model import load_config, stable_gait_start
+from gaitlab.biped.model import stable_gait_start
+from gaitlab.core.params import data as model_data
 
 X_GAIT = np.array(stable_gait_start())
 SHARED = {  # name: (slope deg, start, steps)
     "gait_3deg": (3.0, X_GAIT, 8),
-    "perturbed_3deg": (3.0, X_GAIT + np.array(load_config()["perturbation"]), 8),
+    "perturbed_3deg": (3.0, X_GAIT + np.array(model_data("gaitlab.biped")["perturbation"]), 8),
     "near_unstable_orbit_5deg": (5.0, rm.embed(attractor_start(5.0), math.radians(5.0)), 8),
     "shallow_1deg": (1.0, rm.embed(attractor_start(1.0), math.radians(1.0)), 6),
 }

@@ -70,14 +70,13 @@ def test_basin_classes_and_summary_hand_case():
 
 def test_rod_survival_against_reference_simulator():
     """Collisions survived on the compiled rod against the Python reference (gaitlab.rod.analysis.passive_run)."""
-    import yaml
-
+    from gaitlab.core.config import load
     from gaitlab.rod import analysis as ra
     from gaitlab.rod import survival as S
     from gaitlab.rod.analysis import bar_params
-    cfg = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "rod.yaml").read_text())["rod"]
-    params = bar_params(cfg, "running_bar")
-    assert S.running_bar(cfg) == params
+    path = Path(__file__).resolve().parents[1] / "config" / "rod.yaml"
+    params = bar_params(load(path, None, "rod"), "running_bar")
+    assert S.running_bar(path) == params
     for d in (1e-4, 1e-2):
         tr, postures, _ = ra.passive_run(params, d, 20, 45.0)
         # the reference counts a final rest as a step; a rest ends the run here (the rod stops running)

@@ -74,12 +74,9 @@ REPO = Path(__file__).resolve().parents[3]
 
 @cache
 def _rod_params(path: str) -> dict:
-    import yaml
-
     from ..rod import survival
     p = Path(path)
-    p = p if p.is_absolute() else REPO / p
-    return survival.running_bar(yaml.safe_load(p.read_text())["rod"])
+    return survival.running_bar(p if p.is_absolute() else REPO / p)
 
 
 def _rod_survival(c):

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import math
 from functools import cache
+from pathlib import Path
 
 import numpy as np
 
-from ..core.config import value
+from ..core.config import load
 from . import fixed_point as fp
 from .model import build_model
 
@@ -25,10 +26,10 @@ def _engine():
     return CModel(m), m
 
 
-def running_bar(rod_cfg: dict) -> dict[str, float]:
-    b = rod_cfg["running_bar"]
-    return {"M": value(b["M"]), "I": value(b["I"]), "L": value(b["L"]), "e": value(b["e"]),
-                "gamma": math.radians(value(rod_cfg["slope"])), "g": value(rod_cfg["g"])}
+def running_bar(rod_config: str | Path) -> dict[str, float]:
+    """The running bar's parameters from a rod config (validated: the model's defaults filled in)."""
+    from .analysis import bar_params
+    return bar_params(load(rod_config, None, "rod"), "running_bar")
 
 
 def survived(params: dict, offset, n_collisions: int, upright_limit_deg: float) -> int:
