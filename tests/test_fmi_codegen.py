@@ -18,7 +18,8 @@ from gaitlab.fmi.codegen import generate_source
 from gaitlab.fmi.crosscheck import start_vectors
 from gaitlab.fmi.examples import ball_impact_times
 from gaitlab.fmi.registry import load_model, scenario
-from gaitlab.fmi.variables import base_units, derivative_unit, fmu_variables
+from gaitlab.fmi.units import derivative_unit, fmi_unit
+from gaitlab.fmi.variables import fmu_variables
 
 
 @pytest.fixture(scope="module")
@@ -96,16 +97,27 @@ def test_xml_and_c_tables_come_from_one_list(ball, version):
     assert len(set(listed.values())) == len(listed)
 
 
-def test_generated_c_uses_common_subexpressions():
+def test_generated_c_uses_common_subexpressions_and_named_locals():
     src = generate_source(load_model("rod"))
-    assert re.search(r"const double c\d+ = ", src)
+    assert re.search(r"const double cse_\d+ = ", src)
+    # each function names the symbols it reads, once: "const double x = x_[0], ..., gamma = p_[4];"
+    assert re.search(r"const double x = x_\[0\], y = x_\[1\], theta = x_\[2\], L = p_\[2\], gamma = p_\[4\];", src)
+    body = src[src.index("void gl_indicators"):]
+    assert not re.search(r"[^_]\b[xdp]\[\d+\]", body)  # no bare array access outside the named locals
+    assert "#define M_PI" not in src and '#include "gl_math.h"' in src  # the constants live in one header
 
 
-def test_units():
-    assert base_units("kg.m2") == {"kg": 1, "m": 2}
-    assert base_units("m/s2") == {"m": 1, "s": -2}
-    assert base_units("1") == {}
-    assert base_units("furlong") is None
+def test_units_from_pint():
+    """Unit names, base units and display units, checked against hand-derived SI exponents."""
+    assert fmi_unit("kg m2") == fmi_unit("kg.m2") == fmi_unit("kg*m**2")
+    assert fmi_unit("kg m2").name == "kg.m2" and fmi_unit("kg m2").base == {"kg": 1, "m": 2}
+    assert fmi_unit("N m").name == "N.m" and fmi_unit("N m").base == {"kg": 1, "m": 2, "s": -2}
+    assert fmi_unit("m/s2").base == {"m": 1, "s": -2}
+    assert fmi_unit("1").base == {} and fmi_unit("").name == "1"
+    assert fmi_unit("rad").display == (("deg", 180 / np.pi),) and fmi_unit("rad/s").display[0][0] == "deg/s"
+    assert fmi_unit("deg").factor == pytest.approx(np.pi / 180) and fmi_unit("deg").base == {"rad": 1}
+    with pytest.raises(ValueError, match="unit 'rad per gizmo' is not a unit pint can read"):
+        fmi_unit("rad per gizmo")
     assert derivative_unit("m") == "m/s" and derivative_unit("m/s") == "m/s2" and derivative_unit("rad") == "rad/s"
 
 
@@ -142,3 +154,28 @@ def test_shipped_sources_compile_standalone(ball, version, tmp_path):
     subprocess.run(["cc", "-std=c99", "-shared", "-fPIC", f"-I{FMI_HEADERS}", f"-I{src}",
                     *[str(src / f) for f in files], "-o", str(tmp_path / "rebuilt.so"), "-lm"], check=True)
     assert (tmp_path / "rebuilt.so").stat().st_size > 0
+
+
+@pytest.mark.parametrize("version", [2, 3])
+def test_one_phase_table_per_fmi_version(version):
+    """Every entry point with an instance starts with ENTER(MASK_<its own name>) (or a shared
+    row for the functions the FMU does not provide), every row is used, and the shared
+    instance layer checks no phase."""
+    from gaitlab.fmi.build import C_DIR
+
+    src = (C_DIR / f"fmi{version}.c").read_text()
+    rows = set(re.findall(rf"#define (MASK_fmi{version}\w+)", src))
+    starts = [(m.start(), m.group(1)) for m in re.finditer(rf"^fmi{version}Status (fmi{version}\w+)\(", src, re.M)]
+    ends = [p for p, _ in starts[1:]] + [len(src)]
+    bodies = [(name, src[p:end]) for (p, name), end in zip(starts, ends)]
+    bodies += [(f"fmi{version}{t}", "ENTER(MASK_NO_GET)") for t in re.findall(r"NO_GETSET\((\w+),", src)]
+    used = set()
+    for name, body in bodies:
+        mask = re.search(r"ENTER\((MASK_\w+)\)", body)
+        assert mask, f"{name} does not check its phase"
+        assert mask.group(1) in (f"MASK_{name}", "MASK_NO_GET", "MASK_NO_SET", "MASK_UNSUPPORTED"), name
+        used.add(mask.group(1))
+    assert rows <= used, f"unused rows {sorted(rows - used)}"
+    assert len(bodies) > 30
+    shared = (C_DIR / "gl_instance.c").read_text()
+    assert "phase &" not in shared and "gl_check_phase" not in shared
