@@ -1,5 +1,9 @@
 # gaitlab: one DAG from config/ to every table, figure, notebook, FMU and the
 # reproduction report of the three papers.  `snakemake -c all` builds it all.
+#
+# Overrides: `--configfile my.yaml` / `--config rod='{...}'` are merged into config/<model>.yaml,
+# validated before any job, written to results/<model>/config.yaml (which every job of that
+# model reads) and rerun exactly that model's outputs.
 import os
 
 from snakemake.utils import min_version
@@ -17,20 +21,26 @@ report: "workflow/report/workflow.rst"
 include: "workflow/rules/common.smk"
 
 
-# each model's rules define <NAME>_TARGETS; report.smk joins their claims
-RULE_FILES = ["rod", "biped", "hopper", "fmu"]
-TARGET_LISTS = []
-for _name in RULE_FILES:
-    if os.path.exists(f"workflow/rules/{_name}.smk"):
-        include: f"workflow/rules/{_name}.smk"
-        TARGET_LISTS.append(globals()[f"{_name.upper()}_TARGETS"])
+# one rules file per registered model (gaitlab.models.REGISTRY); each fills TARGETS[<model>]
+for _model in MODELS:
+
+    include: f"workflow/rules/{_model}.smk"
 
 
+include: "workflow/rules/fmu.smk"
+include: "workflow/rules/notebooks.smk"
 include: "workflow/rules/report.smk"
+
+# GAITLAB_SHADOW=minimal runs every job in a directory that holds only its declared inputs:
+# the pipeline test builds the whole DAG so, proving that no job reads an undeclared file
+if os.environ.get("GAITLAB_SHADOW"):
+    for _rule in workflow.rules:
+        _rule.shadow_depth = os.environ["GAITLAB_SHADOW"]
 
 
 rule all:
     default_target: True
     input:
-        TARGET_LISTS,
+        [f for m in MODELS for f in TARGETS[m]],
+        FMU_TARGETS,
         REPORT_TARGETS,

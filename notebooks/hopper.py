@@ -32,7 +32,7 @@ from gaitlab.hopper import model as H
 from gaitlab.hopper.maps import Plant
 
 np.set_printoptions(precision=4, suppress=True)
-cfg = load("config/hopper.yaml", "workflow/schemas/hopper.schema.yaml", "hopper")
+cfg = load("results/hopper/config.yaml", "workflow/schemas/hopper.schema.yaml", "hopper")  # as the pipeline ran
 for c in cfg["choices"]:
     print(f"- {c['id']}: {c['text']}\n")
 

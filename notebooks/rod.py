@@ -131,7 +131,7 @@ for eq, (ours, theirs) in printed.items():
 # %%
 import yaml
 
-cfg = yaml.safe_load(open("config/rod.yaml"))["rod"]
+cfg = yaml.safe_load(open("results/rod/config.yaml"))["rod"]  # the config the pipeline ran with
 params = analysis.bar_params(cfg, "running_bar")
 res = analysis.fixed_point_analysis(params)
 print("closed form", res["closed_form"])

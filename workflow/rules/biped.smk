@@ -1,49 +1,88 @@
-# Anstensrud (2013), the compass-gait biped: one rule per artefact.
-BIPED_CFG = dict(config="config/biped.yaml", schema="workflow/schemas/biped.schema.yaml")
-BIPED_FIGS = ["fig2_1", "fig2_2", "fig4_1"] + [f"fig7_{k}" for k in range(1, 16)]
-BIPED_NOTEBOOKS = ["biped_1_model", "biped_2_gaits", "biped_3_stability"]
-BIPED_TABLES = ["gaits", "stability", "search_cost"]
+# Anstensrud (2013), the compass-gait biped: one rule per analysis stage, table and figure, so a
+# change reruns only what reads it (a figure's style reruns no search, a family no gait).
+BIPED_STAGES = package_constant("biped", "analysis", "STAGES")  # stage -> the stages it reads
+BIPED_TABLES = package_constant("biped", "analysis", "TABLES")  # table -> the stages it reads
+BIPED_FIGURES = package_constant("biped", "figures", "FIGURES")  # figure -> the stages it draws
+BIPED_CODE = gaitlab_sources("core", "biped", drop=("figures.py", "plotting.py"))
+BIPED_PLOT_CODE = gaitlab_sources("core", "biped")
+
+
+def biped_stages(names):
+    return [f"results/biped/{s}.json" for s in names]
+
+
+rule biped_stage:
+    input:
+        **model_config("biped"),
+        data=lambda w: biped_stages(BIPED_STAGES[w.stage]),
+        code=BIPED_CODE,
+    output:
+        json="results/biped/{stage}.json",
+    wildcard_constraints:
+        stage="|".join(BIPED_STAGES),
+    log:
+        "logs/biped/biped_{stage}.log",
+    benchmark:
+        "results/benchmarks/biped/biped_{stage}.tsv"
+    shell:
+        "python -m gaitlab.biped stage {wildcards.stage} --config {input.config} --schema {input.schema}"
+        " --data {input.data} --json {output.json} > {log} 2>&1"
 
 
 rule biped_analysis:
     input:
-        **BIPED_CFG,
-        code=gaitlab_sources("core", "biped"),
+        data=biped_stages(BIPED_STAGES),
+        code=BIPED_CODE,
     output:
         json="results/biped/analysis.json",
-        tables=expand("results/biped/{t}.md", t=BIPED_TABLES),
     log:
         "logs/biped/biped_analysis.log",
     benchmark:
         "results/benchmarks/biped/biped_analysis.tsv"
     shell:
-        "python -m gaitlab.biped.analysis --config {input.config} --schema {input.schema} --out results/biped > {log} 2>&1"
+        "python -m gaitlab.biped analysis --data {input.data} --json {output.json} > {log} 2>&1"
+
+
+rule biped_table:
+    input:
+        data=lambda w: biped_stages(BIPED_TABLES[w.table]),
+        code=BIPED_CODE,
+    output:
+        md="results/biped/{table}.md",
+    wildcard_constraints:
+        table="|".join(BIPED_TABLES),
+    log:
+        "logs/biped/biped_table_{table}.log",
+    benchmark:
+        "results/benchmarks/biped/biped_table_{table}.tsv"
+    shell:
+        "python -m gaitlab.biped table {wildcards.table} --data {input.data} --md {output.md} > {log} 2>&1"
 
 
 rule biped_figure:
     input:
-        **BIPED_CFG,
-        analysis="results/biped/analysis.json",
-        code=gaitlab_sources("core", "biped"),
+        **model_config("biped"),
+        data=lambda w: biped_stages(BIPED_FIGURES[w.fig]),
+        code=BIPED_PLOT_CODE,
     output:
         png="figures/biped/{fig}.png",
         svg="figures/biped/{fig}.svg",
     wildcard_constraints:
-        fig="fig2_1|fig2_2|fig4_1|fig7_[0-9]+",
+        fig="|".join(BIPED_FIGURES),
     log:
         "logs/biped/biped_{fig}.log",
     benchmark:
         "results/benchmarks/biped/biped_{fig}.tsv"
     shell:
-        "python -m gaitlab.biped.figures {wildcards.fig} --config {input.config} --schema {input.schema} "
-        "--analysis {input.analysis} --out figures/biped/{wildcards.fig} > {log} 2>&1"
+        "python -m gaitlab.biped figure {wildcards.fig} --config {input.config} --schema {input.schema}"
+        " --data {input.data} --png {output.png} --svg {output.svg} > {log} 2>&1"
 
 
 rule biped_animation:
     input:
-        **BIPED_CFG,
-        analysis="results/biped/analysis.json",
-        code=gaitlab_sources("core", "biped"),
+        **model_config("biped"),
+        data=biped_stages(package_constant("biped", "figures", "ANIMATION")["animation"]),
+        code=BIPED_PLOT_CODE,
     output:
         gif="figures/biped/walker.gif",
     log:
@@ -51,15 +90,15 @@ rule biped_animation:
     benchmark:
         "results/benchmarks/biped/biped_animation.tsv"
     shell:
-        "python -m gaitlab.biped.figures animation --config {input.config} --schema {input.schema} "
-        "--analysis {input.analysis} --out {output.gif} > {log} 2>&1"
+        "python -m gaitlab.biped animation --config {input.config} --schema {input.schema}"
+        " --data {input.data} --gif {output.gif} > {log} 2>&1"
 
 
 rule biped_claims_values:
     input:
-        analysis="results/biped/analysis.json",
+        data="results/biped/analysis.json",
         claims="claims/biped.yaml",
-        code=gaitlab_sources("core", "biped"),
+        code=BIPED_CODE,
     output:
         json="results/biped/claims_values.json",
     log:
@@ -67,36 +106,24 @@ rule biped_claims_values:
     benchmark:
         "results/benchmarks/biped/biped_claims_values.tsv"
     shell:
-        "python -m gaitlab.biped.claims_values --analysis {input.analysis} --out {output.json} > {log} 2>&1"
+        "python -m gaitlab.biped claims --data {input.data} --json {output.json} > {log} 2>&1"
 
 
-rule biped_notebook:
-    input:
-        notebook="notebooks/{name}.py",
-        code=gaitlab_sources("core", "biped"),
-    output:
-        ipynb="results/notebooks/{name}.ipynb",
-        html="results/notebooks/{name}.html",
-    wildcard_constraints:
-        name="biped_[0-9]_[a-z]+",
-    log:
-        "logs/biped/{name}.log",
-    benchmark:
-        "results/benchmarks/biped/{name}.tsv"
-    shell:
-        "python -m gaitlab.core.notebook {input.notebook} {output.ipynb} {output.html} > {log} 2>&1"
+for _path in sorted(glob.glob("notebooks/biped_*.py")):
+    NOTEBOOKS[os.path.basename(_path)[:-3]] = dict(notebook=_path, code=BIPED_CODE)
 
-
-BIPED_TARGETS = [
-    "results/biped/analysis.json",
+TARGETS["biped"] = [
+    "results/biped/config.yaml",
+    *biped_stages(BIPED_STAGES),
+    *rules.biped_analysis.output,
     *expand("results/biped/{t}.md", t=BIPED_TABLES),
-    *expand("figures/biped/{fig}.{ext}", fig=BIPED_FIGS, ext=["png", "svg"]),
-    "figures/biped/walker.gif",
-    "results/biped/claims_values.json",
-    *[f for nb in BIPED_NOTEBOOKS for f in notebook_outputs(nb)],
+    *expand("figures/biped/{fig}.{ext}", fig=BIPED_FIGURES, ext=["png", "svg"]),
+    *rules.biped_animation.output,
+    *rules.biped_claims_values.output,
+    *[f for nb in NOTEBOOKS if nb.startswith("biped_") for f in notebook_outputs(nb)],
 ]
 
 
 rule biped_all:
     input:
-        BIPED_TARGETS,
+        TARGETS["biped"],

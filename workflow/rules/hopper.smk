@@ -1,13 +1,14 @@
 # Lee & Oh, the SLIP hopper with an upper body: one rule per artefact.
-HOPPER_CFG = dict(config="config/hopper.yaml", schema="workflow/schemas/hopper.schema.yaml")
-HOPPER_FIG = {"hold": "fig4", "mirror": "fig5", "double": "fig6", "upright": "fig7"}
+HOPPER_FIG = package_constant("hopper", "figures", "FIG_OF_GAIT")  # gait -> the paper's figure
+HOPPER_GAITS = [f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()]
+HOPPER_CODE = gaitlab_sources("core", "hopper")
 
 
 rule hopper_table2:
     input:
-        **HOPPER_CFG,
-        claims="claims/hopper.yaml",
-        code=gaitlab_sources("core", "hopper"),
+        **model_config("hopper"),
+        claims="claims/hopper.yaml",  # Table 2's fixed points: the targets of the inverse problem only
+        code=HOPPER_CODE,
     output:
         json="results/hopper/table2.json",
         md="results/hopper/table2.md",
@@ -17,13 +18,14 @@ rule hopper_table2:
     benchmark:
         "results/benchmarks/hopper/hopper_table2.tsv"
     shell:
-        "python -m gaitlab.hopper table2 --config {input.config} --schema {input.schema} --claims {input.claims} --out results/hopper/table2 > {log} 2>&1"
+        "python -m gaitlab.hopper table2 --config {input.config} --schema {input.schema} --claims {input.claims}"
+        " --json {output.json} --md {output.md} --csv {output.csv} > {log} 2>&1"
 
 
 rule hopper_matrices:
     input:
-        **HOPPER_CFG,
-        code=gaitlab_sources("core", "hopper"),
+        **model_config("hopper"),
+        code=HOPPER_CODE,
     output:
         json="results/hopper/matrices.json",
         md="results/hopper/matrices.md",
@@ -32,35 +34,37 @@ rule hopper_matrices:
     benchmark:
         "results/benchmarks/hopper/hopper_matrices.tsv"
     shell:
-        "python -m gaitlab.hopper matrices --config {input.config} --schema {input.schema} --out results/hopper/matrices > {log} 2>&1"
+        "python -m gaitlab.hopper matrices --config {input.config} --schema {input.schema}"
+        " --json {output.json} --md {output.md} > {log} 2>&1"
 
 
 rule hopper_gait:
     input:
-        **HOPPER_CFG,
+        **model_config("hopper"),
         table2="results/hopper/table2.json",
-        code=gaitlab_sources("core", "hopper"),
+        code=HOPPER_CODE,
     output:
         json="results/hopper/{fig}_{gait}.json",
         png="figures/hopper/{fig}_{gait}.png",
         svg="figures/hopper/{fig}_{gait}.svg",
     wildcard_constraints:
-        gait="hold|mirror|double|upright",
-        fig="fig4|fig5|fig6|fig7",
+        gait="|".join(HOPPER_FIG),
+        fig="|".join(HOPPER_FIG.values()),
     log:
         "logs/hopper/hopper_gait_{fig}_{gait}.log",
     benchmark:
         "results/benchmarks/hopper/hopper_gait_{fig}_{gait}.tsv"
     shell:
-        "python -m gaitlab.hopper gait --config {input.config} --schema {input.schema} --gait {wildcards.gait} --table2 {input.table2} "
-        "--out results/hopper/{wildcards.fig}_{wildcards.gait} --figure figures/hopper/{wildcards.fig}_{wildcards.gait} > {log} 2>&1"
+        "python -m gaitlab.hopper gait {wildcards.gait} --config {input.config} --schema {input.schema}"
+        " --table2 {input.table2} --json {output.json} --png {output.png} --svg {output.svg} > {log} 2>&1"
 
 
 rule hopper_basin:
     input:
-        **HOPPER_CFG,
-        data=["results/hopper/table2.json", *[f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()]],
-        code=gaitlab_sources("core", "hopper"),
+        **model_config("hopper"),
+        table2="results/hopper/table2.json",
+        gaits=HOPPER_GAITS,
+        code=HOPPER_CODE,
     output:
         json="results/hopper/basin.json",
         png="figures/hopper/basin.png",
@@ -70,17 +74,16 @@ rule hopper_basin:
     benchmark:
         "results/benchmarks/hopper/hopper_basin.tsv"
     shell:
-        "python -m gaitlab.hopper basin --config {input.config} --schema {input.schema} --results results/hopper "
-        "--out results/hopper/basin --figure figures/hopper/basin > {log} 2>&1"
+        "python -m gaitlab.hopper basin --config {input.config} --schema {input.schema} --table2 {input.table2}"
+        " --gaits {input.gaits} --json {output.json} --png {output.png} --svg {output.svg} > {log} 2>&1"
 
 
 rule hopper_claims_values:
     input:
-        **HOPPER_CFG,
-        claims="claims/hopper.yaml",
-        data=["results/hopper/table2.json", *[f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()]],
+        table2="results/hopper/table2.json",
+        gaits=HOPPER_GAITS,
         basin="results/hopper/basin.json",
-        code=gaitlab_sources("core", "hopper"),
+        code=HOPPER_CODE,
     output:
         json="results/hopper/claims_values.json",
         verdicts="results/hopper/verdicts.md",
@@ -89,43 +92,31 @@ rule hopper_claims_values:
     benchmark:
         "results/benchmarks/hopper/hopper_claims_values.tsv"
     shell:
-        "python -m gaitlab.hopper claims --config {input.config} --schema {input.schema} --results results/hopper --out {output.json} > {log} 2>&1"
+        "python -m gaitlab.hopper claims --table2 {input.table2} --gaits {input.gaits} --basin {input.basin}"
+        " --json {output.json} --verdicts {output.verdicts} > {log} 2>&1"
 
 
-rule hopper_notebook:
-    input:
-        notebook="notebooks/hopper.py",
-        config="config/hopper.yaml",
-        table2="results/hopper/table2.json",
-        matrices="results/hopper/matrices.json",
-        gaits=[f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()],
-        basin="results/hopper/basin.json",
-        code=gaitlab_sources("core", "hopper"),
-    output:
-        ipynb="results/notebooks/hopper.ipynb",
-        html="results/notebooks/hopper.html",
-    log:
-        "logs/hopper/hopper_notebook.log",
-    benchmark:
-        "results/benchmarks/hopper/hopper_notebook.tsv"
-    shell:
-        "python -m gaitlab.core.notebook {input.notebook} {output.ipynb} {output.html} > {log} 2>&1"
+NOTEBOOKS["hopper"] = dict(
+    notebook="notebooks/hopper.py",
+    config=model_config("hopper")["config"],
+    schema=model_config("hopper")["schema"],
+    claims="claims/hopper.yaml",
+    data=[*rules.hopper_table2.output, *rules.hopper_matrices.output, *HOPPER_GAITS, "results/hopper/basin.json"],
+    code=HOPPER_CODE,
+)
 
-
-HOPPER_TARGETS = [
-    "results/hopper/table2.md",
-    "results/hopper/table2.csv",
-    "results/hopper/matrices.md",
+TARGETS["hopper"] = [
+    "results/hopper/config.yaml",
+    *rules.hopper_table2.output,
+    *rules.hopper_matrices.output,
+    *HOPPER_GAITS,
     *[f"figures/hopper/{fig}_{gait}.{ext}" for gait, fig in HOPPER_FIG.items() for ext in ("png", "svg")],
-    "results/hopper/basin.json",
-    "figures/hopper/basin.png",
-    "figures/hopper/basin.svg",
-    "results/hopper/claims_values.json",
-    "results/hopper/verdicts.md",
+    *rules.hopper_basin.output,
+    *rules.hopper_claims_values.output,
     *notebook_outputs("hopper"),
 ]
 
 
 rule hopper_all:
     input:
-        HOPPER_TARGETS,
+        TARGETS["hopper"],

@@ -1,19 +1,17 @@
 # The reproduction report: joins each paper's claims with the values its pipeline computed.
-REPORT_PAPERS = [m for m in ("rod", "biped", "hopper")
-                 if os.path.exists(f"claims/{m}.yaml") and os.path.exists(f"workflow/rules/{m}.smk")]
 # a model's own summary tables, appended to its section of the report
 REPORT_SECTIONS = {
-    "biped": ["results/biped/gaits.md", "results/biped/stability.md", "results/biped/search_cost.md"],
-    "hopper": ["results/hopper/verdicts.md"],
+    "biped": expand("results/biped/{t}.md", t=BIPED_TABLES),
+    "hopper": [rules.hopper_claims_values.output.verdicts],
 }
-REPORT_EXTRA = [(m, f) for m in REPORT_PAPERS for f in REPORT_SECTIONS.get(m, [])]
+REPORT_EXTRA = [(m, f) for m in MODELS for f in REPORT_SECTIONS.get(m, [])]
 
 
 rule report:
     input:
-        claims=expand("claims/{m}.yaml", m=REPORT_PAPERS),
-        values=expand("results/{m}/claims_values.json", m=REPORT_PAPERS),
-        configs=expand("config/{m}.yaml", m=REPORT_PAPERS),
+        claims=expand("claims/{m}.yaml", m=MODELS),
+        values=expand("results/{m}/claims_values.json", m=MODELS),
+        configs=[model_config(m)["config"] for m in MODELS],  # the choices, as the run used them
         sections=[f for _, f in REPORT_EXTRA],
         code=gaitlab_sources("core"),
     output:
@@ -24,11 +22,12 @@ rule report:
     benchmark:
         "results/benchmarks/report/report.tsv"
     params:
-        papers=" ".join(f"--paper {m} claims/{m}.yaml results/{m}/claims_values.json config/{m}.yaml"
-                        for m in REPORT_PAPERS)
+        papers=lambda w, input: " ".join(
+            f"--paper {m} {c} {v} {g}" for m, c, v, g in zip(MODELS, input.claims, input["values"], input.configs)
+        )
         + "".join(f" --section {m} {f}" for m, f in REPORT_EXTRA),
     shell:
         "python -m gaitlab.core.report {params.papers} --md {output.md} --html {output.html} > {log} 2>&1"
 
 
-REPORT_TARGETS = ["results/report/report.md", "results/report/report.html"]
+REPORT_TARGETS = list(rules.report.output)

@@ -1,12 +1,13 @@
-# Miyamoto et al., the bouncing rod: one rule per artefact.
-ROD_CFG = dict(config="config/rod.yaml", schema="workflow/schemas/rod.schema.yaml")
-ROD_FIGS = ["fig2", "fig4", "fig6", "fig7", "fig8", "fig9"]
+# Miyamoto et al., the bouncing rod: one rule per artefact; every figure is drawn from saved results.
+ROD_FIGURES = package_constant("rod", "figures", "FIGURES")  # figure -> the results it is drawn from
+ROD_CODE = gaitlab_sources("core", "rod", drop=("figures.py", "plotting.py"))  # what the analyses read
+ROD_PLOT_CODE = gaitlab_sources("core", "rod")
 
 
 rule rod_fixed_point:
     input:
-        **ROD_CFG,
-        code=gaitlab_sources("core", "rod"),
+        **model_config("rod"),
+        code=ROD_CODE,
     output:
         json="results/rod/fixed_point.json",
         md="results/rod/fixed_point.md",
@@ -15,68 +16,90 @@ rule rod_fixed_point:
     benchmark:
         "results/benchmarks/rod/rod_fixed_point.tsv"
     shell:
-        "python -m gaitlab.rod fixed_point --config {input.config} --schema {input.schema} --out results/rod/fixed_point > {log} 2>&1"
+        "python -m gaitlab.rod fixed_point --config {input.config} --schema {input.schema}"
+        " --json {output.json} --md {output.md} > {log} 2>&1"
 
 
-rule rod_fig2:
+rule rod_data:
     input:
-        **ROD_CFG,
-        code=gaitlab_sources("core", "rod"),
+        **model_config("rod"),
+        code=ROD_CODE,
     output:
-        png=report("figures/rod/fig2.png", caption="../report/rod_figure.rst", category="Rod"),
-        svg="figures/rod/fig2.svg",
+        json="results/rod/{name}.json",
+    wildcard_constraints:
+        name="fig2|fig7|fig8|fig9",
     log:
-        "logs/rod/rod_fig2.log",
+        "logs/rod/rod_data_{name}.log",
     benchmark:
-        "results/benchmarks/rod/rod_fig2.tsv"
+        "results/benchmarks/rod/rod_data_{name}.tsv"
     shell:
-        "python -m gaitlab.rod fig2 --config {input.config} --schema {input.schema} --out figures/rod/fig2 > {log} 2>&1"
+        "python -m gaitlab.rod data {wildcards.name} --config {input.config} --schema {input.schema}"
+        " --json {output.json} > {log} 2>&1"
+
+
+rule rod_data_fig4:
+    input:
+        **model_config("rod"),
+        code=ROD_CODE,
+    output:
+        json="results/rod/fig4.json",
+        md="results/rod/fig4.md",
+    log:
+        "logs/rod/rod_data_fig4.log",
+    benchmark:
+        "results/benchmarks/rod/rod_data_fig4.tsv"
+    shell:
+        "python -m gaitlab.rod data fig4 --config {input.config} --schema {input.schema}"
+        " --json {output.json} --md {output.md} > {log} 2>&1"
+
+
+rule rod_data_fig6:
+    input:
+        **model_config("rod"),
+        code=ROD_CODE,
+    output:
+        json="results/rod/fig6.json",
+        run="results/rod/fig6_run.json",
+    log:
+        "logs/rod/rod_data_fig6.log",
+    benchmark:
+        "results/benchmarks/rod/rod_data_fig6.tsv"
+    shell:
+        "python -m gaitlab.rod data fig6 --config {input.config} --schema {input.schema}"
+        " --json {output.json} --run {output.run} > {log} 2>&1"
 
 
 rule rod_figure:
     input:
-        **ROD_CFG,
-        claims="claims/rod.yaml",
-        code=gaitlab_sources("core", "rod"),
+        **model_config("rod"),
+        data=lambda w: [f"results/rod/{name}.json" for name in ROD_FIGURES[w.fig]],
+        claims=lambda w: ["claims/rod.yaml"] if w.fig == "fig7" else [],  # fig7 marks the paper's point
+        code=ROD_PLOT_CODE,
     output:
         png=report("figures/rod/{fig}.png", caption="../report/rod_figure.rst", category="Rod"),
         svg="figures/rod/{fig}.svg",
-        data="results/rod/{fig}.json",
     wildcard_constraints:
-        fig="fig6|fig7|fig8|fig9",
+        fig="|".join(ROD_FIGURES),
+    params:
+        claims=lambda w, input: f"--claims {input.claims}" if input.claims else "",
     log:
         "logs/rod/rod_{fig}.log",
     benchmark:
         "results/benchmarks/rod/rod_{fig}.tsv"
     shell:
-        "python -m gaitlab.rod {wildcards.fig} --config {input.config} --schema {input.schema} --out figures/rod/{wildcards.fig} "
-        "--data {output.data} --claims {input.claims} > {log} 2>&1"
+        "python -m gaitlab.rod figure {wildcards.fig} --config {input.config} --schema {input.schema}"
+        " --data {input.data} {params.claims} --png {output.png} --svg {output.svg} > {log} 2>&1"
 
 
-rule rod_fig4:
-    input:
-        **ROD_CFG,
-        code=gaitlab_sources("core", "rod"),
-    output:
-        png=report("figures/rod/fig4.png", caption="../report/rod_figure.rst", category="Rod"),
-        svg="figures/rod/fig4.svg",
-        data="results/rod/fig4.json",
-        sensitivity="results/rod/fig4.md",
-    log:
-        "logs/rod/rod_fig4.log",
-    benchmark:
-        "results/benchmarks/rod/rod_fig4.tsv"
-    shell:
-        "python -m gaitlab.rod fig4 --config {input.config} --schema {input.schema} --out figures/rod/fig4 "
-        "--data {output.data} > {log} 2>&1"
+ROD_CLAIM_RESULTS = package_constant("rod", "__main__", "CLAIM_RESULTS")
 
 
 rule rod_claims_values:
     input:
-        **ROD_CFG,
+        **model_config("rod"),
         claims="claims/rod.yaml",
-        data=expand("results/rod/{name}.json", name=["fixed_point", "fig4", "fig6", "fig7", "fig8", "fig9"]),
-        code=gaitlab_sources("core", "rod"),
+        data=expand("results/rod/{name}.json", name=ROD_CLAIM_RESULTS),
+        code=ROD_CODE,
     output:
         "results/rod/claims_values.json",
     log:
@@ -84,34 +107,24 @@ rule rod_claims_values:
     benchmark:
         "results/benchmarks/rod/rod_claims_values.tsv"
     shell:
-        "python -m gaitlab.rod claims --config {input.config} --schema {input.schema} --claims {input.claims} --results results/rod "
-        "--out {output} > {log} 2>&1"
+        "python -m gaitlab.rod claims --config {input.config} --schema {input.schema} --claims {input.claims}"
+        " --data {input.data} --json {output} > {log} 2>&1"
 
 
-rule rod_notebook:
-    input:
-        notebook="notebooks/rod.py",
-        code=gaitlab_sources("core", "rod"),
-    output:
-        ipynb="results/notebooks/rod.ipynb",
-        html="results/notebooks/rod.html",
-    log:
-        "logs/rod/rod_notebook.log",
-    benchmark:
-        "results/benchmarks/rod/rod_notebook.tsv"
-    shell:
-        "python -m gaitlab.core.notebook {input.notebook} {output.ipynb} {output.html} > {log} 2>&1"
+NOTEBOOKS["rod"] = dict(notebook="notebooks/rod.py", config=model_config("rod")["config"], code=ROD_CODE)
 
-
-ROD_TARGETS = [
-    "results/rod/fixed_point.md",
-    "results/rod/fig4.md",
-    *expand("figures/rod/{fig}.{ext}", fig=ROD_FIGS, ext=["png", "svg"]),
-    "results/rod/claims_values.json",
+TARGETS["rod"] = [
+    "results/rod/config.yaml",
+    *rules.rod_fixed_point.output,
+    *expand("results/rod/{name}.json", name=["fig2", "fig7", "fig8", "fig9"]),
+    *rules.rod_data_fig4.output,
+    *rules.rod_data_fig6.output,
+    *expand("figures/rod/{fig}.{ext}", fig=ROD_FIGURES, ext=["png", "svg"]),
+    *rules.rod_claims_values.output,
     *notebook_outputs("rod"),
 ]
 
 
 rule rod_all:
     input:
-        ROD_TARGETS,
+        TARGETS["rod"],

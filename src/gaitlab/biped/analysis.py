@@ -1,27 +1,27 @@
-"""The numerical results of Chapter 7, recomputed: searches, gaits, stability, runs, family.
+"""The numerical results of Chapter 7, recomputed, one saved artefact per stage.
 
-``python -m gaitlab.biped.analysis --config config/biped.yaml --out results/biped``
-writes ``analysis.json`` and the Markdown tables ``gaits.md``, ``stability.md``
-and ``search_cost.md``.
+searches -> gaits -> (stability, families); gaits + stability -> runs.  Each
+stage takes the config and the JSON of the stages before it and returns a dict
+with its own top-level keys, so the union of the five is the whole analysis
+(``results/biped/analysis.json``) and a figure depends on only the stages it draws.
 """
 from __future__ import annotations
 
-import argparse
-import json
 import math
 from dataclasses import asdict
-from pathlib import Path
 
 import numpy as np
 
-from ..core.config import load as load_validated
 from . import returnmap as rm
 from . import transverse as tv
 from .fast import Biped
 from .gaitrel import Gait, Relations
 from .search import Problem1, Problem2, nelder_mead, newton
 
-SCHEMA = "workflow/schemas/biped.schema.yaml"
+#: stage -> the stages whose results it reads; a literal, read by the Snakefile without
+#: importing this module (see workflow/rules/common.smk)
+STAGES = {"searches": [], "gaits": ["searches"], "stability": ["gaits"], "runs": ["gaits", "stability"],
+          "families": ["gaits"]}
 
 
 def params(cfg: dict, psi_deg: float | None = None) -> tuple[float, ...]:
@@ -30,8 +30,14 @@ def params(cfg: dict, psi_deg: float | None = None) -> tuple[float, ...]:
     return (pr["m"]["value"], pr["mH"]["value"], pr["a"]["value"], pr["b"]["value"], pr["g"]["value"], psi)
 
 
-def gait_from(res, p) -> Gait:
-    return Relations(p).gait(res.x[0], res.x[1], res.gait["d"] if "d" in res.gait else res.x[2])
+def gait_from(res: dict, p) -> Gait:
+    """The gait of a search result (a saved :class:`SearchResult` dict)."""
+    x, gait = res["x"], res["gait"]
+    return Relations(p).gait(x[0], x[1], gait["d"] if "d" in gait else x[2])
+
+
+def _gait(saved: dict, key: str) -> Gait:
+    return Gait(**saved["gaits"][key])
 
 
 def stability(gait: Gait, p) -> dict:
@@ -147,14 +153,20 @@ def _continue(cfg, selector, start, psis, min_step=0.005) -> list[dict]:
     return out
 
 
-def analyse(cfg: dict) -> dict:
+def _nm_options(s):
+    return dict(fatol=s["fminsearch"]["TolFun"], xatol=s["fminsearch"]["TolX"])
+
+
+def _start(s):
+    return [s["start"]["a0"], s["start"]["b0"]]
+
+
+def searches(cfg: dict) -> dict:
+    """Every gait search: Problems 1 and 2 at the stable slope, Nelder-Mead at the bifurcation slope."""
     s = cfg["search"]
-    start = [s["start"]["a0"], s["start"]["b0"]]
-    nm_opts = dict(fatol=s["fminsearch"]["TolFun"], xatol=s["fminsearch"]["TolX"])
+    start, nm_opts = _start(s), _nm_options(s)
     p3 = params(cfg, cfg["slopes_deg"]["stable"])
-    out: dict = {"params_psi3": p3}
-    # --- Problem 1 at 3 deg
-    searches = {
+    found = {
         "nm_stable": nelder_mead(Problem1(p3, s["stable_selector"]), start, **nm_opts),
         "newton_stable": newton(Problem1(p3, s["stable_selector"]), start, tol=s["tolerance"]),
         "newton_stable_plain": newton(Problem1(p3, s["stable_selector"]), start, tol=s["tolerance"], broyden=False),
@@ -163,54 +175,75 @@ def analyse(cfg: dict) -> dict:
         "nm_infeasible": nelder_mead(Problem1(p3, s["stable_selector"]),
                                      [s["start_infeasible"]["a0"], s["start_infeasible"]["b0"]], **nm_opts),
     }
-    searches["newton_unstable"] = newton(Problem1(p3, s["unstable_selector"]), searches["nm_unstable"].x, tol=1e-11)
-    searches["newton_infeasible"] = newton(Problem1(p3, s["stable_selector"]), searches["nm_infeasible"].x, tol=1e-11)
+    found["newton_unstable"] = newton(Problem1(p3, s["unstable_selector"]), found["nm_unstable"].x, tol=1e-11)
+    found["newton_infeasible"] = newton(Problem1(p3, s["stable_selector"]), found["nm_infeasible"].x, tol=1e-11)
     # --- Problem 2 (shooting) from the same start, d0 and T0 documented in config choices
     z2 = [*start, -1.4, 0.73]
-    searches["p2_newton"] = newton(Problem2(p3), z2, tol=s["tolerance"])
-    searches["p2_nm"] = nelder_mead(Problem2(p3), z2, **nm_opts)
-    ug = gait_from(searches["newton_unstable"], p3)
+    found["p2_newton"] = newton(Problem2(p3), z2, tol=s["tolerance"])
+    found["p2_nm"] = nelder_mead(Problem2(p3), z2, **nm_opts)
+    ug = gait_from(asdict(found["newton_unstable"]), p3)
     # Problem 2 started close to the unstable gait (1% off in a, b, d and T): where does it go?
     T_u = Biped(*p3).step(ug.x_plus).T
     z2u = [ug.a * 1.01, ug.b * 1.01, ug.d * 1.01, T_u * 1.01]
-    searches["p2_newton_near_unstable"] = newton(Problem2(p3), z2u, tol=s["tolerance"])
-    searches["p2_nm_near_unstable"] = nelder_mead(Problem2(p3), z2u, **nm_opts)
-    out["searches"] = {k: asdict(v) for k, v in searches.items()}
-    sg = gait_from(searches["newton_stable"], p3)
-    ig = gait_from(searches["newton_infeasible"], p3)
-    out["gaits"] = {"stable": asdict(sg), "unstable": asdict(ug), "infeasible": asdict(ig)}
-    out["stability"] = {"stable": stability(sg, p3), "unstable": stability(ug, p3)}
-    out["checks"] = checks(p3, sg, ug, ig, searches)
+    found["p2_newton_near_unstable"] = newton(Problem2(p3), z2u, tol=s["tolerance"])
+    found["p2_nm_near_unstable"] = nelder_mead(Problem2(p3), z2u, **nm_opts)
+    # --- 5 deg: the symmetric gait from (7.2)
+    p5 = params(cfg, cfg["slopes_deg"]["bifurcation"])
+    found["nm_psi5"] = nelder_mead(Problem1(p5, s["stable_selector"]), start, **nm_opts)
+    return {"params_psi3": p3, "searches": {k: asdict(v) for k, v in found.items()}}
+
+
+def gaits(cfg: dict, saved: dict) -> dict:
+    """The gaits the searches found (polished by Newton where needed), their clearance, the checks of Sec. 7.5."""
+    s = cfg["search"]
+    se = saved["searches"]
+    p3 = params(cfg, cfg["slopes_deg"]["stable"])
+    sg, ug, ig = (gait_from(se[k], p3) for k in ("newton_stable", "newton_unstable", "newton_infeasible"))
+    out = {"gaits": {"stable": asdict(sg), "unstable": asdict(ug), "infeasible": asdict(ig)}}
+    out["checks"] = checks(p3, sg, ug, ig, se)
     out["clearance"] = {"stable": clearance(sg, p3), "unstable": clearance(ug, p3)}
     # --- Freidovich et al.'s gait at 2.87 deg (7.1)
     p287 = params(cfg, 2.87)
-    g287 = gait_from(newton(Problem1(p287, s["stable_selector"]), start, tol=1e-11), p287)
+    g287 = gait_from(asdict(newton(Problem1(p287, s["stable_selector"]), _start(s), tol=1e-11)), p287)
     out["gaits"]["psi_2_87"] = asdict(g287)
-    # --- runs at 3 deg
+    # --- 5 deg: the symmetric gait from (7.2), Nelder-Mead polished by Newton
+    p5 = params(cfg, cfg["slopes_deg"]["bifurcation"])
+    g5 = gait_from(asdict(newton(Problem1(p5, s["stable_selector"]), se["nm_psi5"]["x"], tol=1e-11)), p5)
+    out["gaits"]["psi5_symmetric"] = asdict(g5)
+    out["clearance"]["psi5_symmetric"] = clearance(g5, p5)
+    return out
+
+
+def stability_of_gaits(cfg: dict, saved: dict) -> dict:
+    """Multipliers of the stable and unstable gaits at 3 deg and of the symmetric gait at 5 deg."""
+    p3 = params(cfg, cfg["slopes_deg"]["stable"])
+    p5 = params(cfg, cfg["slopes_deg"]["bifurcation"])
+    return {"stability": {"stable": stability(_gait(saved, "stable"), p3),
+                          "unstable": stability(_gait(saved, "unstable"), p3),
+                          "psi5_symmetric": stability(_gait(saved, "psi5_symmetric"), p5)}}
+
+
+def runs(cfg: dict, saved: dict) -> dict:
+    """Walks from the gaits: convergence at 3 deg, the period doubling at 5 deg and its asymmetric gait."""
+    p3 = params(cfg, cfg["slopes_deg"]["stable"])
+    sg, ug = _gait(saved, "stable"), _gait(saved, "unstable")
     n = cfg["simulation"]["steps"]
-    T_star = out["stability"]["stable"]["step_period_full"]
+    T_star = saved["stability"]["stable"]["step_period_full"]
     eps = np.array(cfg["perturbation"])
-    runs = {"stable": run(p3, sg.x_plus, n), "perturbed": run(p3, np.array(sg.x_plus) + eps, n),
-            "unstable": run(p3, ug.x_plus, n)}
-    out["runs"] = runs
+    walks = {"stable": run(p3, sg.x_plus, n), "perturbed": run(p3, np.array(sg.x_plus) + eps, n),
+             "unstable": run(p3, ug.x_plus, n)}
+    out: dict = {"runs": walks}
     out["convergence"] = {
         "T_star": T_star,
-        "perturbed_steps": steps_to_converge(runs["perturbed"]["T"], T_star),
-        "unstable_departs_step": int(np.argmax(np.abs(np.array(runs["unstable"]["T"]) - runs["unstable"]["T"][0]) > 1e-3) + 1),
-        "unstable_converges_step": steps_to_converge(runs["unstable"]["T"], T_star),
-        "unstable_ends_on_stable": bool(abs(runs["unstable"]["T"][-1] - T_star) < 1e-6),
+        "perturbed_steps": steps_to_converge(walks["perturbed"]["T"], T_star),
+        "unstable_departs_step": int(np.argmax(np.abs(np.array(walks["unstable"]["T"]) - walks["unstable"]["T"][0]) > 1e-3) + 1),
+        "unstable_converges_step": steps_to_converge(walks["unstable"]["T"], T_star),
+        "unstable_ends_on_stable": bool(abs(walks["unstable"]["T"][-1] - T_star) < 1e-6),
     }
-    # --- 5 deg: the symmetric gait from (7.2) and the asymmetric one it bifurcates into
+    # --- 5 deg: the symmetric gait plus the perturbation (7.7) and the asymmetric gait it bifurcates into
     p5 = params(cfg, cfg["slopes_deg"]["bifurcation"])
-    nm5 = nelder_mead(Problem1(p5, s["stable_selector"]), start, **nm_opts)
-    g5 = gait_from(newton(Problem1(p5, s["stable_selector"]), nm5.x, tol=1e-11), p5)
-    out["searches"]["nm_psi5"] = asdict(nm5)
-    out["gaits"]["psi5_symmetric"] = asdict(g5)
-    out["stability"]["psi5_symmetric"] = stability(g5, p5)
-    out["clearance"]["psi5_symmetric"] = clearance(g5, p5)
-    n5 = cfg["simulation"]["steps_bifurcation"]
-    r5 = run(p5, np.array(g5.x_plus) + eps, n5)  # the symmetric gait plus the perturbation (7.7)
-    out["runs"]["psi5"] = r5
+    r5 = run(p5, np.array(_gait(saved, "psi5_symmetric").x_plus) + eps, cfg["simulation"]["steps_bifurcation"])
+    walks["psi5"] = r5
     period = detect_period(r5["T"])
     out["psi5_period"] = period
     B5 = Biped(*p5)
@@ -224,14 +257,35 @@ def analyse(cfg: dict) -> dict:
                                   "max_modulus": float(np.max(np.abs(lam4))),
                                   "converged_after_steps": steps_to_converge_periodic(r5["T"], period),
                                   "clearance_min": min(_clearance_x(B5, rm.embed(y4, p5[-1]), period))}
-    # --- families
-    f = cfg["family"]
+    return out
+
+
+def families(cfg: dict, saved: dict) -> dict:
+    """Continuation in psi of the stable and unstable symmetric gaits."""
+    s, f = cfg["search"], cfg["family"]
+    sg, ug = _gait(saved, "stable"), _gait(saved, "unstable")
     psis = np.linspace(f["psi_deg_min"], f["psi_deg_max"], f["n"])
-    out["family"] = {
+    out = {
         "unstable": family(cfg, s["unstable_selector"], [ug.a, ug.b], psis, cfg["slopes_deg"]["stable"]),
         "stable": family(cfg, s["stable_selector"], [sg.a, sg.b], psis, cfg["slopes_deg"]["stable"]),
     }
-    out["family"]["stable_loses_stability_deg"] = _crossing(out["family"]["stable"])
+    out["stable_loses_stability_deg"] = _crossing(out["stable"])
+    return {"family": out}
+
+
+#: stage -> the function that computes it from (cfg, the saved results it reads)
+COMPUTE = {"searches": lambda cfg, saved: searches(cfg), "gaits": gaits, "stability": stability_of_gaits,
+           "runs": runs, "families": families}
+
+
+def merge(parts) -> dict:
+    """The whole analysis: the union of the stages' results (their top-level keys are disjoint)."""
+    out: dict = {}
+    for part in parts:
+        clash = set(out) & set(part)
+        if clash:
+            raise ValueError(f"analysis stages overlap in {sorted(clash)}")
+        out.update(part)
     return out
 
 
@@ -247,12 +301,12 @@ def checks(p, sg: Gait, ug: Gait, ig: Gait, searches) -> dict:
     infeasible = {"strike": r.ok, "status": r.status,
                   "periodic_error": float(np.max(np.abs(r.x_plus - np.array(ig.x_plus)))) if r.ok else None}
     # Proposition 1: Problem 2's solution solves Problem 1 (with the root that gives its d)
-    z = searches["p2_newton"].x
+    z = searches["p2_newton"]["x"]
     pr = Problem1(p, 1)
     roots = pr.rel.d_roots(z[0], z[1])
     sel = 1 + int(np.argmin([abs(d - z[2]) for d in roots]))
     prop1 = float(np.max(np.abs(Problem1(p, sel).residual(z[:2]))))
-    near = searches["p2_newton_near_unstable"].x
+    near = searches["p2_newton_near_unstable"]["x"]
     return {"impact_maps_max_diff": maps, "infeasible_forward": infeasible,
             "proposition1_residual": prop1, "proposition1_selector": sel,
             "p2_near_unstable_distance_to_unstable": float(np.max(np.abs(np.array(near[:3]) - [ug.a, ug.b, ug.d]))),
@@ -283,7 +337,8 @@ def _fmt(z):
     return f"{re:.6f}" if abs(im) < 1e-12 else f"{re:.6f} {'+' if im > 0 else '-'} {abs(im):.6f}i"
 
 
-def tables(res: dict, out: Path) -> None:
+def gaits_table(res: dict) -> str:
+    """gaits.md: every gait's parameters and clearances (reads gaits, families, runs)."""
     g = res["gaits"]
     lines = ["# Biped gaits (our values)", "", "| gait | a = q1(0+) | b = dq1(0+) | c | d | e | f | g | h | E0 |",
              "|---|---|---|---|---|---|---|---|---|---|"]
@@ -303,7 +358,11 @@ def tables(res: dict, out: Path) -> None:
                          f"after the legs pass from {min(ca):.4f} to {max(ca):.4f} m")
     if res.get("psi5_asymmetric"):
         lines.append(f"- asymmetric gait at 5 deg: min clearance {res['psi5_asymmetric']['clearance_min']:.4f} m")
-    (out / "gaits.md").write_text("\n".join(lines) + "\n")
+    return "\n".join(lines) + "\n"
+
+
+def stability_table(res: dict) -> str:
+    """stability.md: the multipliers by the two methods (reads stability, runs)."""
     lines = ["# Stability: multipliers by the two methods", "",
              "| gait | Xi (transverse, 6.42) | Jacobian, variational + saltation | Jacobian, finite differences | max diff | Xi with worksheet B.6's P- |",
              "|---|---|---|---|---|---|"]
@@ -316,27 +375,18 @@ def tables(res: dict, out: Path) -> None:
         a = res["psi5_asymmetric"]
         lines += ["", f"Asymmetric gait at 5 deg: period {a['period']}, step times {', '.join(f'{t:.4f}' for t in a['T'])} s, "
                   f"multipliers of P^{a['period']}: " + "; ".join(_fmt(z) for z in a["multipliers"])]
-    (out / "stability.md").write_text("\n".join(lines) + "\n")
+    return "\n".join(lines) + "\n"
+
+
+def search_cost_table(res: dict) -> str:
+    """search_cost.md: what each search cost (reads searches)."""
     lines = ["# Cost of the gait searches at psi = 3 deg", "",
              "| search | success | residual | iterations | objective calls | RHS evaluations |", "|---|---|---|---|---|---|"]
     for k, v in res["searches"].items():
         lines.append(f"| {k} | {v['success']} | {v['residual']:.2e} | {v['iterations']} | {v['objective_calls']} | {v['n_rhs']} |")
-    (out / "search_cost.md").write_text("\n".join(lines) + "\n")
+    return "\n".join(lines) + "\n"
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--config", default="config/biped.yaml")
-    ap.add_argument("--schema", default=SCHEMA)
-    ap.add_argument("--out", default="results/biped")
-    a = ap.parse_args(argv)
-    cfg = load_validated(a.config, a.schema, "biped")
-    res = analyse(cfg)
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "analysis.json").write_text(json.dumps(res, indent=1, sort_keys=True, default=float) + "\n")
-    tables(res, out)
-
-
-if __name__ == "__main__":
-    main()
+#: table -> the stages it reads (a literal, like STAGES)
+TABLES = {"gaits": ["gaits", "families", "runs"], "stability": ["stability", "runs"], "search_cost": ["searches"]}
+TABLE_TEXT = {"gaits": gaits_table, "stability": stability_table, "search_cost": search_cost_table}

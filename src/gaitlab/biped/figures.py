@@ -1,20 +1,18 @@
 """Figures of the thesis, recomputed: 2.1, 2.2, 4.1, 7.1-7.15 and the walker animation (content of 3.5).
 
-``python -m gaitlab.biped.figures <name> --analysis results/biped/analysis.json --out figures/biped/<name>``
+Each figure reads only the analysis stages it draws (:data:`FIGURES`); the
+walks it plots are re-integrated densely from the saved gaits.
 """
 from __future__ import annotations
 
-import argparse
-import json
 import math
-from pathlib import Path
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from ..core.config import load as load_validated
-from ..core.plotting import plt, save
-from .analysis import SCHEMA, params
+from ..core.io import atomic_path
+from ..core.plotting import plt, save_as
+from .analysis import params
 from .fast import Biped
 
 STANCE, SWING = "tab:red", "tab:green"
@@ -47,7 +45,7 @@ def _segments(ax, t, v, stance_mask, lw=1.2, label=None):
                 label=label if i < 2 and label else None)
 
 
-def fig_time(p, x0, n_steps, title, stem):
+def fig_time(p, x0, n_steps, title, paths):
     t, X, K, A, Bl = walk_dense(p, x0, n_steps)
     fig, axs = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
     stanceA = (K % 2 == 0)
@@ -59,10 +57,10 @@ def fig_time(p, x0, n_steps, title, stem):
     axs[0].legend(loc="upper right", fontsize=8)
     axs[1].set_xlabel("t (s)")
     axs[0].set_title(title)
-    save(fig, stem)
+    save_as(fig, paths)
 
 
-def fig_phase(p, x0, n_steps, title, stem, transient=0):
+def fig_phase(p, x0, n_steps, title, paths, transient=0):
     t, X, K, A, Bl = walk_dense(p, x0, n_steps)
     fig, ax = plt.subplots(figsize=(6, 5))
     stanceA = (K % 2 == 0)
@@ -72,20 +70,20 @@ def fig_phase(p, x0, n_steps, title, stem, transient=0):
     ax.plot([], [], color=STANCE, label="stance"); ax.plot([], [], color=SWING, label="swing")
     ax.set_xlabel("leg angle (rad)"); ax.set_ylabel("leg angular velocity (rad/s)")
     ax.legend(fontsize=8); ax.set_title(title)
-    save(fig, stem)
+    save_as(fig, paths)
 
 
-def fig_periods(T, T_star, title, stem):
+def fig_periods(T, T_star, title, paths):
     fig, ax = plt.subplots(figsize=(7, 3.8))
     ax.plot(np.arange(1, len(T) + 1), T, "o-", ms=4)
     if T_star is not None:
         ax.axhline(T_star, color="0.5", ls="--", lw=1, label=f"fixed point T* = {T_star:.4f} s")
         ax.legend(fontsize=8)
     ax.set_xlabel("step"); ax.set_ylabel("time between impacts (s)"); ax.set_title(title)
-    save(fig, stem)
+    save_as(fig, paths)
 
 
-def fig_multipliers(entries, title, stem):
+def fig_multipliers(entries, title, paths):
     fig, ax = plt.subplots(figsize=(5, 5))
     th = np.linspace(0, 2 * np.pi, 400)
     ax.plot(np.cos(th), np.sin(th), "k-", lw=0.8)
@@ -96,10 +94,10 @@ def fig_multipliers(entries, title, stem):
     lim = max(1.2, max(np.max(np.abs(np.array([complex(*v) for v in zs]))) for _, zs in entries) * 1.1)
     ax.set_xlim(-lim, lim); ax.set_ylim(-lim, lim); ax.set_aspect("equal")
     ax.set_xlabel("Re"); ax.set_ylabel("Im"); ax.legend(fontsize=7, loc="lower left"); ax.set_title(title, fontsize=9)
-    save(fig, stem)
+    save_as(fig, paths)
 
 
-def fig_2_1(stem):
+def fig_2_1(paths):
     fig, ax = plt.subplots(figsize=(5, 5))
     for r0 in (0.5, 1.0, 1.5):
         sol = solve_ivp(lambda _t, z: [z[1], -z[0]], (0, 2 * np.pi), [r0, 0.0], rtol=1e-10, atol=1e-12,
@@ -109,17 +107,17 @@ def fig_2_1(stem):
         ax.plot(z[0], z[1]); ax.plot(r0, 0.0, "ko", mfc="none")
     ax.set_aspect("equal"); ax.set_xlabel("z1"); ax.set_ylabel("z2")
     ax.set_title("Linear centre (2.17)-(2.18), beta = 1")
-    save(fig, stem)
+    save_as(fig, paths)
 
 
-def fig_2_2(stem):
+def fig_2_2(paths):
     fig, ax = plt.subplots(figsize=(5, 5))
     for z0 in ((0.1, 0.0), (3.0, 3.0), (-3.0, -2.0)):
         sol = solve_ivp(lambda _t, z: [z[1], -z[0] + (1 - z[0]**2) * z[1]], (0, 30), z0, rtol=1e-10, atol=1e-12,
                         max_step=0.02)
         ax.plot(sol.y[0], sol.y[1], lw=0.9); ax.plot(*z0, "ko", mfc="none")
     ax.set_xlabel("x1"); ax.set_ylabel("x2"); ax.set_title("Van der Pol (2.19): a stable limit cycle")
-    save(fig, stem)
+    save_as(fig, paths)
 
 
 def _positions(p, X, K, stance_x):
@@ -148,7 +146,7 @@ def _stance_feet(p, x0, n_steps):
     return np.array(feet)
 
 
-def fig_4_1(p, x0, stem, n_frames=9):
+def fig_4_1(p, x0, paths, n_frames=9):
     B = Biped(*p)
     r = B.step(x0, dense=True, max_step=1e-3)
     fig, ax = plt.subplots(figsize=(9, 4))
@@ -169,7 +167,7 @@ def fig_4_1(p, x0, stem, n_frames=9):
     ax.plot(xs, -xs * np.tan(psi), "k-", lw=1)
     ax.set_aspect("equal"); ax.set_title("One step of the stable gait at 3 deg (labels: q1/q2 in deg)")
     ax.set_xlabel("x (m)"); ax.set_ylabel("y (m)")
-    save(fig, stem)
+    save_as(fig, paths)
 
 
 def animation(p, x0, n_steps, path, fps=20):
@@ -189,10 +187,8 @@ def animation(p, x0, n_steps, path, fps=20):
     txt = ax.text(0.02, 0.9, "", transform=ax.transAxes, fontsize=8)
     ax.set_aspect("equal"); ax.set_xlim(xs[0], xs[1]); ax.set_ylim(-xs[1] * np.tan(psi) - 0.1, 1.2)
     ax.set_title("Passive compass-gait walker, stable gait at 3 deg")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     writer = PillowWriter(fps=fps)
-    with writer.saving(fig, str(path), dpi=60):
+    with atomic_path(path) as tmp, writer.saving(fig, str(tmp), dpi=60):
         for i in ii:
             st.set_data([foot[i, 0], hip[i, 0]], [foot[i, 1], hip[i, 1]])
             sw.set_data([hip[i, 0], swing[i, 0]], [hip[i, 1], swing[i, 1]])
@@ -202,83 +198,82 @@ def animation(p, x0, n_steps, path, fps=20):
     plt.close(fig)
 
 
-FIGURES = ["fig2_1", "fig2_2", "fig4_1"] + [f"fig7_{k}" for k in range(1, 16)]
+#: figure -> the analysis stages it draws (results/biped/<stage>.json); a literal, read by the
+#: Snakefile without importing this module (see workflow/rules/common.smk)
+FIGURES = {"fig2_1": [], "fig2_2": [], "fig4_1": ["gaits"], "fig7_1": ["stability"], "fig7_2": ["gaits"],
+           "fig7_3": ["gaits"], "fig7_4": ["runs"], "fig7_5": ["gaits"], "fig7_6": ["gaits"], "fig7_7": ["runs"],
+           "fig7_8": ["stability"], "fig7_9": ["gaits"], "fig7_10": ["runs"], "fig7_11": ["gaits"],
+           "fig7_12": ["runs"], "fig7_13": ["gaits"], "fig7_14": ["gaits"], "fig7_15": ["stability", "runs"]}
+#: the walker animation (a GIF, not PNG and SVG)
+ANIMATION = {"animation": ["gaits"]}
 
 
-def make(name: str, cfg: dict, res: dict, stem: str) -> None:
+def _start_states(cfg, res):
+    """The walks' initial states: each gait, and the stable gaits plus the perturbation (7.7)."""
+    g = res["gaits"]
+    eps = np.array(cfg["perturbation"])
+    xs = [g["stable"][k] for k in "aebf"]
+    return dict(xs=xs, xu=[g["unstable"][k] for k in "aebf"], xp=np.array(xs) + eps,
+                x5=np.array([g["psi5_symmetric"][k] for k in "aebf"]) + eps)
+
+
+def _mult(st, k):
+    return [("Xi, transverse linearization (a)", st[k]["multipliers"]["xi"]),
+            ("return-map Jacobian, variational (b)", st[k]["multipliers"]["variational"]),
+            ("return-map Jacobian, finite differences (b)", st[k]["multipliers"]["fd"])]
+
+
+def make(name: str, cfg: dict, res: dict, paths) -> None:
+    """Figure ``name`` from ``res``, the merged results of the stages :data:`FIGURES` names for it."""
     p3 = params(cfg, cfg["slopes_deg"]["stable"])
     p5 = params(cfg, cfg["slopes_deg"]["bifurcation"])
-    g = res["gaits"]
-    xs = [g["stable"][k] for k in "aebf"]
-    xu = [g["unstable"][k] for k in "aebf"]
-    x5 = np.array([g["psi5_symmetric"][k] for k in "aebf"]) + np.array(cfg["perturbation"])
-    xp = np.array(xs) + np.array(cfg["perturbation"])
+    x = _start_states(cfg, res) if "gaits" in res else {}
     n = cfg["simulation"]["steps"]
-    Ts = res["convergence"]["T_star"]
-    st = res["stability"]
-    mult = lambda k: [("Xi, transverse linearization (a)", st[k]["multipliers"]["xi"]),  # noqa: E731
-                      ("return-map Jacobian, variational (b)", st[k]["multipliers"]["variational"]),
-                      ("return-map Jacobian, finite differences (b)", st[k]["multipliers"]["fd"])]
+    Ts = res["convergence"]["T_star"] if "convergence" in res else None
+    st = res.get("stability")
     if name == "fig2_1":
-        fig_2_1(stem)
+        fig_2_1(paths)
     elif name == "fig2_2":
-        fig_2_2(stem)
+        fig_2_2(paths)
     elif name == "fig4_1":
-        fig_4_1(p3, xs, stem)
+        fig_4_1(p3, x["xs"], paths)
     elif name == "fig7_1":
-        fig_multipliers(mult("stable"), "Multipliers, stable gait at 3 deg", stem)
+        fig_multipliers(_mult(st, "stable"), "Multipliers, stable gait at 3 deg", paths)
     elif name == "fig7_2":
-        fig_time(p3, xs, 8, "Stable gait at 3 deg, unperturbed", stem)
+        fig_time(p3, x["xs"], 8, "Stable gait at 3 deg, unperturbed", paths)
     elif name == "fig7_3":
-        fig_phase(p3, xs, 4, "Phase portrait, stable gait at 3 deg", stem)
+        fig_phase(p3, x["xs"], 4, "Phase portrait, stable gait at 3 deg", paths)
     elif name == "fig7_4":
-        fig_periods(res["runs"]["stable"]["T"], Ts, "Step periods, stable gait at 3 deg", stem)
+        fig_periods(res["runs"]["stable"]["T"], Ts, "Step periods, stable gait at 3 deg", paths)
     elif name == "fig7_5":
-        fig_phase(p3, xp, 16, "Phase portrait, stable gait with perturbation (7.7)", stem)
+        fig_phase(p3, x["xp"], 16, "Phase portrait, stable gait with perturbation (7.7)", paths)
     elif name == "fig7_6":
-        fig_time(p3, xp, 14, "Stable gait with perturbation (7.7)", stem)
+        fig_time(p3, x["xp"], 14, "Stable gait with perturbation (7.7)", paths)
     elif name == "fig7_7":
-        fig_periods(res["runs"]["perturbed"]["T"], Ts, "Step periods with perturbation (7.7)", stem)
+        fig_periods(res["runs"]["perturbed"]["T"], Ts, "Step periods with perturbation (7.7)", paths)
     elif name == "fig7_8":
-        fig_multipliers(mult("unstable"), "Multipliers, unstable gait at 3 deg", stem)
+        fig_multipliers(_mult(st, "unstable"), "Multipliers, unstable gait at 3 deg", paths)
     elif name == "fig7_9":
-        fig_phase(p3, xu, n, "Phase portrait, from the unstable gait at 3 deg", stem)
+        fig_phase(p3, x["xu"], n, "Phase portrait, from the unstable gait at 3 deg", paths)
     elif name == "fig7_10":
-        fig_periods(res["runs"]["unstable"]["T"], Ts, "Step periods from the unstable gait", stem)
+        fig_periods(res["runs"]["unstable"]["T"], Ts, "Step periods from the unstable gait", paths)
     elif name == "fig7_11":
-        fig_time(p3, xu, n, "From the unstable gait at 3 deg", stem)
+        fig_time(p3, x["xu"], n, "From the unstable gait at 3 deg", paths)
     elif name == "fig7_12":
-        fig_periods(res["runs"]["psi5"]["T"], None, "Step periods at 5 deg (symmetric gait + (7.7))", stem)
+        fig_periods(res["runs"]["psi5"]["T"], None, "Step periods at 5 deg (symmetric gait + (7.7))", paths)
     elif name == "fig7_13":
-        fig_phase(p5, x5, cfg["simulation"]["steps_bifurcation"], "Phase portrait at 5 deg (last 8 steps)", stem,
+        fig_phase(p5, x["x5"], cfg["simulation"]["steps_bifurcation"], "Phase portrait at 5 deg (last 8 steps)", paths,
                   transient=cfg["simulation"]["steps_bifurcation"] - 8)
     elif name == "fig7_14":
-        fig_time(p5, x5, 40, "Gait at 5 deg from the symmetric gait + (7.7)", stem)
+        fig_time(p5, x["x5"], 40, "Gait at 5 deg from the symmetric gait + (7.7)", paths)
     elif name == "fig7_15":
         entries = [("symmetric gait, Xi (a)", st["psi5_symmetric"]["multipliers"]["xi"]),
                    ("symmetric gait, variational (b)", st["psi5_symmetric"]["multipliers"]["variational"])]
         if res.get("psi5_asymmetric"):
             entries.append((f"asymmetric period-{res['psi5_asymmetric']['period']} gait, P^{res['psi5_asymmetric']['period']}",
                             res["psi5_asymmetric"]["multipliers"]))
-        fig_multipliers(entries, "Multipliers at 5 deg", stem)
+        fig_multipliers(entries, "Multipliers at 5 deg", paths)
     elif name == "animation":
-        animation(p3, xs, 8, stem)
+        animation(p3, x["xs"], 8, paths[0])
     else:
-        raise ValueError(f"figure {name!r} is not one of {FIGURES + ['animation']}")
-
-
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("name")
-    ap.add_argument("--config", default="config/biped.yaml")
-    ap.add_argument("--schema", default=SCHEMA)
-    ap.add_argument("--analysis", default="results/biped/analysis.json")
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args(argv)
-    cfg = load_validated(a.config, a.schema, "biped")
-    res = json.loads(Path(a.analysis).read_text())
-    make(a.name, cfg, res, a.out)
-
-
-if __name__ == "__main__":
-    main()
+        raise ValueError(f"figure {name!r} is not one of {[*FIGURES, *ANIMATION]}")

@@ -1,9 +1,11 @@
 """Deterministic JSON and Markdown-table output; atomic writes."""
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -30,24 +32,37 @@ def to_jsonable(obj: Any) -> Any:
     return obj
 
 
-def write_text(path: str | Path, text: str) -> Path:
-    """Write ``text`` atomically: a failed run leaves no half-written file."""
+@contextlib.contextmanager
+def atomic_path(path: str | Path) -> Iterator[Path]:
+    """A temporary path beside ``path`` that replaces it only when the block succeeds.
+
+    Writers that need a file name (matplotlib, Pillow) write there, so a failed
+    or killed run never leaves a half-written output behind.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
+    os.close(fd)
     try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
+        yield Path(tmp)
         os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
-        os.unlink(tmp)
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
         raise
-    return path
 
 
-def write_json(path: str | Path, obj: Any) -> Path:
-    return write_text(path, json.dumps(to_jsonable(obj), indent=1, sort_keys=True) + "\n")
+def write_text(path: str | Path, text: str) -> Path:
+    """Write ``text`` atomically: a failed run leaves no half-written file."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(text)
+    return Path(path)
+
+
+def write_json(path: str | Path, obj: Any, sort_keys: bool = True) -> Path:
+    """``sort_keys=False`` keeps the insertion order, for results whose order a table shows."""
+    return write_text(path, json.dumps(to_jsonable(obj), indent=1, sort_keys=sort_keys) + "\n")
 
 
 def read_json(path: str | Path) -> Any:

@@ -12,6 +12,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from .io import atomic_path  # noqa: E402
+
 matplotlib.rcParams.update({
     "svg.hashsalt": "gaitlab",
     "svg.fonttype": "none",
@@ -31,12 +33,16 @@ _NO_METADATA = {
 
 def save(fig, stem: str | Path, formats=("png", "svg")) -> list[Path]:
     """Save ``fig`` as ``stem.<fmt>`` for each format, with reproducible metadata."""
-    stem = Path(stem)
-    stem.parent.mkdir(parents=True, exist_ok=True)
-    paths = []
-    for fmt in formats:
-        path = stem.with_suffix("." + fmt)
-        fig.savefig(path, format=fmt, metadata=_NO_METADATA.get(fmt), bbox_inches="tight")
-        paths.append(path)
+    return save_as(fig, [Path(stem).with_suffix("." + fmt) for fmt in formats])
+
+
+def save_as(fig, paths) -> list[Path]:
+    """Save ``fig`` to each of ``paths`` (format from the suffix), atomically, and close it."""
+    out = []
+    for path in map(Path, paths):
+        fmt = path.suffix.lstrip(".")
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format=fmt, metadata=_NO_METADATA.get(fmt), bbox_inches="tight")
+        out.append(path)
     plt.close(fig)
-    return paths
+    return out

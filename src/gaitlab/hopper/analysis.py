@@ -6,10 +6,14 @@ find the inputs under which the paper's outputs agree with its maps.
 """
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
+import yaml
 from scipy.optimize import least_squares
 
 from ..core.config import value
+from ..core.io import markdown_table
 from . import gaits as G
 from .maps import Plant
 from .poincare import FullHopper
@@ -170,3 +174,147 @@ def gait_summary(run):
     return dict(mean_dx=float(dx.mean()), th1_lo=float(th1_lo.mean()), th1_td=float(th1_td.mean()),
                 th2_lo=float(th2_lo.mean()), th2_td=float(th2_td.mean()), step_length=float(step.mean()),
                 asym_th1=float(abs(th1_lo.mean() + th1_td.mean())), asym_th2=float(abs(th2_lo.mean() + th2_td.mean())))
+
+
+# --- one function per saved artefact
+
+#: Table 2's fixed-point coordinates after lift-off
+XF = ["th1_lo", "dth1_lo", "th2_lo", "dx_lo", "dy_lo"]
+
+
+def published_fixed_points(claims_path) -> dict:
+    """Table 2's fixed points from the claims file: the targets of the inverse problem only."""
+    values = {c["id"]: c["value"] for c in yaml.safe_load(Path(claims_path).read_text())["claims"]}
+    return {g: [values[f"hopper.table2.{g}.{k}"] for k in XF] for g in G.GAITS}
+
+
+def table2(cfg, claims_path) -> dict:
+    pl = plant(cfg)
+    dd0 = float(cfg["plant"]["dd0"]["value"])
+    published_x = published_fixed_points(claims_path)
+    out = {}
+    for gait in G.GAITS:
+        Ks, Kf, cf, cs = published_gait(cfg, gait)
+        vert = G.Vertical(dd0=dd0)
+        pub = linear_analysis(pl, Ks, Kf, cf, cs, vert)
+        K_db, lin_db = gain_by_rule(pl, Ks, cf, cs, vert, "deadbeat")
+        inv = inverse_problem(pl, Ks, Kf, cs, published_x[gait])
+        vfit = G.Vertical(dy=inv["dy"])
+        K_db_fit, lin_db_fit = gain_by_rule(pl, Ks, inv["u0"], cs, vfit, "deadbeat", fixed_offset=True)
+        K_lqr_fit, _ = gain_by_rule(pl, Ks, inv["u0"], cs, vfit, "lqr", fixed_offset=True)
+        lin_fit = inv["lin"]
+        out[gait] = dict(
+            K_s=Ks, K_f_published=Kf, c_f_published=cf,
+            published_inputs=dict(x=pub["x"], dy=pub["dy"], eig_Abar=pub["eig_Abar"], eig_jac=pub["eig_jac"],
+                                  rho_Abar=float(np.max(np.abs(pub["eig_Abar"]))),
+                                  rho_jac=float(np.max(np.abs(pub["eig_jac"])))),
+            deadbeat_published_inputs=dict(K_f=K_db, x=lin_db["x"], dy=lin_db["dy"]),
+            inverse=dict(u0=inv["u0"], dy=inv["dy"], dd0=inv["dd0"], residual=inv["residual"], x=lin_fit["x"],
+                         c_f=cf_for_offset(Kf, inv["u0"]), eig_Abar=lin_fit["eig_Abar"], eig_jac=lin_fit["eig_jac"],
+                         rho_Abar=float(np.max(np.abs(lin_fit["eig_Abar"]))),
+                         rho_jac=float(np.max(np.abs(lin_fit["eig_jac"]))),
+                         K_f_deadbeat=K_db_fit, K_f_lqr=K_lqr_fit, x_deadbeat=lin_db_fit["x"]),
+        )
+    return out
+
+
+def _fmt(v, n=3):
+    return "[" + ", ".join(f"{float(x):.{n}f}" for x in v) + "]"
+
+
+def table2_markdown(res) -> tuple[str, list[list]]:
+    rows, csv = [], [["gait", "quantity", "th1_lo|Kf1", "dth1_lo|Kf2", "th2_lo|Kf3", "dx_lo|Kf4", "dy_lo"]]
+    for g, r in res.items():
+        pi, iv = r["published_inputs"], r["inverse"]
+        rows.append([g, _fmt(r["K_f_published"], 2), _fmt(iv["K_f_deadbeat"]), _fmt(iv["K_f_lqr"]),
+                     _fmt([*pi["x"], pi["dy"]]), f"{pi['rho_Abar']:.3f}",
+                     f"{iv['u0']:.4f}", f"{iv['dd0']:.3f}", _fmt([*iv["x"], iv["dy"]]), f"{iv['rho_Abar']:.3f}"])
+        csv.append([g, "K_f_published", *r["K_f_published"], ""])
+        csv.append([g, "K_f_deadbeat_at_inverse_point", *iv["K_f_deadbeat"], ""])
+        csv.append([g, "K_f_lqr_at_inverse_point", *iv["K_f_lqr"], ""])
+        csv.append([g, "K_f_deadbeat_published_inputs", *r["deadbeat_published_inputs"]["K_f"], ""])
+        csv.append([g, "x_fix_published_inputs", *pi["x"], pi["dy"]])
+        csv.append([g, "x_fix_inverse_inputs", *iv["x"], iv["dy"]])
+    text = ("## Table 2: flight gains K_f and fixed points x_f^- = [th1, th1d, th2, xd, yd] after lift-off\n\n"
+            "Published inputs: K_s, K_f of Table 2 / Sec. 5.1, c_f = [0, 0, -0.1, 0], vertical speed from the "
+            "energy E_ref with dd0 of Table 1.  Inverse problem: the offset u0 = K_f c_f and yd under which the "
+            "published fixed point is a fixed point of the maps (dd0 is the energy-equivalent design speed).\n\n")
+    text += markdown_table(["gait", "K_f published", "K_f dead-beat (ours)", "K_f LQR (ours)",
+                            "x_fix, published inputs", "rho(A_fix)", "u0 fitted", "dd0 fitted",
+                            "x_fix, fitted inputs", "rho(A_fix) fitted"], rows)
+    return text, csv
+
+
+def matrices_report(cfg) -> dict:
+    """(9)-(13) at the vertical operating point against finite differences of the full model."""
+    from .maps import gamma_fs, gamma_sf, matrices_at, stance_matrices
+    pl = plant(cfg)
+    dd0 = float(cfg["plant"]["dd0"]["value"])
+    sigma_s = float(cfg["controller"]["sigma_s"]["value"])
+    fh = FullHopper(full_params(cfg, np.zeros(4), np.zeros(4), np.zeros(4), np.zeros(4), dd0))
+    h = 1e-5
+    xs0 = np.array([0.0, 0.0, 0.0, -dd0])
+    J_s = np.column_stack([(fh.stance_map(xs0 + e, 0) - fh.stance_map(xs0 - e, 0)) / (2 * h) for e in np.eye(4) * h])
+    B_s = (fh.stance_map(xs0, h) - fh.stance_map(xs0, -h)) / (2 * h)
+    xf0 = np.array([0.0, 0.0, 0.0, 0.0, dd0])
+    J_f = np.column_stack([(fh.flight_map(xf0 + e, 0) - fh.flight_map(xf0 - e, 0)) / (2 * h) for e in np.eye(5) * h])
+    B_f = (fh.flight_map(xf0, h) - fh.flight_map(xf0, -h)) / (2 * h)
+    As, Bs = stance_matrices(pl, -dd0, sigma_s)
+    P = matrices_at(pl, 0.0, 0.0, dd0, -dd0, sigma_s)
+    return dict(A_s=As, B_s=Bs[:, 0], A_s_full_fd=J_s, B_s_full_fd=B_s, A_f=P.Af, B_f=P.Bf[:, 0], A_f_full_fd=J_f,
+                B_f_full_fd=B_f, Gamma_sf=gamma_sf(pl, 0.0), Gamma_fs=gamma_fs(pl, 0.0), Abar=P.A, B1=P.B1[:, 0],
+                B2=P.B2[:, 0], eig_Abar=np.linalg.eigvals(P.A), I_s=pl.I_s, I_f=pl.I_f, r_c=pl.r_c, R=pl.R)
+
+
+def matrices_markdown(res) -> str:
+    lines = ["## Mapping matrices at the vertical operating point (th1 = 0, yd = dd0)\n"]
+    for k in ("A_s", "A_s_full_fd", "B_s", "B_s_full_fd", "A_f", "A_f_full_fd", "B_f", "B_f_full_fd",
+              "Gamma_sf", "Gamma_fs", "Abar", "B1", "B2"):
+        m = np.atleast_2d(np.asarray(res[k]))
+        lines.append(f"\n{k}:\n\n" + markdown_table([""] + [str(j + 1) for j in range(m.shape[1])],
+                                                    [[i + 1, *map(float, row)] for i, row in enumerate(m)]))
+    lines.append("\neig(A-bar) = " + ", ".join(f"{complex(v):.4g}" for v in res["eig_Abar"]) + "\n")
+    return "".join(lines)
+
+
+def gait_run(cfg, gait, table2: dict):
+    """One gait of the full model at the inverse problem's inputs (``table2``: table2.json)."""
+    t2 = table2[gait]
+    Ks, Kf, _, cs = published_gait(cfg, gait)
+    inv = t2["inverse"]
+    cf = np.array(inv["c_f"])
+    params = full_params(cfg, Ks, Kf, cf, cs, inv["dd0"])
+    z_guess = section_z(inv["x"], inv["dy"])
+    run = full_gait(cfg, params, z_guess)
+    summ = gait_summary(run)
+    # the same gait with our dead-beat K_f (same offset u0): its full-model contraction
+    Kdb = np.array(inv["K_f_deadbeat"])
+    fh_db = FullHopper(full_params(cfg, Ks, Kdb, cf_for_offset(Kdb, inv["u0"]), cs, inv["dd0"]))
+    z_db, J_db = fh_db.fixed_point(section_z(inv["x_deadbeat"], inv["dy"]), h=float(cfg["simulation"]["fd_step"]))
+    # sensitivity of the contraction to the stance swing duration (choice swing_duration)
+    sens = {}
+    for ss in cfg["simulation"]["sensitivity_sigma_s"]:
+        fh_s = FullHopper(dict(params, sigma_s=float(ss)))
+        z_s, J_s = fh_s.fixed_point(run["z_star"], h=float(cfg["simulation"]["fd_step"]))
+        sens[str(ss)] = dict(z_star=z_s, rho=float(np.max(np.abs(np.linalg.eigvals(J_s)))))
+    lin_eig = np.array([complex(e["re"], e["im"]) if isinstance(e, dict) else e for e in inv["eig_jac"]])
+    res = dict(gait=gait, params=params, z_linear=z_guess, z_star=run["z_star"], jacobian=run["jac"],
+               eig=run["eig"], rho=run["rho"], rho_linear_jac=float(np.max(np.abs(lin_eig))),
+               rho_linear_Abar=inv["rho_Abar"], status=run["status"], section=run["section"], err=run["err"],
+               empirical_rate=empirical_rate(run["err"]), summary=summ,
+               sensitivity_sigma_s=sens,
+               deadbeat=dict(K_f=Kdb, z_star=z_db, eig=np.linalg.eigvals(J_db),
+                             rho=float(np.max(np.abs(np.linalg.eigvals(J_db))))))
+    return res, run
+
+
+def basin_report(cfg, t2: dict, runs: dict) -> dict:
+    """Range of convergence of every gait: the paper's recursive map and the full model.
+
+    ``t2``: table2.json; ``runs``: gait -> its saved gait run (fig<N>_<gait>.json).
+    """
+    from . import basin as B  # noqa: PLC0415 (basin imports this module)
+    per = {g: B.measure_gait(cfg, g, t2[g], runs[g]) for g in G.GAITS}
+    summ = B.summarize(per, float(cfg["basin"]["narrow"]), {g: t2[g]["inverse"]["rho_Abar"] for g in G.GAITS})
+    return dict(scale_coords=dict(linear=B.LINEAR_COORDS, full=B.FULL_COORDS), settings=cfg["basin"],
+                gaits=per, summary=summ)

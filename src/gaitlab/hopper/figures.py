@@ -4,7 +4,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ..core.plotting import save
+from ..core.plotting import save_as
 
 FIG_OF_GAIT = {"hold": "fig4", "mirror": "fig5", "double": "fig6", "upright": "fig7"}
 TITLE = {"hold": "hold position", "mirror": "mirror image motion", "double": "double angle motion",
@@ -55,7 +55,7 @@ def _stick(ax, run, t_from, t_to, n=9):
     ax.set_title("stick figures over the last cycle (each shifted 0.3 m)")
 
 
-def gait_figure(gait: str, run: dict, stem):
+def gait_figure(gait: str, run: dict, paths):
     tr, fh = run["traj"], run["hopper"]
     N = fh.names
     fig, axs = plt.subplots(2, 3, figsize=(14, 7.5))
@@ -88,10 +88,10 @@ def gait_figure(gait: str, run: dict, stem):
     fig.suptitle(f"{FIG_OF_GAIT[gait].replace('fig', 'Fig. ')} equivalent: {TITLE[gait]} "
                  f"(full nonlinear closed-loop model, published K_f, inputs of the inverse problem)")
     fig.tight_layout()
-    return save(fig, stem)
+    return save_as(fig, paths)
 
 
-def basin_figure(res: dict, stem):
+def basin_figure(res: dict, paths):
     """Basin radius along each ray, paper's recursive map against the full model."""
     gaits = [g for g in FIG_OF_GAIT if g in res["gaits"]]
     fig, axs = plt.subplots(2, (len(gaits) + 1) // 2, figsize=(11, 7.5), sharey=True)
@@ -124,4 +124,4 @@ def basin_figure(res: dict, stem):
     fig.suptitle("Range of convergence along the lift-off section coordinates\n"
                  "(scales: 60 deg, dd0/r_c, 60 deg, dd0; 4th coordinate xd in the paper's map, dd in the full model)")
     fig.tight_layout()
-    return save(fig, stem)
+    return save_as(fig, paths)

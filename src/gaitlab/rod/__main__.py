@@ -1,93 +1,86 @@
-"""Command line of the rod's pipeline: one sub-command per artefact.
+"""Command line of the rod (dispatch only; the work is in analysis, figures and claims).
 
-    python -m gaitlab.rod <target> --config config/rod.yaml --schema workflow/schemas/rod.schema.yaml --out PREFIX
-
-Targets: fixed_point, fig2, fig4, fig6, fig7, fig8, fig9, claims (needs --results DIR).
+    python -m gaitlab.rod fixed_point --config C --schema S --json OUT.json --md OUT.md
+    python -m gaitlab.rod data fig6 --config C --schema S --json results/rod/fig6.json [--md ...] [--run ...]
+    python -m gaitlab.rod figure fig6 --config C --schema S --data results/rod/fig6.json results/rod/fig6_run.json --png P --svg S
+    python -m gaitlab.rod claims --config C --schema S --claims claims/rod.yaml --data results/rod/{fixed_point,fig4,...}.json --json OUT
 """
 from __future__ import annotations
 
-import math
 import sys
 from pathlib import Path
 
-import numpy as np
-
 from ..core import claims as core_claims
-from ..core.cli import model_parser, parse
-from ..core.io import markdown_table, read_json, write_json, write_text
-from . import analysis as an
+from ..core.cli import Verb, main
+from ..core.io import read_json, write_json, write_text
+from . import analysis
 from . import claims as rod_claims
-from . import figures
 
-TARGETS = ("fixed_point", "fig2", "fig4", "fig6", "fig7", "fig8", "fig9", "claims")
-
-
-def _fixed_point(cfg, out):
-    params = an.bar_params(cfg, "running_bar")
-    res = an.fixed_point_analysis(params)
-    write_json(out.with_suffix(".json"), dict(res, params=params))
-    rows = [[name, cf, nw, nw - cf] for name, cf, nw in zip(("theta+ [rad]", "dtheta+ [rad/s]", "Ldot+ [m/s]"),
-                                                           res["closed_form"], res["newton"])]
-    text = "## Rod fixed point, running bar at {:.1f} deg, e = {}\n\n".format(math.degrees(params["gamma"]), params["e"])
-    text += markdown_table(["state", "closed form (19)-(21)", "Newton, simulated map", "difference"], rows)
-    text += "\nJ_f (finite differences of the simulated map):\n\n" + markdown_table(["", "theta", "dtheta", "Ldot"], [
-        [lab, *row] for lab, row in zip(("theta", "dtheta", "Ldot"), res["J_fd"])])
-    text += "\n|lambda| = " + ", ".join(f"{abs(v):.6g}" for v in res["eigenvalues"])
-    text += f"; max |J_fd - J_symbolic| = {np.max(np.abs(res['J_fd'] - res['J_sym'])):.2e}\n"
-    text += "\nSimplified 2x2 Jacobian (29): |lambda| = " + ", ".join(f"{abs(v):.6g}" for v in res["eigenvalues_2x2"]) + "\n"
-    write_text(out.with_suffix(".md"), text)
+#: saved result -> the analysis that computes it (extra outputs: the --md table, the --run trajectory)
+DATA = {"fig2": analysis.fig2_data, "fig4": analysis.fig4_data, "fig6": analysis.fig6_data,
+        "fig7": analysis.fig7_data, "fig8": analysis.fig8_data, "fig9": analysis.fig9_data}
+#: the second output of an analysis that has one: fig4's table, fig6's trajectory
+EXTRA_OUTPUT = {"fig4": "md", "fig6": "run"}
+#: the results the claims are judged from
+CLAIM_RESULTS = ("fixed_point", "fig4", "fig6", "fig7", "fig8", "fig9")
 
 
-def main(argv=None) -> int:
-    ap = model_parser("rod", __doc__, TARGETS)
-    ap.add_argument("--data", help="JSON file for a figure's data (figN targets)")
-    ap.add_argument("--claims", help="claims/rod.yaml (claims, fig7)")
-    ap.add_argument("--results", help="results/rod (claims)")
-    args, cfg = parse(ap, "rod", TARGETS, argv)
-    out = Path(args.out)
-    t = args.target
-    if t.startswith("fig") and t != "fig2" and not args.data:
-        ap.error(f"target {t} needs --data")
-    if t == "fixed_point":
-        _fixed_point(cfg, out)
-    elif t == "fig2":
-        figures.fig2(cfg, out)
-    elif t == "fig4":
-        _, data = figures.fig4(cfg, out)
-        c = cfg["fig4"]
-        sens = figures.fig4_sensitivity(cfg)
-        write_json(args.data, dict(
-            data, hmax_peak_deg=rod_claims.hmax_peak_deg(data),
-            s_opposite_peak_deg=math.degrees(data["theta_minus"][int(np.nanargmax(data["S_opposite"]))]),
-            sensitivity=sens, vertical_speed=c["vertical_speed"], spin=c["spin"]))
-        write_text(Path(args.data).with_suffix(".md"),
-                   "## Fig. 4: theta- of the H_max peak against the two unpublished inputs\n\n"
-                   + markdown_table(["vertical speed before [m/s]", "spin before [rad/s]", "H_max peak at theta- [deg]"],
-                                    [list(row) for row in sens]))
-    elif t == "fig6":
-        _, survived, postures, tr = figures.fig6(cfg, out)
-        write_json(args.data, dict(survived=survived, postures=postures, status=tr.status,
-                                                  perturbation=cfg["fig6"]["perturbation_theta"],
-                                                  events=[(e.name, e.t) for e in tr.events]))
-    elif t == "fig7":
-        overlay = core_claims.claim(core_claims.load(args.claims), "rod.experiment_point") if args.claims else None
-        _, data = figures.fig7(cfg, out, overlay)
-        write_json(args.data, data)
-    elif t == "fig8":
-        _, data = figures.fig8(cfg, out)
-        write_json(args.data, data)
-    elif t == "fig9":
-        _, res = figures.fig9(cfg, out)
-        write_json(args.data, res)
-    elif t == "claims":
-        res = Path(args.results)
-        figs = {k: read_json(res / f"{k}.json") for k in ("fixed_point", "fig4", "fig6", "fig7", "fig8", "fig9")}
-        values = rod_claims.claims_values(core_claims.load(args.claims), an.bar_params(cfg, "running_bar"),
-                                          figs["fixed_point"], figs["fig4"], figs["fig6"], figs["fig7"], figs["fig8"],
-                                          figs["fig9"])
-        write_json(out, values)
-    return 0
+def _fixed_point(args, cfg):
+    res, text = analysis.fixed_point_report(cfg)
+    write_json(args.json, res)
+    write_text(args.md, text)
 
+
+def _data(args, cfg):
+    extra = EXTRA_OUTPUT.get(args.name)
+    if extra and getattr(args, extra) is None:  # refused before any work
+        print(f"python -m gaitlab.rod data {args.name}: needs --{extra}", file=sys.stderr)
+        raise SystemExit(2)
+    res = DATA[args.name](cfg)
+    if extra:
+        res, second = res
+        (write_text if extra == "md" else write_json)(getattr(args, extra), second)
+    write_json(args.json, res)
+
+
+def _known(args, names):
+    if args.name not in names:
+        print(f"python -m gaitlab.rod figure: unknown figure {args.name!r}; known: {', '.join(names)}", file=sys.stderr)
+        raise SystemExit(2)
+
+
+def _figure(args, cfg):
+    from . import figures  # noqa: PLC0415 (matplotlib only when drawing; the analyses never read figures.py)
+    _known(args, figures.FIGURES)
+    data = {Path(p).stem: read_json(p) for p in args.data}
+    overlay = (core_claims.claim(core_claims.load(args.claims), "rod.experiment_point")
+               if args.claims and args.name == "fig7" else None)
+    figures.draw(args.name, cfg, data, [args.png, args.svg], overlay)
+
+
+def _claims(args, cfg):
+    saved = {Path(p).stem: p for p in args.data}
+    if sorted(saved) != sorted(CLAIM_RESULTS):
+        print(f"python -m gaitlab.rod claims: --data must be results/rod/<name>.json for each of "
+              f"{', '.join(CLAIM_RESULTS)}, got {', '.join(args.data)}", file=sys.stderr)
+        raise SystemExit(2)
+    write_json(args.json, rod_claims.claims_values(core_claims.load(args.claims), analysis.bar_params(cfg, "running_bar"),
+                                                   *(read_json(saved[k]) for k in CLAIM_RESULTS)))
+
+
+VERBS = {
+    "fixed_point": Verb(_fixed_point, "the running bar's fixed point: closed form against Newton", outputs=("json", "md")),
+    "data": Verb(_data, "compute the saved result behind one figure", outputs=("json",),
+                 options=(("name", dict(choices=sorted(DATA))), ("--md", dict(metavar="PATH", help="fig4's table")),
+                          ("--run", dict(metavar="PATH", help="fig6's trajectory")))),
+    "figure": Verb(_figure, "draw one figure from its saved results", outputs=("png", "svg"),
+                   options=(("name", dict(help="a figure of rod/figures.py FIGURES")),
+                            ("--data", dict(nargs="+", required=True, metavar="PATH", help="results/rod/<name>.json")),
+                            ("--claims", dict(metavar="PATH", help="claims/rod.yaml (fig7's comparison point)")))),
+    "claims": Verb(_claims, "our value for every claim of claims/rod.yaml", inputs=("claims",), outputs=("json",),
+                   options=(("--data", dict(nargs="+", required=True, metavar="PATH",
+                                            help="results/rod/<name>.json of " + ", ".join(CLAIM_RESULTS))),)),
+}
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main("rod", __doc__, VERBS))

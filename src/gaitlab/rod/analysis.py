@@ -8,6 +8,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..core.config import value
+from ..core.io import markdown_table
 from ..core.simulate import Simulator
 from . import fixed_point as fp
 from . import model as rm
@@ -63,17 +64,17 @@ def jump(params, theta_minus, vx, vy, w):
     x_minus = _pre_collision_state(params, theta_minus, vx, vy, w)
     d0 = np.array([0.0, 0.0, 1.0, 0.0])
     x_plus, _ = sim.num.reset(0, 0.0, x_minus, d0, p)
-    out = [_h_max(x_plus, params["g"])]
+    landing = {}  # end -> along-ground landing point of that end; NaN if it never lands
     for end, sign in (("impact_B", +1), ("impact_A", -1)):
         tr = _simulator(end).simulate(x_plus, p, d0=d0, max_events=1, max_interval=10.0)
         if not tr.events:
-            out.insert(0, float("nan"))
+            landing[end] = float("nan")
             continue
         xe = tr.events[0].x_minus
         half, phi = params["L"] / 2, xe[2] + params["gamma"]
-        out.insert(len(out) - 1, xe[0] + sign * half * math.sin(phi))  # landing point of that end
-    s_opp, s_same, h = out
-    return s_opp, s_same, h
+        landing[end] = xe[0] + sign * half * math.sin(phi)
+    # end B lands on the opposite edge, end A (the one that hit) on the same edge
+    return landing["impact_B"], landing["impact_A"], _h_max(x_plus, params["g"])
 
 
 def fig4_sweep(params, thetas, vx, vy, w):
@@ -176,3 +177,99 @@ def passive_run(params, perturbation, max_steps, upright_limit_deg, dt=0.002):
             break
         survived += 1
     return tr, np.array(postures), survived
+
+
+# --- one function per saved artefact: the config in, a JSON-able dict (and its table) out
+
+
+def _grid(spec) -> np.ndarray:
+    return np.linspace(spec["start"], spec["stop"], spec["num"])
+
+
+def _trajectory(tr) -> dict:
+    """What a figure needs of a simulated trajectory."""
+    return dict(t=tr.t, x=tr.x, events=[(e.name, e.t) for e in tr.events], status=tr.status)
+
+
+def fixed_point_report(cfg) -> tuple[dict, str]:
+    """The running bar's fixed point, closed form against Newton, and its Markdown table."""
+    params = bar_params(cfg, "running_bar")
+    res = fixed_point_analysis(params)
+    rows = [[name, cf, nw, nw - cf] for name, cf, nw in zip(("theta+ [rad]", "dtheta+ [rad/s]", "Ldot+ [m/s]"),
+                                                           res["closed_form"], res["newton"])]
+    text = "## Rod fixed point, running bar at {:.1f} deg, e = {}\n\n".format(math.degrees(params["gamma"]), params["e"])
+    text += markdown_table(["state", "closed form (19)-(21)", "Newton, simulated map", "difference"], rows)
+    text += "\nJ_f (finite differences of the simulated map):\n\n" + markdown_table(["", "theta", "dtheta", "Ldot"], [
+        [lab, *row] for lab, row in zip(("theta", "dtheta", "Ldot"), res["J_fd"])])
+    text += "\n|lambda| = " + ", ".join(f"{abs(v):.6g}" for v in res["eigenvalues"])
+    text += f"; max |J_fd - J_symbolic| = {np.max(np.abs(res['J_fd'] - res['J_sym'])):.2e}\n"
+    text += "\nSimplified 2x2 Jacobian (29): |lambda| = " + ", ".join(f"{abs(v):.6g}" for v in res["eigenvalues_2x2"]) + "\n"
+    return dict(res, params=params), text
+
+
+def fig2_data(cfg) -> dict:
+    """Fig. 2: the trajectory of one hinged movement of the experimental bar."""
+    c = cfg["fig2"]
+    params = bar_params(cfg, "experimental_bar", 0.0)
+    tr = hinged_movement(params, math.radians(c["theta_minus_deg"]), c["vertical_speed"], c["spin"],
+                         value(cfg["fig4"]["horizontal_speed"]), c["collision_time"], c["duration"])
+    return _trajectory(tr)
+
+
+def hmax_peak_deg(data: dict) -> float:
+    """theta- (deg) of the sweep's highest H_max."""
+    return math.degrees(data["theta_minus"][int(np.argmax(data["H_max"]))])
+
+
+def fig4_sensitivity(cfg):
+    """theta- of the H_max peak for each chosen (vertical speed, spin) pair."""
+    c = cfg["fig4"]
+    params = bar_params(cfg, "experimental_bar", 0.0)
+    th = np.radians(np.arange(-80.0, 80.0 + 1e-9, 0.25))
+    vx = value(c["horizontal_speed"])
+    return [(vy, w, math.degrees(hmax_argmax(params, th, vx, vy, w)))
+            for vy in c["sensitivity_vertical_speed"] for w in c["sensitivity_spin"]]
+
+
+def fig4_data(cfg) -> tuple[dict, str]:
+    """Fig. 4: S and H_max along theta-, the H_max peak's sensitivity, and its table."""
+    c = cfg["fig4"]
+    params = bar_params(cfg, "experimental_bar", 0.0)
+    data = fig4_sweep(params, np.radians(_grid(c["theta_minus_deg"])), value(c["horizontal_speed"]),
+                      c["vertical_speed"], c["spin"])
+    sens = fig4_sensitivity(cfg)
+    data = dict(data, hmax_peak_deg=hmax_peak_deg(data),
+                s_opposite_peak_deg=math.degrees(data["theta_minus"][int(np.nanargmax(data["S_opposite"]))]),
+                sensitivity=sens, vertical_speed=c["vertical_speed"], spin=c["spin"])
+    text = ("## Fig. 4: theta- of the H_max peak against the two unpublished inputs\n\n"
+            + markdown_table(["vertical speed before [m/s]", "spin before [rad/s]", "H_max peak at theta- [deg]"],
+                             [list(row) for row in sens]))
+    return data, text
+
+
+def fig6_data(cfg) -> tuple[dict, dict]:
+    """Simulated Fig. 6: the run's summary, and its trajectory for the figure."""
+    c = cfg["fig6"]
+    params = bar_params(cfg, "running_bar")
+    tr, postures, survived = passive_run(params, c["perturbation_theta"], c["max_steps"], c["upright_limit_deg"])
+    summary = dict(survived=survived, postures=postures, status=tr.status, perturbation=c["perturbation_theta"],
+                   events=[(e.name, e.t) for e in tr.events])
+    return summary, _trajectory(tr)
+
+
+def fig7_data(cfg) -> dict:
+    """Fig. 7: mean speed of the fixed point in km/h along the slope angle."""
+    params = bar_params(cfg, "running_bar")
+    gam = _grid(cfg["fig7"]["gamma_deg"])
+    return dict(gamma_deg=gam, speed_kmh=speed_curve(params, gam) * 3.6,
+                speed_at_16_kmh=speed_curve(params, [16.0])[0] * 3.6)
+
+
+def fig8_data(cfg) -> dict:
+    """Fig. 8: max|lambda| along the slope angle."""
+    return eigen_sweep(bar_params(cfg, "running_bar"), _grid(cfg["fig8"]["gamma_deg"]))
+
+
+def fig9_data(cfg) -> dict:
+    """Fig. 9: the fixed point's Jacobian and a_f at the figure's slope."""
+    return fixed_point_analysis(bar_params(cfg, "running_bar", cfg["fig9"]["slope_deg"]))

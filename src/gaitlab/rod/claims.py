@@ -106,6 +106,3 @@ def check_region_point(a_f: float) -> bool:
 
     return all(stability_conditions(0.0, -1.0 / a_f, a_f).values())
 
-
-def hmax_peak_deg(data: dict) -> float:
-    return math.degrees(data["theta_minus"][int(np.argmax(data["H_max"]))])

@@ -1,13 +1,8 @@
-"""Our values for every claim of claims/biped.yaml, from results/biped/analysis.json.
+"""Our values for every claim of claims/biped.yaml, from the analysis (results/biped/analysis.json).
 
-``python -m gaitlab.biped.claims_values --analysis results/biped/analysis.json --out results/biped/claims_values.json``
 (The claims file is not read here: this module only names the claims it computes.)
 """
 from __future__ import annotations
-
-import argparse
-import json
-from pathlib import Path
 
 import numpy as np
 
@@ -130,16 +125,3 @@ def values(r: dict) -> dict:
         f"max difference on the two gaits' pre-impact states: {ck['impact_maps_max_diff']:.1e}")
     return out
 
-
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--analysis", default="results/biped/analysis.json")
-    ap.add_argument("--out", default="results/biped/claims_values.json")
-    a = ap.parse_args(argv)
-    res = json.loads(Path(a.analysis).read_text())
-    Path(a.out).parent.mkdir(parents=True, exist_ok=True)
-    Path(a.out).write_text(json.dumps(values(res), indent=1, sort_keys=True) + "\n")
-
-
-if __name__ == "__main__":
-    main()
