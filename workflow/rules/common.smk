@@ -78,16 +78,15 @@ wildcard_constraints:
 
 
 rule model_config:
-    # the merged config as params: an override that changes it reruns this rule, and
-    # through it only the jobs of that model
+    # the merged config travels as params: an override that changes it reruns this rule and,
+    # through its output, only the jobs of that model.  A shell job, not `run:`, which would
+    # start a second Snakemake that parses the whole workflow again.
     input:
         config="config/{model}.yaml",
         schema="workflow/schemas/{model}.schema.yaml",
     output:
         "results/{model}/config.yaml",
     params:
-        section=lambda w: config[w.model],
-    run:
-        from gaitlab.core.io import write_text
-
-        write_text(output[0], yaml.safe_dump({wildcards.model: params.section}, sort_keys=False, width=120))
+        text=lambda w: yaml.safe_dump({w.model: config[w.model]}, sort_keys=False, width=120),
+    shell:
+        "printf '%s' {params.text:q} > {output}.tmp && mv {output}.tmp {output}"
