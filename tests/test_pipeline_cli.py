@@ -3,7 +3,6 @@ import subprocess
 import sys
 
 import yaml
-
 from conftest import clean_copy, snakemake
 
 ROD = ["--config", "config/rod.yaml", "--schema", "workflow/schemas/rod.schema.yaml"]

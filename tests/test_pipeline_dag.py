@@ -19,8 +19,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-
 from conftest import clean_copy
+
 from gaitlab.core import claims
 
 MODELS = ["rod", "biped", "hopper"]

@@ -1,8 +1,6 @@
 """Our value for every claim of claims/rod.yaml, from the pipeline's results."""
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import sympy as sp
 
