@@ -131,11 +131,16 @@ def test_hopper_fixed_points_return_to_themselves(built):
 
 
 def test_fmus_agree_with_the_python_reference(built):
+    """Each importer's event times and post-event states within the stated tolerances of the
+    Python reference (fmi-sim, an optional importer, only where it ran)."""
     for m in MODELS:
         for kind in ("crosscheck", "fmisim"):
             data = _json(built, f"results/fmu/{m}_{kind}.json")
+            if kind == "fmisim" and not data.get("comparisons"):
+                continue
             assert data["passed"] and data["comparisons"], (m, kind)
             for c in data["comparisons"]:
+                assert c["n_compared"] > 0, (m, kind, c)
                 assert c["max_dt"] <= c["time_tol"] and c["max_dx"] <= c["state_tol"], (m, kind, c)
 
 
