@@ -15,13 +15,29 @@ from scipy.integrate import solve_ivp
 
 from .hybrid import HybridModel
 from .numeric import NumericModel
+from .status import Status
 
-#: simulation outcomes
-OK = "ok"  # reached t_end
-MAX_EVENTS = "max_events"  # stopped after the requested number of events
-TERMINAL = "terminal"  # a terminal event (a fall) fired
-NO_EVENT = "no_event"  # no event within max_interval of the last one
-INVALID_RESET = "invalid_reset"  # a reset left an active indicator <= 0
+#: simulation outcomes (the names kept for the modules that import them from here)
+OK, MAX_EVENTS, TERMINAL = Status.OK, Status.MAX_EVENTS, Status.TERMINAL
+NO_EVENT, INVALID_RESET = Status.NO_EVENT, Status.INVALID_RESET
+
+#: the defaults of both engines (this simulator and :class:`gaitlab.fmi.capi.CModel`).
+#: No end time: a return map stops on events (max_events) or on a fall (max_interval),
+#: and a default horizon would silently truncate long runs.  rtol = 1e-11, atol = 1e-12:
+#: the reference's accuracy, at which the two engines agree to <= 1e-9 s in event times
+#: and <= 1e-8 in states (tests/test_engines.py); the C solver's former 1e-10 was looser
+#: than the cross-check it is held to.
+DEFAULTS = {"t_end": np.inf, "rtol": 1e-11, "atol": 1e-12}
+
+
+def check_stop(t_end: float, max_events: int | None, max_interval: float | None) -> None:
+    """A run needs a finite end: ``t_end``, ``max_events`` or ``max_interval`` (checked before any work)."""
+    if not np.isfinite(t_end) and max_events is None and max_interval is None:
+        raise ValueError("simulate needs a finite t_end, max_events or max_interval")
+    if max_events is not None and (int(max_events) != max_events or max_events < 0):
+        raise ValueError(f"max_events = {max_events!r} must be an integer >= 0")
+    if max_interval is not None and not max_interval > 0:
+        raise ValueError(f"max_interval = {max_interval!r} must be > 0")
 
 
 @dataclass
@@ -45,7 +61,7 @@ class Trajectory:
     x: np.ndarray  # shape (len(t), n_states)
     mode: np.ndarray
     events: list[EventRecord]
-    status: str
+    status: Status
     x_final: np.ndarray
     d_final: np.ndarray
     mode_final: int
@@ -53,13 +69,27 @@ class Trajectory:
     n_rhs: int = 0
     message: str = ""
     d: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))  # d along t
+    stats: dict = field(default_factory=dict)  # engine-specific counters (the C solver's steps, rejections)
 
     def event_times(self, name: str | None = None) -> np.ndarray:
         return np.array([e.t for e in self.events if name is None or e.name == name])
 
+    def event_indices(self) -> np.ndarray:
+        return np.array([e.index for e in self.events], dtype=int)
+
+    def event_states(self, which: str = "x_plus", name: str | None = None) -> np.ndarray:
+        """The events' ``x_minus``, ``x_plus``, ``d_minus`` or ``d_plus`` stacked, one row per event."""
+        if which not in ("x_minus", "x_plus", "d_minus", "d_plus"):
+            raise ValueError(f"which = {which!r} is not one of x_minus, x_plus, d_minus, d_plus")
+        rows = [getattr(e, which) for e in self.events if name is None or e.name == name]
+        width = len(self.x_final) if which.startswith("x") else len(self.d_final)
+        return np.array(rows).reshape(len(rows), width)
+
 
 class Simulator:
     """Reusable simulator: lambdifies the model once."""
+
+    engine = "python"
 
     def __init__(self, model: HybridModel, numeric: NumericModel | None = None):
         self.model = model
@@ -72,11 +102,11 @@ class Simulator:
         d0: Sequence[float] | None = None,
         mode0: int | None = None,
         t0: float = 0.0,
-        t_end: float = np.inf,
+        t_end: float = DEFAULTS["t_end"],
         max_events: int | None = None,
         max_interval: float | None = None,
-        rtol: float = 1e-11,
-        atol: float = 1e-12,
+        rtol: float = DEFAULTS["rtol"],
+        atol: float = DEFAULTS["atol"],
         dt_out: float | None = None,
         count_guarded: bool = False,
         max_step: float | None = None,
@@ -97,8 +127,7 @@ class Simulator:
         x = np.asarray(x0, dtype=float).copy()
         d = np.asarray([v.start for v in model.discretes] if d0 is None else d0, dtype=float).copy()
         mode = model.start_mode if mode0 is None else int(mode0)
-        if not np.isfinite(t_end) and max_events is None and max_interval is None:
-            raise ValueError("simulate needs a finite t_end, max_events or max_interval")
+        check_stop(t_end, max_events, max_interval)
         ts, xs, ms, ds = [np.array([t0])], [x[None, :]], [np.array([mode])], [d[None, :]]
         events: list[EventRecord] = []
         tt = t0
@@ -124,7 +153,7 @@ class Simulator:
             )
             n_rhs += sol.nfev
             if sol.status == -1:
-                status, message = "solver_failed", sol.message
+                status, message = Status.SOLVER_FAILED, sol.message
                 break
             hit = None
             if sol.status == 1:

@@ -1,0 +1,36 @@
+"""Choose the simulation engine by name: ``engine(model, "python" | "c")``.
+
+Both engines have the same ``simulate`` signature, defaults and result
+(:class:`~gaitlab.core.simulate.Trajectory`): the Python reference
+(:class:`~gaitlab.core.simulate.Simulator`, scipy's DOP853) and the generated C
+behind the FMUs (:class:`gaitlab.fmi.capi.CModel`, compiled on first use).  One
+instance per model and engine is kept: lambdifying or compiling a model is the
+expensive part, not the runs.
+"""
+from __future__ import annotations
+
+from .hybrid import HybridModel
+from .simulate import Simulator
+
+ENGINES = ("python", "c")
+_CACHE: dict = {}
+
+
+def check_engine(name: str) -> str:
+    if name not in ENGINES:
+        raise ValueError(f"engine = {name!r} is not one of {list(ENGINES)}")
+    return name
+
+
+def engine(model: HybridModel, name: str = "python"):
+    """The (cached) engine ``name`` for ``model``; the cache holds the model, so its id stays unique."""
+    check_engine(name)
+    key = (id(model), name)
+    if key not in _CACHE:
+        if name == "python":
+            eng = Simulator(model)
+        else:
+            from ..fmi.capi import CModel  # noqa: PLC0415 (the C toolchain is needed only for this engine)
+            eng = CModel(model)
+        _CACHE[key] = (model, eng)
+    return _CACHE[key][1]
