@@ -12,10 +12,15 @@ impact map with relabelling.  Its Jacobian is computed
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from ..core import fd, solve
+from ..core.section import ReturnMap, Section
 from .fast import Biped, _compiled
+from .model import build_model
 
 RTOL, ATOL = 1e-12, 1e-12
 
@@ -42,16 +47,7 @@ def return_map(biped: Biped, y) -> np.ndarray:
 
 def jacobian_fd(biped: Biped, y, h: float = 2e-4) -> np.ndarray:
     """Central differences at h and h/2, Richardson-extrapolated (error O(h^4))."""
-    y = np.asarray(y, float)
-
-    def central(hh):
-        J = np.empty((3, 3))
-        for j in range(3):
-            e = np.zeros(3); e[j] = hh
-            J[:, j] = (return_map(biped, y + e) - return_map(biped, y - e)) / (2 * hh)
-        return J
-    J1, J2 = central(h), central(h / 2)
-    return (4 * J2 - J1) / 3
+    return fd.richardson(lambda yy: return_map(biped, yy), y, h)
 
 
 def jacobian_variational(biped: Biped, y) -> tuple[np.ndarray, dict]:
@@ -109,18 +105,11 @@ def n_step_map(biped: Biped, y, n: int) -> np.ndarray:
 
 
 def periodic_orbit(biped: Biped, y0, n: int = 1, tol: float = 1e-11, max_iter: int = 20) -> tuple[np.ndarray, float]:
-    """Newton on P^n(y) - y with a finite-difference Jacobian."""
-    y = np.asarray(y0, float)
-    for _ in range(max_iter):
-        r = n_step_map(biped, y, n) - y
-        if np.max(np.abs(r)) < tol:
-            break
-        J = np.empty((3, 3))
-        for j in range(3):
-            e = np.zeros(3); e[j] = 1e-7
-            J[:, j] = (n_step_map(biped, y + e, n) - y - e - r) / 1e-7
-        y = y - np.linalg.solve(J, r)
-    return y, float(np.max(np.abs(n_step_map(biped, y, n) - y)))
+    """Newton (full steps, forward-difference Jacobian) on P^n(y) - y; raises
+    :class:`~gaitlab.core.solve.NotConverged` if max|P^n(y) - y| stays above ``tol``."""
+    res = solve.fixed_point(lambda y: n_step_map(biped, y, n), y0, tol, max_iter, line_search=False,
+                            what=f"Newton on P^{n} of the biped")
+    return res.x, res.residual
 
 
 def jacobian_n_step(biped: Biped, y, n: int) -> np.ndarray:
@@ -131,3 +120,24 @@ def jacobian_n_step(biped: Biped, y, n: int) -> np.ndarray:
         J = Jk @ J
         y = read(info["x_plus"])
     return J
+
+
+#: the biped's HybridModel, built once (the engines are cached per model instance)
+core_model = lru_cache(maxsize=1)(build_model)
+
+
+def section(psi: float) -> Section:
+    """The heel-strike section of the HybridModel: y = (q1, dq1, dq2) just after a strike."""
+    def start(y, _p):
+        return embed(y, psi), None, None
+
+    def read_out(ev, _p):
+        return read(ev.x_plus)
+    return Section(events=("heel_strike",), coords=("q1", "dq1", "dq2"), embed=start, read=read_out)
+
+
+def core_map(biped: Biped, engine: str = "python", rtol: float = RTOL, atol: float = ATOL) -> ReturnMap:
+    """The return map P of :func:`return_map`, run on the HybridModel by ``engine`` ("python" or "c")."""
+    model = core_model()
+    p = model.parameter_vector(dict(zip(("m", "mH", "a", "b", "g", "psi"), biped.p)))
+    return ReturnMap(model, section(biped.psi), p, engine, rtol=rtol, atol=atol)

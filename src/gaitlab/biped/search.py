@@ -25,6 +25,8 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import minimize
 
+from ..core import solve
+from ..core.status import Status
 from .fast import Biped
 from .gaitrel import Gait, Relations
 
@@ -43,8 +45,12 @@ class SearchResult:
     objective_calls: int
     n_rhs: int
     gait: dict | None = None
-    message: str = ""
+    message: str = ""  # the status (gaitlab.core.status.Status) first, then any detail
     history: list = field(default_factory=list)
+
+    @property
+    def status(self) -> Status:
+        return Status(self.message.split(":")[0]) if self.message.split(":")[0] in set(Status) else Status.NOT_CONVERGED
 
 
 class Problem1:
@@ -139,58 +145,21 @@ def nelder_mead(problem, z0, fatol: float = 1e-10, xatol: float = 1e-4, maxiter:
 
 def newton(problem, z0, tol: float = 1e-10, max_iter: int = 30, rel_step: float = 1e-7,
            broyden: bool = True) -> SearchResult:
-    """Newton's method on the residuals with a forward-difference Jacobian.
+    """Newton's method on the residuals with a forward-difference Jacobian (the shared
+    :func:`gaitlab.core.solve.newton`).
 
     With ``broyden`` the Jacobian is computed once by differences and then
     updated by Broyden's rank-one formula (one residual call per iteration);
     it is recomputed by differences whenever a step fails to reduce |r|.
-    Steps are halved (backtracking) until |r| decreases.
+    Steps are halved (backtracking) until |r| decreases; along a fresh Jacobian
+    down to 1e-4, after which the search ends STALLED (``message``).
     """
     n0, c0 = problem.n_rhs, problem.calls
-    z = np.asarray(z0, float)
-    r = problem.residual(z)
-    hist = [float(np.max(np.abs(r)))]
-    it = 0
-    J = None
-    ok = bool(np.all(np.isfinite(r)) and np.max(np.abs(r)) <= tol)
-    while not ok and it < max_iter and np.all(np.isfinite(r)):
-        it += 1
-        if J is None:
-            J = np.empty((len(r), len(z)))
-            for j in range(len(z)):
-                h = rel_step * max(1.0, abs(z[j]))
-                zj = z.copy(); zj[j] += h
-                J[:, j] = (problem.residual(zj) - r) / h
-        step = np.linalg.solve(J, -r)
-        lam, accepted = 1.0, False
-        while lam > 1e-4:
-            zn = z + lam * step
-            rn = problem.residual(zn)
-            if np.all(np.isfinite(rn)) and np.max(np.abs(rn)) < np.max(np.abs(r)):
-                accepted = True
-                break
-            lam /= 2
-            if broyden and lam < 0.5:
-                break  # a poor secant model: refresh the Jacobian instead of backtracking further
-        if not accepted:
-            if broyden and J is not None and lam >= 0.25:
-                J = None  # retry with a fresh finite-difference Jacobian
-                continue
-            z, r = zn, rn
-            hist.append(float(np.max(np.abs(r))))
-            break
-        dz, dr = zn - z, rn - r
-        z, r = zn, rn
-        if broyden:
-            J = J + np.outer(dr - J @ dz, dz) / (dz @ dz)
-        else:
-            J = None
-        hist.append(float(np.max(np.abs(r))))
-        ok = bool(np.all(np.isfinite(r)) and np.max(np.abs(r)) <= tol)
-    res = _result("newton-broyden" if broyden else "newton", problem, z, r, it, problem.calls - c0,
-                  problem.n_rhs - n0, ok, "converged" if ok else "not converged")
-    res.history = hist
-    return res
+    res = solve.newton(problem.residual, z0, tol, max_iter, fd_step=rel_step, broyden=broyden)
+    out = _result(res.method, problem, res.x, res.fx, res.iterations, problem.calls - c0,
+                  problem.n_rhs - n0, res.success, str(res.status))
+    out.history = res.history
+    return out
 
 
 def _result(method, problem, z, r, it, calls, nrhs, ok, msg) -> SearchResult:
@@ -209,9 +178,28 @@ def _result(method, problem, z, r, it, calls, nrhs, ok, msg) -> SearchResult:
                         n_rhs=nrhs, gait=gait, message=msg)
 
 
-def default_search(p, a0=0.20, b0=-1.0, selector=2, tol=1e-10) -> SearchResult:
-    """Our default: Newton on Problem 1's residuals."""
-    return newton(Problem1(p, selector), [a0, b0], tol=tol)
+#: the default search's methods, in order: Newton-Broyden with proper backtracking, then
+#: Levenberg-Marquardt (a damped step where the Newton direction misleads), then the
+#: thesis' Nelder-Mead (derivative-free, polished by Newton to the tolerance)
+DEFAULT_CHAIN = solve.DEFAULT_CHAIN
+
+
+def default_search(p, a0=0.20, b0=-1.0, selector=2, tol=1e-10, chain=DEFAULT_CHAIN) -> SearchResult:
+    """Our default: the solver chain on Problem 1's residuals; ``method`` names the path that found
+    the gait ("newton-broyden", "levenberg-marquardt", "nelder-mead+newton", ...).  If none does,
+    ``success`` is False and ``message`` starts with "no_gait_found", with the best residual."""
+    problem = Problem1(p, selector)
+    n0, c0 = problem.n_rhs, problem.calls
+    res = solve.solve(problem.residual, [a0, b0], tol, chain)
+    if res.success:
+        msg = str(res.status)
+    else:
+        tried = ", ".join(f"{a.method}: {a.status} ({a.residual:.1e})" for a in res.attempts)
+        msg = f"{Status.NO_GAIT}: best residual {res.residual:.3e} (tolerance {tol:.0e}); {tried}"
+    out = _result(res.method, problem, res.x, res.fx, res.iterations, problem.calls - c0,
+                  problem.n_rhs - n0, res.success, msg)
+    out.history = res.history
+    return out
 
 
 def main(argv=None):

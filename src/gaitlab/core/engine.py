@@ -13,6 +13,8 @@ from .hybrid import HybridModel
 from .simulate import Simulator
 
 ENGINES = ("python", "c")
+#: (id(model), name) -> (model, engine); holding the model keeps its id unique.  Models are
+#: built once per process (each model module caches build_model), so this stays small.
 _CACHE: dict = {}
 
 
@@ -23,7 +25,7 @@ def check_engine(name: str) -> str:
 
 
 def engine(model: HybridModel, name: str = "python"):
-    """The (cached) engine ``name`` for ``model``; the cache holds the model, so its id stays unique."""
+    """The (cached) engine ``name`` for ``model``."""
     check_engine(name)
     key = (id(model), name)
     if key not in _CACHE:

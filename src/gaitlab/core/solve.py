@@ -39,6 +39,7 @@ class SolveResult:
     iterations: int
     calls: int  # evaluations of F, finite-difference columns included
     history: list[float] = field(default_factory=list)  # residual after each accepted step
+    fx: np.ndarray | None = None  # F(x)
     attempts: list["SolveResult"] = field(default_factory=list)  # the failed methods before this one
 
     @property
@@ -152,7 +153,7 @@ def newton(F: Residual, x0: Sequence[float], tol: float = 1e-10, max_iter: int =
         elif hist[-1] <= tol or (step_tol is not None and np.max(np.abs(dx)) < step_tol):
             status = Status.CONVERGED
     method = "newton-broyden" if broyden else "newton"
-    res = SolveResult(x, _norm(r), status, method, it, Fc.calls, hist)
+    res = SolveResult(x, _norm(r), status, method, it, Fc.calls, hist, r)
     return _finish(res, raise_on_failure, what, tol)
 
 
@@ -200,7 +201,7 @@ def levenberg_marquardt(F: Residual, x0: Sequence[float], tol: float = 1e-10, ma
             mu *= 4
             if mu > 1e16:
                 status = Status.STALLED
-    res = SolveResult(x, _norm(r), status, "levenberg-marquardt", it, Fc.calls, hist)
+    res = SolveResult(x, _norm(r), status, "levenberg-marquardt", it, Fc.calls, hist, r)
     return _finish(res, raise_on_failure, what, tol)
 
 
@@ -221,9 +222,10 @@ def nelder_mead(F: Residual, x0: Sequence[float], tol: float = 1e-10, max_iter: 
     res = minimize(objective, np.asarray(x0, dtype=float), method="Nelder-Mead",
                    options=dict(fatol=fatol, xatol=xatol, maxiter=max_iter, maxfev=10 * max_iter))
     x = np.asarray(res.x, dtype=float)
-    rn = _norm(Fc(x))
+    fx = Fc(x)
+    rn = _norm(fx)
     status = Status.CONVERGED if rn <= tol else (Status.NON_FINITE if not math.isfinite(rn) else Status.NOT_CONVERGED)
-    out = SolveResult(x, rn, status, "nelder-mead", int(res.nit), Fc.calls, [rn])
+    out = SolveResult(x, rn, status, "nelder-mead", int(res.nit), Fc.calls, [rn], fx)
     return _finish(out, raise_on_failure, what, tol)
 
 
@@ -258,15 +260,15 @@ def solve(F: Residual, x0: Sequence[float], tol: float = 1e-10, chain: Sequence[
             pol = newton(F, res.x, tol)
             calls += pol.calls
             if pol.success:
-                res = SolveResult(pol.x, pol.residual, pol.status, "nelder-mead+newton",
-                                  res.iterations + pol.iterations, res.calls + pol.calls, res.history + pol.history)
+                res = SolveResult(pol.x, pol.residual, pol.status, "nelder-mead+newton", res.iterations + pol.iterations,
+                                  res.calls + pol.calls, res.history + pol.history, pol.fx)
         if res.success:
             res.calls, res.attempts = calls, attempts
             return res
         attempts.append(res)
     best = min(attempts, key=lambda a: a.residual)
     out = SolveResult(best.x, best.residual, attempts[-1].status, "+".join(chain), sum(a.iterations for a in attempts),
-                      calls, best.history, attempts)
+                      calls, best.history, best.fx, attempts)
     return _finish(out, raise_on_failure, what, tol)
 
 

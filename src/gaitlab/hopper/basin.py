@@ -30,6 +30,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import solve_discrete_lyapunov
 
+from ..core import fd
+from ..core.status import DESCRIPTION, Status
 from . import gaits as G
 from . import model as H
 from .maps import Plant
@@ -40,26 +42,26 @@ LINEAR_COORDS = ["th1", "dth1", "th2", "dx"]
 FULL_COORDS = ["th1", "dth1", "th2", "dd"]
 
 
-#: what each status of a non-converging start means
+#: what each status of a non-converging start means (keys: :class:`~gaitlab.core.status.Status`)
 STATUS_TEXT = {
-    "terminal": "falls (|th1| past 60 deg)",
-    "fall": "falls (|th1| past 60 deg)",
-    "invalid_start": "the start is not a valid lift-off state",
-    "irregular_hop": "a hop without the apex, touch-down, bottom, lift-off sequence",
-    "invalid_reset": "impossible hop (an event indicator <= 0 right after a reset: lift-off without upward speed, "
-                     "or the toe below the ground at the apex)",
-    "no_event": "no touch-down or lift-off within 2 s",
-    "solver_failed": "integrator failure",
-    "stance_invalid": "the approximate stance (9) is undefined (d'_td >= 0)",
-    "diverging": "Lyapunov level above growth x V0",
-    "no_contraction": "no contraction to q V0 within the horizon",
+    Status.TERMINAL: "falls (|th1| past 60 deg)",
+    Status.FALL: "falls (|th1| past 60 deg)",
+    Status.INVALID_START: "the start is not a valid lift-off state",
+    Status.IRREGULAR_HOP: "a hop without the apex, touch-down, bottom, lift-off sequence",
+    Status.INVALID_RESET: "impossible hop (an event indicator <= 0 right after a reset: lift-off without upward speed, "
+                          "or the toe below the ground at the apex)",
+    Status.NO_EVENT: "no touch-down or lift-off within 2 s",
+    Status.SOLVER_FAILED: "integrator failure",
+    Status.STANCE_INVALID: "the approximate stance (9) is undefined (d'_td >= 0)",
+    Status.DIVERGING: "Lyapunov level above growth x V0, or the state no longer finite",
+    Status.NO_CONTRACTION: "no contraction to q V0 within the horizon",
 }
 
 
 def describe(status: str | None) -> str:
     if status is None:
         return "none"
-    return STATUS_TEXT.get(status, status)
+    return STATUS_TEXT.get(status, DESCRIPTION.get(status, status))
 
 
 def section_scales(pl: Plant, dd0: float) -> np.ndarray:
@@ -119,14 +121,14 @@ def converges(m, x_star, dx, lyap: Lyapunov, q: float, hops: int, growth: float)
     ratio = 1.0
     for k in range(1, hops + 1):
         status, s = m.step(s)
-        if status != "ok":
+        if status != Status.OK:
             return dict(converged=False, status=status, hops=k, ratio=None)
         ratio = lyap(m.section(s) - x_star) / V0
         if not np.isfinite(ratio) or ratio > growth:
-            return dict(converged=False, status="diverging", hops=k, ratio=ratio if np.isfinite(ratio) else None)
+            return dict(converged=False, status=Status.DIVERGING, hops=k, ratio=ratio if np.isfinite(ratio) else None)
         if ratio <= q:
-            return dict(converged=True, status="contracted", hops=k, ratio=ratio)
-    return dict(converged=False, status="no_contraction", hops=hops, ratio=ratio)
+            return dict(converged=True, status=Status.CONTRACTED, hops=k, ratio=ratio)
+    return dict(converged=False, status=Status.NO_CONTRACTION, hops=hops, ratio=ratio)
 
 
 def bisect_radius(test, r_min: float, r_max: float, steps: int) -> dict:
@@ -157,7 +159,7 @@ def bisect_radius(test, r_min: float, r_max: float, steps: int) -> dict:
 
 
 class PointMap:
-    """A map whose state is its section point: ``f(x) -> (status, x_next)``, status 'ok' or a failure."""
+    """A map whose state is its section point: ``f(x) -> (status, x_next)``, status OK or a failure."""
 
     def __init__(self, f):
         self.f = f
@@ -178,12 +180,12 @@ def linear_map(pl, Ks, Kf, cf, cs, vertical, sigma_s=1.0) -> PointMap:
         try:
             nxt = G.hop_map(pl, x, Ks, Kf, cf, cs, vertical, sigma_s)
         except ValueError:
-            return "stance_invalid", x
+            return Status.STANCE_INVALID, x
         if not np.all(np.isfinite(nxt)):
-            return "diverged", x
+            return Status.DIVERGING, x  # was "diverged", a status STATUS_TEXT did not know
         if abs(nxt[0]) > FALL_ANGLE:
-            return "fall", nxt
-        return "ok", nxt
+            return Status.FALL, nxt
+        return Status.OK, nxt
     return PointMap(step)
 
 
@@ -202,22 +204,22 @@ class FullReturnMap:
         try:
             x0, d0 = self.fh.start_at_liftoff(z)
         except (ValueError, RuntimeError, FloatingPointError) as exc:
-            return ("invalid_start", str(exc))
+            return (Status.INVALID_START, str(exc))
         return (x0, d0, H.FLIGHT_UP, 0.0, np.asarray(z, float))
 
     def step(self, s):
         if isinstance(s[0], str):  # start() failed
-            return "invalid_start", s
+            return Status.INVALID_START, s
         x, d, mode, t, _ = s
         fh = self.fh
-        tr = fh.sim.simulate(x, fh.p, d0=d, mode0=mode, t0=t, max_events=4, max_interval=2.0, **self.tol)
-        if tr.status != "max_events":
+        tr = fh.engine.simulate(x, fh.p, d0=d, mode0=mode, t0=t, max_events=4, max_interval=2.0, **self.tol)
+        if tr.status != Status.MAX_EVENTS:
             return tr.status, s
         if tr.events[-1].name != "liftoff":
-            return "irregular_hop", s
+            return Status.IRREGULAR_HOP, s
         xm = tr.events[-1].x_minus
         z = np.array([xm[fh.names.index(k)] for k in FULL_COORDS])
-        return "ok", (tr.x_final, tr.d_final, tr.mode_final, tr.t_final, z)
+        return Status.OK, (tr.x_final, tr.d_final, tr.mode_final, tr.t_final, z)
 
     def section(self, s):
         return s[4]
@@ -226,14 +228,13 @@ class FullReturnMap:
 def jacobian(m, x, h: float = 1e-6) -> np.ndarray:
     """Central finite differences of one step of the map ``m`` at x."""
     x = np.asarray(x, float)
-    cols = []
-    for e in np.eye(len(x)) * h:
-        sp, xp = m.step(m.start(x + e))
-        sm, xm = m.step(m.start(x - e))
-        if sp != "ok" or sm != "ok":
-            raise RuntimeError(f"the map fails next to its fixed point {list(x)}: {sp}, {sm}")
-        cols.append((m.section(xp) - m.section(xm)) / (2 * h))
-    return np.column_stack(cols)
+
+    def one_step(xx):
+        st, s = m.step(m.start(xx))
+        if st != Status.OK:
+            raise RuntimeError(f"the map fails next to its fixed point {list(x)}: {st}")
+        return m.section(s)
+    return fd.central(one_step, x, h)
 
 
 def sweep(m, x_star, J, scale, coords, opts: dict) -> dict:

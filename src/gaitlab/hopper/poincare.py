@@ -11,6 +11,9 @@ from functools import cached_property
 
 import numpy as np
 
+from ..core import solve
+from ..core.engine import engine as get_engine
+from ..core.section import ReturnMap, Section
 from ..core.simulate import Simulator
 from . import model as H
 
@@ -20,13 +23,26 @@ SECTION_Z = ["th1", "dth1", "th2", "dd"]
 class FullHopper:
     """The closed-loop model at one parameter set, with its lift-off return map."""
 
-    def __init__(self, params: dict | None = None):
+    def __init__(self, params: dict | None = None, engine: str = "python"):
         self.model = H.build_model()
-        self.sim = _simulator()
+        self.sim = _simulator()  # the Python reference: its lambdified resets embed the section
         self.params = dict(params or {})
         self.p = np.array(self.model.parameter_vector(self.params))
         self.names = [s.name for s in self.model.states]
         self.dnames = [s.name for s in self.model.discretes]
+        self.engine = get_engine(self.model, engine)  # runs the hops
+        self.map = ReturnMap(self.model, self.section(), self.p, engine)
+
+    def section(self) -> Section:
+        """Lift-off: z embedded by the model's own lift-off reset, read from the next lift-off's x_minus."""
+        def embed(z, _p):
+            x0, d0 = self.start_at_liftoff(z)
+            return x0, d0, H.FLIGHT_UP
+
+        def read(ev, _p):
+            return np.array([ev.x_minus[self.names.index(k)] for k in SECTION_Z])
+        return Section(events=("liftoff",), coords=tuple(SECTION_Z), embed=embed, read=read, events_per_return=4,
+                       max_interval=2.0)
 
     @cached_property
     def _i_liftoff(self):
@@ -88,10 +104,12 @@ class FullHopper:
         return np.array([xm[self.names.index(k)] for k in ("th1", "dth1", "th2", "dx", "dy")])
 
     def simulate_hops(self, z, hops: int, dt_out: float | None = None, **tol):
-        """``hops`` hops from just before a lift-off at z; ``tol``: rtol/atol of the integrator."""
+        """``hops`` hops from just before a lift-off at z; ``tol``: rtol/atol of the integrator
+        (``dt_out``, a sampled trajectory, needs the Python engine)."""
         x0, d0 = self.start_at_liftoff(z)
-        return self.sim.simulate(x0, self.p, d0=d0, mode0=H.FLIGHT_UP, max_events=4 * hops,
-                                 max_interval=2.0, dt_out=dt_out, **tol)
+        kw = dict(tol) if dt_out is None else dict(tol, dt_out=dt_out)
+        eng = self.engine if dt_out is None else self.sim
+        return eng.simulate(x0, self.p, d0=d0, mode0=H.FLIGHT_UP, max_events=4 * hops, max_interval=2.0, **kw)
 
     def section_points(self, traj) -> np.ndarray:
         """z at every lift-off of a trajectory."""
@@ -103,32 +121,18 @@ class FullHopper:
         return np.array(pts)
 
     def return_map(self, z) -> np.ndarray:
-        tr = self.simulate_hops(z, 1)
-        pts = self.section_points(tr)
-        if tr.status != "max_events" or len(pts) != 1:
-            raise RuntimeError(f"no next lift-off from z = {list(z)}: status {tr.status} {tr.message}")
-        return pts[0]
+        return self.map(z)
 
     def fixed_point(self, z0, tol: float = 1e-10, max_iter: int = 20, h: float = 1e-6):
-        """Newton on the simulated return map; returns (z*, Jacobian at z*)."""
-        z = np.asarray(z0, float)
-        for _ in range(max_iter):
-            Pz = self.return_map(z)
-            J = self.jacobian(z, h, Pz)
-            step = np.linalg.solve(J - np.eye(len(z)), -(Pz - z))
-            z = z + step
-            if np.max(np.abs(step)) < tol:
-                break
-        return z, self.jacobian(z, h)
+        """Newton (full steps, until a step is below ``tol``) on the simulated return map;
+        returns (z*, Jacobian at z*), raises :class:`~gaitlab.core.solve.NotConverged` otherwise."""
+        res = solve.fixed_point(self.return_map, z0, 0.0, max_iter, jacobian=lambda z: self.jacobian(z, h),
+                                line_search=False, step_tol=tol, what="Newton on the hopper's lift-off map")
+        return res.x, self.jacobian(res.x, h)
 
-    def jacobian(self, z, h: float = 1e-6, Pz=None) -> np.ndarray:
+    def jacobian(self, z, h: float = 1e-6) -> np.ndarray:
         """Central finite differences of the return map."""
-        z = np.asarray(z, float)
-        cols = []
-        for i in range(len(z)):
-            e = np.zeros(len(z)); e[i] = h
-            cols.append((self.return_map(z + e) - self.return_map(z - e)) / (2 * h))
-        return np.column_stack(cols)
+        return self.map.jacobian(z, h)
 
 
 _SIM = None

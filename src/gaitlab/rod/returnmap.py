@@ -16,7 +16,9 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
-from ..core.simulate import Simulator
+from ..core import solve
+from ..core.engine import engine
+from ..core.section import ReturnMap, Section
 from . import model as rm
 from .fixed_point import Ldot_p, dtheta_p, full_state, post_collision_velocity, tau, theta_p
 from .model import gamma, l
@@ -30,27 +32,43 @@ class StepResult:
     n_rhs: int
 
 
-class SimulatedMap:
-    """f(x+_k) by simulating the full hybrid rod from a collision of end A."""
+#: one model for every map (its lambdified functions are the expensive part)
+_model = lru_cache(maxsize=1)(rm.build_model)
 
-    def __init__(self, params: dict[str, float], rtol: float = 1e-12, atol: float = 1e-13):
-        self.model = rm.build_model()
-        self.sim = Simulator(self.model)
+
+def section(params: dict[str, float]) -> Section:
+    """The rod's section: just after a collision of end A at the origin, y = x+ = [theta+, dtheta+, Ldot+];
+    the next collision of either end closes the return (read in the paper's frame of the striking end)."""
+    model = _model()
+    num = engine(model, "python").num  # the read-out is a function of the state, whichever engine ran
+    names = [o.name for o in model.outputs]
+    params = dict(params)
+
+    def embed(y, _p):
+        return full_state(*y, params), None, None
+
+    def read(ev, p):
+        out = dict(zip(names, num.outputs(ev.t, ev.x_plus, ev.d_plus, p)))
+        return np.array([out["theta_contact"], ev.x_plus[5], out["Ldot"]])
+    return Section(events=("impact_A", "impact_B"), coords=("theta+", "dtheta+", "Ldot+"), embed=embed, read=read,
+                   max_interval=20.0)
+
+
+class SimulatedMap:
+    """f(x+_k) by simulating the full hybrid rod from a collision of end A (``engine``: "python" or "c")."""
+
+    def __init__(self, params: dict[str, float], rtol: float = 1e-12, atol: float = 1e-13, engine: str = "python"):
+        self.model = _model()
         self.params = dict(params)
         self.p = self.model.parameter_vector(self.params)
-        self.rtol, self.atol = rtol, atol
-        self.n_rhs = 0
-        self._out = [o.name for o in self.model.outputs]
+        self.map = ReturnMap(self.model, section(self.params), self.p, engine, rtol=rtol, atol=atol)
+
+    @property
+    def n_rhs(self) -> int:
+        return self.map.n_rhs
 
     def step(self, xk) -> StepResult:
-        state = full_state(*xk, self.params)
-        traj = self.sim.simulate(state, self.p, max_events=1, max_interval=20.0, rtol=self.rtol, atol=self.atol)
-        self.n_rhs += traj.n_rhs
-        if not traj.events or traj.events[0].name == "fall":
-            raise RuntimeError(f"no collision after x+ = {list(xk)}: status {traj.status}")
-        ev = traj.events[0]
-        out = dict(zip(self._out, self.sim.num.outputs(ev.t, ev.x_plus, ev.d_plus, self.p)))
-        x_next = np.array([out["theta_contact"], ev.x_plus[5], out["Ldot"]])
+        x_next, ev, traj = self.map.step(xk)
         return StepResult(x_next, ev.t, ev.name, traj.n_rhs)
 
     def __call__(self, xk) -> np.ndarray:
@@ -60,27 +78,14 @@ class SimulatedMap:
         """Central finite differences of f at xk, step rel_step * max(|x_i|, scale_i)."""
         xk = np.asarray(xk, dtype=float)
         scale = np.array([1.0, max(abs(xk[1]), 1.0), max(abs(xk[2]), 1e-2)])
-        J = np.zeros((3, 3))
-        for j in range(3):
-            h = rel_step * scale[j]
-            dxv = np.zeros(3)
-            dxv[j] = h
-            J[:, j] = (self(xk + dxv) - self(xk - dxv)) / (2 * h)
-        return J
+        return self.map.jacobian(xk, rel_step * scale)
 
     def newton(self, x0, tol: float = 1e-12, max_iter: int = 30) -> tuple[np.ndarray, int]:
-        """Fixed point of the simulated map by Newton with a finite-difference Jacobian."""
-        xk = np.asarray(x0, dtype=float)
-        for it in range(1, max_iter + 1):
-            r = self(xk) - xk
-            if np.max(np.abs(r)) < tol:
-                return xk, it - 1
-            J = self.jacobian_fd(xk) - np.eye(3)
-            xk = xk - np.linalg.solve(J, r)
-        r = self(xk) - xk
-        if np.max(np.abs(r)) >= tol * 100:
-            raise RuntimeError(f"Newton on the rod's return map did not converge: residual {np.max(np.abs(r)):.3e}")
-        return xk, max_iter
+        """Fixed point of the simulated map by Newton (full steps) with the central-difference
+        Jacobian; raises :class:`~gaitlab.core.solve.NotConverged` above ``tol``."""
+        res = solve.fixed_point(self, x0, tol, max_iter, jacobian=self.jacobian_fd, line_search=False,
+                                what="Newton on the rod's return map")
+        return res.x, res.iterations
 
 
 @lru_cache(maxsize=1)
