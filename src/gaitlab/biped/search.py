@@ -178,6 +178,25 @@ def _result(method, problem, z, r, it, calls, nrhs, ok, msg) -> SearchResult:
                         n_rhs=nrhs, gait=gait, message=msg)
 
 
+#: parameter sets of the search's robustness test and benchmark (our choice; the thesis
+#: searched at Table 1 only): Table 1 with one or two values changed -- heavy and light
+#: hip, long and short legs, the leg's mass towards the hip or the foot, shallow and
+#: steep slopes (psi in degrees).  Keys: m, mH, a, b, psi_deg.
+TABLE1 = {"m": 5.0, "mH": 10.0, "a": 0.5, "b": 0.5, "psi_deg": 3.0}
+GRID = [dict(TABLE1, **change) for change in (
+    {}, {"mH": 2.0}, {"mH": 5.0}, {"mH": 20.0}, {"mH": 30.0}, {"m": 2.0}, {"m": 10.0},
+    {"a": 0.4, "b": 0.4}, {"a": 0.6, "b": 0.6}, {"a": 0.65, "b": 0.65}, {"a": 0.75, "b": 0.75},
+    {"a": 0.3, "b": 0.7}, {"a": 0.7, "b": 0.3}, {"a": 0.35, "b": 0.5}, {"a": 0.5, "b": 0.35},
+    {"psi_deg": 0.5}, {"psi_deg": 1.0}, {"psi_deg": 2.0}, {"psi_deg": 4.0}, {"psi_deg": 5.0},
+    {"mH": 20.0, "psi_deg": 1.0}, {"a": 0.6, "b": 0.6, "psi_deg": 4.5},
+)]
+
+
+def grid_params(row: dict, g: float = 9.81) -> tuple:
+    """(m, mH, a, b, g, psi) of a row of :data:`GRID`."""
+    return (row["m"], row["mH"], row["a"], row["b"], g, math.radians(row["psi_deg"]))
+
+
 #: the default search's methods, in order: Newton-Broyden with proper backtracking, then
 #: Levenberg-Marquardt (a damped step where the Newton direction misleads), then the
 #: thesis' Nelder-Mead (derivative-free, polished by Newton to the tolerance)

@@ -116,6 +116,9 @@ def newton(F: Residual, x0: Sequence[float], tol: float = 1e-10, max_iter: int =
             J = (np.asarray(jacobian(x), dtype=float) if jacobian is not None
                  else fd.forward(Fc, x, fd_step * np.maximum(1.0, np.abs(x)), r))
             fresh = True
+        if not np.all(np.isfinite(J)):
+            status = Status.SINGULAR  # a difference column left the feasible set
+            break
         try:
             step = np.linalg.solve(J, -r)
         except np.linalg.LinAlgError:
