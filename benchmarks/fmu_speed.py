@@ -55,7 +55,7 @@ def bench(name: str, tol: float, min_time: float, horizon: float = 1.0) -> dict[
         lambda: len(sim.simulate(x0, p, d0=d0, t_end=stop, rtol=tol, atol=tol).events), min_time)}
     cm = CModel(model)
     out["C API (gl_simulate)"] = best_time(
-        lambda: len(cm.simulate(x0, p, d0=d0, t_end=stop, max_events=100000, rtol=tol, atol=tol).t), min_time)
+        lambda: len(cm.simulate(x0, p, d0=d0, t_end=stop, max_events=100000, rtol=tol, atol=tol).events), min_time)
     start = {**sc["start"], **sc["parameters"]}
     with tempfile.TemporaryDirectory() as tmp:
         fmu = cached_fmu(model, 2)

@@ -35,7 +35,7 @@ def test_ball_impact_times_match_closed_form_to_1e_9(ball, cball):
     # a heavy ball (m = 3: the mass matrix is not the identity) on a 0.3 rad slope
     p = ball.parameter_vector({"m": 3.0, "alpha": 0.3, "e": 0.7})
     res = cball.simulate([0.0, 0.8, 0.2, 0.5], p, t_end=2.5, max_events=50)
-    bounces = res.t[res.index == ball.event_index("bounce")]
+    bounces = res.event_times("bounce")
     exact = ball_impact_times(0.8, 0.5, 9.81, 0.3, 0.7, len(bounces))
     assert len(bounces) >= 10
     # the clearance of 1e-12 m after each bounce shifts the impacts by < 1e-11 s
@@ -44,23 +44,23 @@ def test_ball_impact_times_match_closed_form_to_1e_9(ball, cball):
 
 def test_guard_terminal_and_mode_switch(ball, cball):
     res = cball.simulate([0.0, 1.0, 0.5, 0.0], t_end=10.0, max_events=100)
-    names = [ball.events[i].name for i in res.index]
+    names = [e.name for e in res.events]
     assert res.status == "terminal" and names[-1] == "rest"
     assert names.count("enter_drag_zone") == 1 and res.mode_final == 1
     # every bounce hit faster than v_rest (the guard), the rest slower
     v_rest = ball.parameter("v_rest").default
-    speeds = -res.x_minus[:, 3]
+    speeds = -res.event_states("x_minus")[:, 3]
     assert np.all(speeds[np.array(names) == "bounce"] > v_rest)
     assert speeds[-1] <= v_rest
     # the discretes count the bounces and record the last one's time (a reset using t)
     assert res.d_final[0] == names.count("bounce")
-    assert res.d_final[1] == pytest.approx(res.t[np.array(names) == "bounce"][-1], abs=0)
+    assert res.d_final[1] == pytest.approx(res.event_times("bounce")[-1], abs=0)
 
 
 def test_frozen_after_terminal_event(ball, cball):
     res = cball.simulate([0.0, 1.0, 0.5, 0.0], t_end=10.0, max_events=100)
     again = cball.simulate(res.x_final, d0=res.d_final, mode0=res.mode_final, t0=res.t_final, t_end=20.0)
-    assert len(again.t) == 0 or again.status == "terminal"
+    assert not again.events or again.status == "terminal"
 
 
 def test_c_api_matches_python_reference_on_the_rod():
@@ -69,9 +69,9 @@ def test_c_api_matches_python_reference_on_the_rod():
     x0, d0, p = start_vectors(model, sc)
     ref = Simulator(model).simulate(x0, p, d0=d0, t_end=sc["stop_time"])
     res = CModel(model).simulate(x0, p, d0=d0, t_end=sc["stop_time"], max_events=100)
-    assert len(res.t) == len(ref.events) >= sc["min_events"]
-    assert np.max(np.abs(res.t - [e.t for e in ref.events])) < 1e-8
-    assert np.max(np.abs(res.x_plus - np.array([e.x_plus for e in ref.events]))) < 1e-7
+    assert len(res.events) == len(ref.events) >= sc["min_events"]
+    assert np.max(np.abs(res.event_times() - ref.event_times())) < 1e-8
+    assert np.max(np.abs(res.event_states("x_plus") - ref.event_states("x_plus"))) < 1e-7
 
 
 def test_parameter_out_of_range_is_rejected_by_name(ball, cball):
