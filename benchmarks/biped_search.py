@@ -2,25 +2,68 @@
 
     python benchmarks/biped_search.py
 
+    python benchmarks/biped_search.py --grid-only   # only the parameter grid
+
 Target (issue 3): our default search (Newton-Broyden on Problem 1's residuals)
 reaches the stable gait at psi = 3 deg to residual <= 1e-10 with at most a fifth
 of the right-hand-side evaluations of the thesis' method (Nelder-Mead on
 Problem 1) from the same start (7.2).
+
+Grid (issue 12 items 4 and 8): over the 22 parameter sets of
+``gaitlab.biped.search.GRID``, the default search (Newton-Broyden, then
+Levenberg-Marquardt, then Nelder-Mead polished by Newton) against the thesis'
+Nelder-Mead, both from (7.2): which path found each gait, RHS evaluations of f0
+and wall time, side by side in one run.
 """
 from __future__ import annotations
 
 import math
+import sys
 import time
 
 import numpy as np
 
 from gaitlab.biped.fast import Biped
 from gaitlab.biped.model import build_model
-from gaitlab.biped.search import Problem1, Problem2, nelder_mead, newton
+from gaitlab.biped.search import GRID, TABLE1, Problem1, Problem2, default_search, grid_params, nelder_mead, newton
 from gaitlab.core.simulate import Simulator
 
 
-def main() -> None:
+def grid() -> None:
+    """The default search against Nelder-Mead over the grid."""
+    start = [0.20, -1.0]
+    Problem1(grid_params(TABLE1), 2).residual(start)  # compile once, outside the timings
+    print(f"{'parameter set':24s} {'default path':20s} {'residual':>9s} {'RHS':>7s} {'wall s':>7s}   "
+          f"{'NM residual':>11s} {'NM RHS':>7s} {'NM wall':>7s}")
+    tot = dict(rhs=0, wall=0.0, nm_rhs=0, nm_wall=0.0, found=0, nm_found=0)
+    for row in GRID:
+        p = grid_params(row)
+        t0 = time.perf_counter()
+        d = default_search(p, *start)
+        wall = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        nm = nelder_mead(Problem1(p, 2), start)
+        nm_wall = time.perf_counter() - t0
+        label = ",".join(f"{k}={v}" for k, v in row.items() if v != TABLE1[k]) or "table1"
+        path = d.method if d.success else "NO GAIT"
+        print(f"{label:24s} {path:20s} {d.residual:9.1e} {d.n_rhs:7d} {wall:7.2f}   "
+              f"{nm.residual:11.1e} {nm.n_rhs:7d} {nm_wall:7.2f}")
+        tot["rhs"] += d.n_rhs; tot["wall"] += wall; tot["nm_rhs"] += nm.n_rhs; tot["nm_wall"] += nm_wall
+        tot["found"] += d.success and d.residual <= 1e-10
+        tot["nm_found"] += nm.residual <= 1e-10
+    print(f"\ngrid of {len(GRID)}: default search found {tot['found']} gaits to residual <= 1e-10, "
+          f"Nelder-Mead (TolFun 1e-10, TolX 1e-4) {tot['nm_found']}")
+    print(f"RHS evaluations default / Nelder-Mead = {tot['rhs']} / {tot['nm_rhs']} = {tot['rhs'] / tot['nm_rhs']:.3f}; "
+          f"wall {tot['wall']:.1f} s / {tot['nm_wall']:.1f} s = {tot['wall'] / tot['nm_wall']:.3f}")
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = sys.argv[1:] if argv is None else argv
+    if args not in ([], ["--grid-only"]):
+        raise SystemExit(f"usage: python benchmarks/biped_search.py [--grid-only]; got {args}")
+    if args:
+        grid()
+        return
     p3 = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3.0))
     start = [0.20, -1.0]
     Problem1(p3, 2).residual(start)  # compile once, outside the timings
@@ -55,6 +98,8 @@ def main() -> None:
     core = len(tr.events) / (time.perf_counter() - t0)
     print(f"heel strikes per second: fast stepper {fast:.0f}, core reference simulator {core:.1f}")
     assert np.isfinite(fast)
+    print()
+    grid()
 
 
 if __name__ == "__main__":

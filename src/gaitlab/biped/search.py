@@ -180,15 +180,18 @@ def _result(method, problem, z, r, it, calls, nrhs, ok, msg) -> SearchResult:
 
 #: parameter sets of the search's robustness test and benchmark (our choice; the thesis
 #: searched at Table 1 only): Table 1 with one or two values changed -- heavy and light
-#: hip, long and short legs, the leg's mass towards the hip or the foot, shallow and
-#: steep slopes (psi in degrees).  Keys: m, mH, a, b, psi_deg.
+#: hip, heavy and light legs, long and short legs, the leg's mass towards the hip or the
+#: foot, shallow and steep slopes (psi in degrees).  Keys: m, mH, a, b, psi_deg.  All start
+#: from (7.2); (7.2) is outside Problem 1's domain (no real root of (5.13), residual inf)
+#: for m_H <= 3 kg and for psi <= 1.5 deg, so the grid's lightest hip is 5 kg and its
+#: shallowest slope 2 deg (tests/test_biped_search.py checks the clear failure there).
 TABLE1 = {"m": 5.0, "mH": 10.0, "a": 0.5, "b": 0.5, "psi_deg": 3.0}
 GRID = [dict(TABLE1, **change) for change in (
-    {}, {"mH": 2.0}, {"mH": 5.0}, {"mH": 20.0}, {"mH": 30.0}, {"m": 2.0}, {"m": 10.0},
-    {"a": 0.4, "b": 0.4}, {"a": 0.6, "b": 0.6}, {"a": 0.65, "b": 0.65}, {"a": 0.75, "b": 0.75},
-    {"a": 0.3, "b": 0.7}, {"a": 0.7, "b": 0.3}, {"a": 0.35, "b": 0.5}, {"a": 0.5, "b": 0.35},
-    {"psi_deg": 0.5}, {"psi_deg": 1.0}, {"psi_deg": 2.0}, {"psi_deg": 4.0}, {"psi_deg": 5.0},
-    {"mH": 20.0, "psi_deg": 1.0}, {"a": 0.6, "b": 0.6, "psi_deg": 4.5},
+    {}, {"mH": 5.0}, {"mH": 7.0}, {"mH": 15.0}, {"mH": 20.0}, {"mH": 30.0}, {"m": 2.0}, {"m": 3.0}, {"m": 7.0},
+    {"a": 0.4, "b": 0.4}, {"a": 0.45, "b": 0.45}, {"a": 0.6, "b": 0.6}, {"a": 0.65, "b": 0.65}, {"a": 0.75, "b": 0.75},
+    {"a": 0.3, "b": 0.7}, {"a": 0.7, "b": 0.3}, {"a": 0.6, "b": 0.4},
+    {"psi_deg": 2.0}, {"psi_deg": 2.5}, {"psi_deg": 4.0}, {"psi_deg": 5.0},
+    {"a": 0.6, "b": 0.6, "psi_deg": 4.5},
 )]
 
 

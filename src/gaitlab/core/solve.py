@@ -218,6 +218,10 @@ def nelder_mead(F: Residual, x0: Sequence[float], tol: float = 1e-10, max_iter: 
     """
     _check(tol, max_iter)
     Fc = _Counted(F)
+    r0 = Fc(np.asarray(x0, dtype=float))
+    if not np.all(np.isfinite(r0)):  # a simplex on a plateau of +inf cannot move: say so at once
+        return _finish(SolveResult(np.asarray(x0, dtype=float), math.inf, Status.NON_FINITE, "nelder-mead", 0,
+                                   Fc.calls, [math.inf], r0), raise_on_failure, what, tol)
 
     def objective(x):
         r = Fc(x)
