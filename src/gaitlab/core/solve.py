@@ -79,6 +79,22 @@ def _check(tol: float, max_iter: int) -> None:
         raise ValueError(f"max_iter = {max_iter!r} must be an integer >= 0")
 
 
+def _start(F: Residual, x0, tol: float, max_iter: int):
+    """Counted F, x0 as a float copy, F(x0), the residual history and the status so far."""
+    _check(tol, max_iter)
+    Fc = _Counted(F)
+    x = np.asarray(x0, dtype=float).copy()
+    r = Fc(x)
+    hist = [_norm(r)]
+    status = Status.NON_FINITE if not math.isfinite(hist[0]) else (Status.CONVERGED if hist[0] <= tol else None)
+    return Fc, x, r, hist, status
+
+
+def _forward(Fc, x, r, fd_step: float) -> np.ndarray:
+    """Forward differences with the relative step fd_step * max(1, |x_j|)."""
+    return fd.forward(Fc, x, fd_step * np.maximum(1.0, np.abs(x)), r)
+
+
 def _finish(res: SolveResult, raise_on_failure: bool, what: str, tol: float) -> SolveResult:
     if raise_on_failure and not res.success:
         raise NotConverged(res, what, tol)
@@ -100,21 +116,15 @@ def newton(F: Residual, x0: Sequence[float], tol: float = 1e-10, max_iter: int =
     and if that fails too the status is STALLED (x stays the best point found).
     Without ``line_search`` every full step is taken (the classical iteration).
     """
-    _check(tol, max_iter)
-    Fc = _Counted(F)
-    x = np.asarray(x0, dtype=float).copy()
-    r = Fc(x)
-    hist = [_norm(r)]
+    Fc, x, r, hist, status = _start(F, x0, tol, max_iter)
     it, J, fresh = 0, None, False
-    status = Status.NON_FINITE if not math.isfinite(hist[0]) else (Status.CONVERGED if hist[0] <= tol else None)
     while status is None:
         if it >= max_iter:
             status = Status.NOT_CONVERGED
             break
         it += 1
         if J is None:
-            J = (np.asarray(jacobian(x), dtype=float) if jacobian is not None
-                 else fd.forward(Fc, x, fd_step * np.maximum(1.0, np.abs(x)), r))
+            J = np.asarray(jacobian(x), dtype=float) if jacobian is not None else _forward(Fc, x, r, fd_step)
             fresh = True
         if not np.all(np.isfinite(J)):
             status = Status.SINGULAR  # a difference column left the feasible set
@@ -170,20 +180,12 @@ def levenberg_marquardt(F: Residual, x0: Sequence[float], tol: float = 1e-10, ma
     Stops at max|F| <= tol, after ``max_iter`` trials, or when mu exceeds 1e16
     (no descent at any damping: STALLED).
     """
-    _check(tol, max_iter)
-    Fc = _Counted(F)
-    x = np.asarray(x0, dtype=float).copy()
-    r = Fc(x)
-    hist = [_norm(r)]
-    status = Status.NON_FINITE if not math.isfinite(hist[0]) else (Status.CONVERGED if hist[0] <= tol else None)
+    Fc, x, r, hist, status = _start(F, x0, tol, max_iter)
     it, mu, J = 0, mu0, None
-    while status is None:
-        if it >= max_iter:
-            status = Status.NOT_CONVERGED
-            break
+    while status is None and it < max_iter:
         it += 1
         if J is None:
-            J = fd.forward(Fc, x, fd_step * np.maximum(1.0, np.abs(x)), r)
+            J = _forward(Fc, x, r, fd_step)
             if not np.all(np.isfinite(J)):
                 status = Status.SINGULAR  # a difference column left the feasible set
                 break
@@ -204,6 +206,7 @@ def levenberg_marquardt(F: Residual, x0: Sequence[float], tol: float = 1e-10, ma
             mu *= 4
             if mu > 1e16:
                 status = Status.STALLED
+    status = Status.NOT_CONVERGED if status is None else status
     res = SolveResult(x, _norm(r), status, "levenberg-marquardt", it, Fc.calls, hist, r)
     return _finish(res, raise_on_failure, what, tol)
 
