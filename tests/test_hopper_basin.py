@@ -92,3 +92,23 @@ def test_bad_inputs_name_the_value_and_range():
     lyap = B.Lyapunov.of(np.eye(2) * 0.5, np.ones(2))
     with pytest.raises(ValueError, match=r"contraction level q = 1.5 must be in \(0, 1\)"):
         lyap.linear_hops(np.eye(2) * 0.5, np.ones(2), 1.5, 10)
+
+
+def test_basin_runs_of_both_engines_agree():
+    """The same starts on the full model's restarted return map, by the Python reference and by
+    the C engine: the same fate after the same hops, the Lyapunov ratios to 1e-6."""
+    cfg = load("config/hopper.yaml", "workflow/schemas/hopper.schema.yaml", "hopper")
+    Kf = cfg["published_inputs"]["gaits"]["hold"]["K_f"]
+    par = {**{f"Kf{i + 1}": k for i, k in enumerate(Kf)}, "cf3": -0.36, "dd0": 1.0}
+    z_star = np.array([0.0, 0.0, 0.36, 1.0])
+    scale = B.section_scales(Plant(), 1.5)
+    maps = [B.FullReturnMap(FullHopper(par, engine=e), 1e-10, 1e-12) for e in ("python", "c")]
+    J = B.jacobian(maps[0], z_star)
+    assert np.allclose(B.jacobian(maps[1], z_star), J, atol=1e-5)
+    lyap = B.Lyapunov.of(J, scale)
+    for r in (0.05, 0.3, 2.0):
+        e = r * np.array([scale[0], 0.0, 0.0, 0.0])
+        py, c = (B.converges(m, z_star, e, lyap, 0.5, 12, 4.0) for m in maps)
+        assert (py["status"], py["hops"], py["converged"]) == (c["status"], c["hops"], c["converged"]), r
+        if py["ratio"] is not None:
+            assert abs(py["ratio"] - c["ratio"]) < 1e-6

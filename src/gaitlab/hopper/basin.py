@@ -267,8 +267,9 @@ def ray_name(ray: dict) -> str:
     return f"{'+' if ray['sign'] > 0 else '-'}{ray['coord']}"
 
 
-def measure_gait(cfg, gait: str, t2_gait: dict, run: dict) -> dict:
-    """Both sweeps for one gait: t2_gait is its entry of table2.json, run its gait json."""
+def measure_gait(cfg, gait: str, t2_gait: dict, run: dict, engine: str = "python") -> dict:
+    """Both sweeps for one gait: t2_gait is its entry of table2.json, run its gait json;
+    ``engine`` ("python" or "c") runs the full model's hops."""
     from . import analysis as an  # noqa: PLC0415 (analysis imports the full model)
     from .poincare import FullHopper  # noqa: PLC0415
     opts = cfg["basin"]
@@ -279,7 +280,7 @@ def measure_gait(cfg, gait: str, t2_gait: dict, run: dict) -> dict:
     lin = linear_map(pl, Ks, Kf, np.array(inv["c_f"]), cs, G.Vertical(dy=inv["dy"]))
     x_star = np.array(inv["x"])
     lin_res = sweep(lin, x_star, jacobian(lin, x_star), scale, LINEAR_COORDS, opts)
-    fh = FullHopper(run["params"])
+    fh = FullHopper(run["params"], engine=engine)
     full = FullReturnMap(fh, float(opts["rtol"]), float(opts["atol"]))
     full_res = sweep(full, np.array(run["z_star"]), np.array(run["jacobian"]), scale, FULL_COORDS, opts)
     return dict(gait=gait, scale=scale, x_star_linear=x_star, z_star_full=run["z_star"],
