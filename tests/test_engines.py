@@ -61,8 +61,8 @@ def test_return_maps_of_both_engines_agree(name):
     (py, c), starts = MAPS[name]()
     assert (py.engine_name, c.engine_name) == ("python", "c")
     for y in starts:
-        y_py, ev_py, tr_py = py.step(y)
-        y_c, ev_c, tr_c = c.step(y)
+        y_py, _, tr_py = py.step(y)
+        y_c, _, tr_c = c.step(y)
         assert [e.name for e in tr_py.events] == [e.name for e in tr_c.events]
         for a, b in zip(tr_py.events, tr_c.events):
             assert abs(a.t - b.t) <= T_TOL, (name, y, a.name)

@@ -1,6 +1,7 @@
 """The shared numerics of gaitlab.core: fd, solve, status, section -- each against a hand-checked case."""
 from __future__ import annotations
 
+import itertools
 import json
 import math
 
@@ -42,7 +43,7 @@ def test_newton_converges_quadratically_to_sqrt2():
     assert res.success and abs(res.x[0] - math.sqrt(2)) < 1e-14
     e = [abs(h) for h in res.history if h > 1e-15]
     # quadratic: e_{k+1} ~ C e_k^2 with C = 1/(2 sqrt 2) ~ 0.35 for the residual
-    assert all(b < 2 * a * a for a, b in zip(e[1:], e[2:]))
+    assert all(b < 2 * a * a for a, b in itertools.pairwise(e[1:]))
 
 
 def test_backtracking_after_a_fresh_jacobian_does_not_stall():
@@ -61,7 +62,7 @@ def test_backtracking_after_a_fresh_jacobian_does_not_stall():
 def test_a_failure_is_reported_never_silent():
     """x^3 - 2x + 2 from 0: no descent path reaches the root -1.769..; every method ends at the
     local minimum of |F| at x = sqrt(2/3), |F| = 2 - (4/3) sqrt(2/3) = 0.9114 (hand-checked)."""
-    F = lambda x: x ** 3 - 2 * x + 2  # noqa: E731
+    F = lambda x: x ** 3 - 2 * x + 2
     res = solve.solve(F, [0.0], tol=1e-10)
     assert not res.success and [a.method for a in res.attempts] == list(solve.DEFAULT_CHAIN[:2]) + ["nelder-mead"]
     assert res.residual == pytest.approx(2 - 4 / 3 * math.sqrt(2 / 3), abs=1e-4)
@@ -80,7 +81,7 @@ def test_the_chain_reports_its_path_when_newton_stalls():
     """F = atan(1e5 x): from x = 1 the Newton step is -atan(1e5) (1 + 1e10) / 1e5 = -1.6e5 (atan is
     flat there); only lam < 2 / 1.6e5 = 1.3e-5 < lam_min = 1e-4 would reduce |F|, so Newton stalls
     (and stays at its start); LM's damping grows until its step is short enough: the path names LM."""
-    F = lambda x: np.arctan(1e5 * x)  # noqa: E731
+    F = lambda x: np.arctan(1e5 * x)
     newt = solve.newton(F, [1.0], broyden=True)
     assert newt.status == Status.STALLED and np.array_equal(newt.x, [1.0])
     res = solve.solve(F, [1.0])

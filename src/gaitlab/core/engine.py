@@ -32,7 +32,7 @@ def engine(model: HybridModel, name: str = "python"):
         if name == "python":
             eng = Simulator(model)
         else:
-            from ..fmi.capi import CModel  # noqa: PLC0415 (the C toolchain is needed only for this engine)
+            from ..fmi.capi import CModel
             eng = CModel(model)
         _CACHE[key] = (model, eng)
     return _CACHE[key][1]
