@@ -235,6 +235,8 @@ def main(argv=None):
     for meth in (nelder_mead, newton):
         r = meth(Problem1(p, args.selector), [args.a0, args.b0])
         print(json.dumps(asdict(r), indent=1))
+    r = default_search(p, args.a0, args.b0, args.selector)
+    print(json.dumps(asdict(r), indent=1))
 
 
 if __name__ == "__main__":
