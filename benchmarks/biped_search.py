@@ -17,16 +17,16 @@ and wall time, side by side in one run.
 """
 from __future__ import annotations
 
-import math
 import sys
 import time
 
 import numpy as np
 
-from gaitlab.biped.fast import Biped
+from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.model import build_model
 from gaitlab.biped.search import GRID, TABLE1, Problem1, Problem2, default_search, grid_params, nelder_mead, newton
 from gaitlab.core.simulate import Simulator
+from gaitlab.models import spec
 
 
 def grid() -> None:
@@ -64,7 +64,7 @@ def main(argv: list[str] | None = None) -> None:
     if args:
         grid()
         return
-    p3 = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(3.0))
+    p3 = spec("biped").parameter_values(PARAM_NAMES)  # Table 1, psi = 3 deg (biped/parameters.yaml)
     start = [0.20, -1.0]
     Problem1(p3, 2).residual(start)  # compile once, outside the timings
     rows = []
