@@ -24,7 +24,7 @@ import numpy as np
 
 from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.model import build_model
-from gaitlab.biped.search import GRID, TABLE1, Problem1, Problem2, default_search, grid_params, nelder_mead, newton
+from gaitlab.biped.search import GRID, Problem1, Problem2, default_search, grid_label, grid_params, nelder_mead, newton
 from gaitlab.core.simulate import Simulator
 from gaitlab.models import spec
 
@@ -32,7 +32,7 @@ from gaitlab.models import spec
 def grid() -> None:
     """The default search against Nelder-Mead over the grid."""
     start = [0.20, -1.0]
-    Problem1(grid_params(TABLE1), 2).residual(start)  # compile once, outside the timings
+    Problem1(grid_params({}), 2).residual(start)  # compile once, outside the timings
     print(f"{'parameter set':24s} {'default path':20s} {'residual':>9s} {'RHS':>7s} {'wall s':>7s}   "
           f"{'NM residual':>11s} {'NM RHS':>7s} {'NM wall':>7s}")
     tot = dict(rhs=0, wall=0.0, nm_rhs=0, nm_wall=0.0, found=0, nm_found=0)
@@ -44,7 +44,7 @@ def grid() -> None:
         t0 = time.perf_counter()
         nm = nelder_mead(Problem1(p, 2), start)
         nm_wall = time.perf_counter() - t0
-        label = ",".join(f"{k}={v}" for k, v in row.items() if v != TABLE1[k]) or "table1"
+        label = grid_label(row)
         path = d.method if d.success else "NO GAIT"
         print(f"{label:24s} {path:20s} {d.residual:9.1e} {d.n_rhs:7d} {wall:7.2f}   "
               f"{nm.residual:11.1e} {nm.n_rhs:7d} {nm_wall:7.2f}")

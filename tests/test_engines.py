@@ -17,7 +17,7 @@ import pytest
 
 from gaitlab.biped import returnmap as brm
 from gaitlab.biped.fast import Biped
-from gaitlab.biped.model import load_config
+from gaitlab.biped.search import grid_params
 from gaitlab.core.engine import engine
 from gaitlab.core.simulate import DEFAULTS, Simulator
 from gaitlab.core.status import Status
@@ -25,6 +25,7 @@ from gaitlab.fmi.capi import CModel
 from gaitlab.fmi.crosscheck import start_vectors
 from gaitlab.fmi.registry import load_model, scenario
 from gaitlab.hopper.poincare import FullHopper
+from gaitlab.models import spec
 from gaitlab.rod import fixed_point as rfp
 from gaitlab.rod.returnmap import SimulatedMap
 
@@ -40,9 +41,10 @@ def _rod_maps():
 
 
 def _biped_maps():
-    cfg = load_config()
-    P3 = (5.0, 10.0, 0.5, 0.5, 9.81, cfg["stable_gait"]["psi"])
-    y = brm.read(cfg["stable_gait"]["x_plus"])
+    gait = spec("biped").data()["stable_gait"]
+    P3 = grid_params({})  # Table 1 at the stable gait's slope
+    assert P3[-1] == gait["psi"]
+    y = brm.read(gait["x_plus"])
     return [brm.core_map(Biped(*P3), e) for e in ("python", "c")], [y + o for o in OFFSETS]
 
 

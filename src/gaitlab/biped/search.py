@@ -27,7 +27,7 @@ from scipy.optimize import minimize
 
 from ..core import solve
 from ..core.status import Status
-from .fast import Biped
+from .fast import PARAM_NAMES, Biped
 from .gaitrel import Gait, Relations
 
 RTOL, ATOL = 1e-12, 1e-12
@@ -179,25 +179,32 @@ def _result(method, problem, z, r, it, calls, nrhs, ok, msg) -> SearchResult:
 
 
 #: parameter sets of the search's robustness test and benchmark (our choice; the thesis
-#: searched at Table 1 only): Table 1 with one or two values changed -- heavy and light
-#: hip, heavy and light legs, long and short legs, the leg's mass towards the hip or the
-#: foot, shallow and steep slopes (psi in degrees).  Keys: m, mH, a, b, psi_deg.  All start
-#: from (7.2); (7.2) is outside Problem 1's domain (no real root of (5.13), residual inf)
-#: for m_H <= 3 kg and for psi <= 1.5 deg, so the grid's lightest hip is 5 kg and its
-#: shallowest slope 2 deg (tests/test_biped_search.py checks the clear failure there).
-TABLE1 = {"m": 5.0, "mH": 10.0, "a": 0.5, "b": 0.5, "psi_deg": 3.0}
-GRID = [dict(TABLE1, **change) for change in (
+#: searched at Table 1 only): the changes to Table 1 (the model's declared defaults) --
+#: heavy and light hip, heavy and light legs, long and short legs, the leg's mass towards
+#: the hip or the foot, shallow and steep slopes (``psi_deg`` in degrees).  All start from
+#: (7.2); (7.2) is outside Problem 1's domain (no real root of (5.13), residual inf) for
+#: m_H <= 3 kg and for psi <= 1.5 deg, so the grid's lightest hip is 5 kg and its shallowest
+#: slope 2 deg (tests/test_biped_search.py checks the clear failure there).
+GRID = [
     {}, {"mH": 5.0}, {"mH": 7.0}, {"mH": 15.0}, {"mH": 20.0}, {"mH": 30.0}, {"m": 2.0}, {"m": 3.0}, {"m": 7.0},
     {"a": 0.4, "b": 0.4}, {"a": 0.45, "b": 0.45}, {"a": 0.6, "b": 0.6}, {"a": 0.65, "b": 0.65}, {"a": 0.75, "b": 0.75},
     {"a": 0.3, "b": 0.7}, {"a": 0.7, "b": 0.3}, {"a": 0.6, "b": 0.4},
     {"psi_deg": 2.0}, {"psi_deg": 2.5}, {"psi_deg": 4.0}, {"psi_deg": 5.0},
     {"a": 0.6, "b": 0.6, "psi_deg": 4.5},
-)]
+]
 
 
-def grid_params(row: dict, g: float = 9.81) -> tuple:
-    """(m, mH, a, b, g, psi) of a row of :data:`GRID`."""
-    return (row["m"], row["mH"], row["a"], row["b"], g, math.radians(row["psi_deg"]))
+def grid_params(change: dict) -> tuple:
+    """(m, mH, a, b, g, psi): the model's defaults (Table 1, 3 deg) with ``change`` applied (range-checked)."""
+    from ..models import spec  # noqa: PLC0415 (the registry imports the model packages)
+    over = {k: v for k, v in change.items() if k != "psi_deg"}
+    if "psi_deg" in change:
+        over["psi"] = math.radians(change["psi_deg"])
+    return spec("biped").parameter_values(PARAM_NAMES, **over)
+
+
+def grid_label(change: dict) -> str:
+    return ",".join(f"{k}={v}" for k, v in change.items()) or "table1"
 
 
 #: the default search's methods, in order: Newton-Broyden with proper backtracking, then
@@ -231,7 +238,7 @@ def main(argv=None):
     ap.add_argument("--b0", type=float, default=-1.0)
     ap.add_argument("--selector", type=int, default=2)
     args = ap.parse_args(argv)
-    p = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(args.psi_deg))
+    p = grid_params({"psi_deg": args.psi_deg})
     for meth in (nelder_mead, newton):
         r = meth(Problem1(p, args.selector), [args.a0, args.b0])
         print(json.dumps(asdict(r), indent=1))
