@@ -125,7 +125,8 @@ class Simulator:
             p = model.parameter_vector(p)
         p = np.asarray(p, dtype=float)
         x = np.asarray(x0, dtype=float).copy()
-        d = np.asarray([v.start for v in model.discretes] if d0 is None else d0, dtype=float).copy()
+        d = np.asarray([t0 if v.at_start_time else v.start for v in model.discretes] if d0 is None else d0,
+                       dtype=float).copy()  # a timer starts at the start time
         mode = model.start_mode if mode0 is None else int(mode0)
         check_stop(t_end, max_events, max_interval)
         ts, xs, ms, ds = [np.array([t0])], [x[None, :]], [np.array([mode])], [d[None, :]]

@@ -173,14 +173,14 @@ def build_model() -> HybridModel:
     ]
     discretes = [
         Discrete("toe_x", toe_x, "m", "toe position of the current stance", 0.0),
-        Discrete("in_stance", in_stance, "", "1 in stance, 0 in flight", 0.0),
+        Discrete("in_stance", in_stance, "", "1 in stance, 0 in flight", 0.0, integer=True),
         Discrete("t_phase", C.t_ph, "s", "start time of the current phase", 0.0),
         Discrete("th2_start", C.th2_D, "rad", "D of (7): th2 at the start of the phase", 0.0),
         Discrete("th2_delta", C.th2_amp, "rad", "Delta theta_2 of the current phase (Sec. 4 feedback)", 0.0),
         Discrete("T_phase", C.T_ph, "s", "duration of the swing of (7)", 0.1),
         Discrete("f_thrust", C.f_thr, "N", "leg thrust of the energy regulation (8)", 0.0),
-        Discrete("hops", hops, "", "number of lift-offs", 0.0),
-        Discrete("fallen", fallen, "", "1 after a fall", 0.0),
+        Discrete("hops", hops, "", "number of lift-offs", 0.0, integer=True),
+        Discrete("fallen", fallen, "", "1 after a fall", 0.0, integer=True),
     ]
     return HybridModel(
         name="hopper",
