@@ -30,6 +30,11 @@ NO_EVENT, INVALID_RESET = Status.NO_EVENT, Status.INVALID_RESET
 DEFAULTS = {"t_end": np.inf, "rtol": 1e-11, "atol": 1e-12}
 
 
+def start_discretes(model: HybridModel, d0: Sequence[float] | None, t0: float) -> np.ndarray:
+    """The discretes at the start: ``d0``, or the start values (a timer starts at the start time t0)."""
+    return np.array([t0 if v.at_start_time else v.start for v in model.discretes] if d0 is None else d0, dtype=float)
+
+
 def check_stop(t_end: float, max_events: int | None, max_interval: float | None) -> None:
     """A run needs a finite end: ``t_end``, ``max_events`` or ``max_interval`` (checked before any work)."""
     if not np.isfinite(t_end) and max_events is None and max_interval is None:
@@ -125,8 +130,7 @@ class Simulator:
             p = model.parameter_vector(p)
         p = np.asarray(p, dtype=float)
         x = np.asarray(x0, dtype=float).copy()
-        d = np.asarray([t0 if v.at_start_time else v.start for v in model.discretes] if d0 is None else d0,
-                       dtype=float).copy()  # a timer starts at the start time
+        d = start_discretes(model, d0, t0)
         mode = model.start_mode if mode0 is None else int(mode0)
         check_stop(t_end, max_events, max_interval)
         ts, xs, ms, ds = [np.array([t0])], [x[None, :]], [np.array([mode])], [d[None, :]]

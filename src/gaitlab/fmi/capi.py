@@ -24,7 +24,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..core.hybrid import HybridModel
-from ..core.simulate import DEFAULTS, EventRecord, Trajectory, check_stop
+from ..core.simulate import DEFAULTS, EventRecord, Trajectory, check_stop, start_discretes
 from ..core.status import Status, status
 from .build import C_DIR, SHARED, build_library
 from .codegen import generate_header, generate_source
@@ -99,7 +99,7 @@ class CModel:
         x = np.ascontiguousarray(x0, dtype=float)
         if x.shape != (self.nx,):
             raise ValueError(f"x0 has shape {x.shape}; model {model.name} has {self.nx} states")
-        d = np.asarray([v.start for v in model.discretes] if d0 is None else d0, dtype=float)
+        d = start_discretes(model, d0, t0)
         mode = model.start_mode if mode0 is None else int(mode0)
         ts, xs, ms = [t0], [x.copy()], [mode]
         events: list[EventRecord] = []
