@@ -2,8 +2,8 @@
 
 Every robustness sweep (bifurcation, basin, pushes) walks the generated C of the
 FMUs through :class:`gaitlab.fmi.capi.CModel`.  :func:`walk` is the ONE place that
-reads the engine's raw result; when ``CModel.simulate`` returns the shared
-Trajectory type, only this function changes.  ``tests/test_robust_engine.py``
+reads the engine's result (the shared :class:`~gaitlab.core.simulate.Trajectory`
+of both engines).  ``tests/test_robust_engine.py``
 cross-checks it against the Python reference (:class:`gaitlab.biped.fast.Biped`).
 
 On top of :func:`walk`: the compiled return map on the post-impact section
@@ -65,12 +65,12 @@ def walk(p: np.ndarray | Mapping[str, float], x0, n_steps: int, rtol: float = RT
         raise ValueError(f"n_steps = {n_steps}: must be >= 1")
     r = cm.simulate(np.asarray(x0, float), p, t_end=(n_steps + 1) * MAX_STEP_TIME + 1.0,
                     max_events=n_steps + 1, rtol=rtol, atol=atol)
-    names = [events[i] for i in r.index]
+    names = [e.name for e in r.events]
     strikes = [k for k, nm in enumerate(names) if nm == "heel_strike"][:n_steps]
-    t = np.concatenate([[0.0], r.t[strikes]])
+    t = np.concatenate([[0.0], r.event_times()[strikes]])
     outcome = "walking" if len(strikes) == n_steps else next(
         (nm for nm in names if nm in ("fall", "stall")), "stall")
-    return Walk(np.diff(t), r.x_plus[strikes], outcome)
+    return Walk(np.diff(t), r.event_states("x_plus")[strikes], outcome)
 
 
 class ReturnMap:

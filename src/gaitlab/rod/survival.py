@@ -41,11 +41,11 @@ def survived(params: dict, offset, n_collisions: int, upright_limit_deg: float) 
     p = m.parameter_vector(params)
     r = cm.simulate(fp.full_state(*xf, params), p, t_end=5.0 * n_collisions, max_events=n_collisions + 1,
                     rtol=1e-10, atol=1e-10)
-    names = [m.events[i].name for i in r.index]
+    names = [e.name for e in r.events]
     ce = m.discretes[[d.name for d in m.discretes].index("contact_end")]
     k_ce = m.discretes.index(ce)
     count = 0
-    for name, xp, dp in zip(names, r.x_plus, r.d_plus):
+    for name, xp, dp in zip(names, r.event_states("x_plus"), r.event_states("d_plus")):
         if not name.startswith("impact") or count >= n_collisions:
             break
         flip = math.pi * (1 - dp[k_ce]) / 2
