@@ -44,3 +44,9 @@ biped:
       text: "Problem 2's start for T is 0.73 s and for d is -1.4 rad/s (the thesis gives no start for Problem 2). To test 'the unstable cycle can not be found using the conventional search', Problem 2 is also started 1% off the unstable gait in a, b, d and T."
     - id: biped.stability_tolerance
       text: "The two stability methods are required to agree to 1e-7 in every multiplier (the issue asks for 6 digits); finite differences use central differences at h = 2e-4 and 1e-4 with Richardson extrapolation."
+    - id: biped.search_chain
+      text: "The default gait search is Newton with Broyden updates and backtracking (down to a step of 1e-4 along a fresh Jacobian), then Levenberg-Marquardt, then Nelder-Mead polished by Newton; the method that found the gait is reported, and 'no_gait_found' with the best residual otherwise. It is tested on 22 parameter sets around Table 1 (gaitlab.biped.search.GRID), each gait checked periodic in the full simulation."
+    - id: biped.search_start_domain
+      text: "The thesis' start (7.2) lies outside Problem 1's domain (no real root d) for hip masses mH <= 3 kg and slopes <= 1.5 deg; the search grid therefore stays at mH >= 5 kg and slopes >= 2 deg."
+    - id: biped.engine_defaults
+      text: "Both engines (the Python reference and the compiled C of the FMUs) share their defaults: no end time unless one is given (a return map stops on its event or a fall), rtol = 1e-11, atol = 1e-12, so that switching engine never loosens the accuracy; they agree to 1e-9 s in event times and 1e-8 in states (tests/test_engines.py)."

@@ -8,8 +8,8 @@ cross-checks it against the Python reference (:class:`gaitlab.biped.fast.Biped`)
 
 On top of :func:`walk`: the compiled return map on the post-impact section
 (coordinates y = (q1, dq1, dq2), as in :mod:`.returnmap`), its Jacobian by
-central finite differences with Richardson extrapolation, and Newton for
-period-n orbits.
+central finite differences with Richardson extrapolation (:mod:`gaitlab.core.fd`), and
+the shared Newton (:func:`gaitlab.core.solve.fixed_point`) for period-n orbits.
 """
 from __future__ import annotations
 
@@ -19,6 +19,7 @@ from functools import cache
 
 import numpy as np
 
+from ..core import fd, solve
 from .model import MAX_STEP_TIME, build_model
 from .returnmap import embed, read
 
@@ -88,25 +89,13 @@ class ReturnMap:
 
     def jacobian(self, y, n: int = 1, h: float = 1e-4) -> np.ndarray:
         """D(P^n) by central differences at h and h/2, Richardson-extrapolated (truncation O(h^4))."""
-        y = np.asarray(y, float)
-
-        def central(hh):
-            cols = []
-            for e in np.eye(3) * hh:
-                cols.append((self(y + e, n) - self(y - e, n)) / (2 * hh))
-            return np.column_stack(cols)
-        return (4 * central(h / 2) - central(h)) / 3
+        return fd.richardson(lambda v: self(v, n), y, h)
 
     def orbit(self, y0, n: int = 1, tol: float = 1e-11, max_iter: int = 25) -> tuple[np.ndarray, float]:
-        """Newton on P^n(y) - y (Jacobian by forward differences); returns (y, residual)."""
-        y = np.asarray(y0, float)
-        for _ in range(max_iter):
-            r = self(y, n) - y
-            if np.max(np.abs(r)) < tol:
-                return y, float(np.max(np.abs(r)))
-            J = np.column_stack([(self(y + e, n) - y - e - r) / 1e-7 for e in np.eye(3) * 1e-7])
-            y = y - np.linalg.solve(J, r)
-        return y, float(np.max(np.abs(self(y, n) - y)))
+        """The shared fixed-point Newton on P^n(y) - y; returns (y, residual): callers judge the residual."""
+        res = solve.fixed_point(lambda v: self(v, n), y0, tol, max_iter, raise_on_failure=False,
+                                what=f"the period-{n} orbit Newton")
+        return res.x, res.residual
 
 
 def multipliers(J) -> np.ndarray:
