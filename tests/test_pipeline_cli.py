@@ -27,7 +27,7 @@ def test_rod_data_and_figure_are_byte_reproducible(tmp_path):
 def test_cli_errors_are_one_line_with_status_2(tmp_path):
     bad = tmp_path / "rod.yaml"
     cfg = yaml.safe_load(open("config/rod.yaml"))
-    cfg["rod"]["running_bar"]["e"]["value"] = 1.2
+    cfg["rod"]["running_bar"] = {"e": {"value": 1.2, "unit": "1"}}  # an override of the model's default
     bad.write_text(yaml.safe_dump(cfg))
     proc = _run("gaitlab.rod", "data", "fig7", "--config", str(bad), "--schema", "workflow/schemas/rod.schema.yaml",
                 "--json", str(tmp_path / "x.json"), check=False)
@@ -46,7 +46,7 @@ def test_bad_config_stops_the_pipeline_before_any_work(tmp_path):
     copy = clean_copy(tmp_path)
     cfg_path = copy / "config/rod.yaml"
     cfg = yaml.safe_load(cfg_path.read_text())
-    cfg["rod"]["running_bar"]["e"]["value"] = 1.2
+    cfg["rod"]["running_bar"] = {"e": {"value": 1.2, "unit": "1"}}
     cfg_path.write_text(yaml.safe_dump(cfg))
     proc = snakemake(copy, "--cores", "1", "rod_all", check=False)
     assert proc.returncode != 0

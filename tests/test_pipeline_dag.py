@@ -169,11 +169,11 @@ def test_a_config_override_reruns_exactly_its_model(built, tmp_path):
 
 def test_a_bad_override_is_refused_with_its_key(built, tmp_path):
     override = tmp_path / "bad.yaml"
-    override.write_text(yaml.safe_dump({"rod": {"running_bar": {"e": {"value": 1.5}}}}))
+    override.write_text(yaml.safe_dump({"rod": {"running_bar": {"e": {"value": 1.5, "unit": "1"}}}}))
     proc = smk(built, "-n", "all", "--configfile", str(override), check=False)
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
-    assert "rod.running_bar.e.value = 1.5 is outside its valid range (0, 1)" in out and "overrides" in out
+    assert "rod.running_bar.e.value = 1.5 is outside its valid range (0, 1)" in out and "--config/--configfile" in out
     proc = smk(built, "-n", "all", "--config", "no_such_model=1", check=False)
     assert proc.returncode != 0 and "no_such_model" in (proc.stdout + proc.stderr)
 

@@ -1,50 +1,38 @@
 # Shared set-up of the gaitlab workflow: the registered models, their validated and
 # merged configs, the files each job reads, and the catalogues the rules iterate over.
 import ast
-import glob
 import os
 
 import yaml
 from snakemake.utils import update_config, validate
 
-from gaitlab.core.config import ConfigError
-from gaitlab.models import REGISTRY
-from gaitlab.workflow import gaitlab_sources as _python_sources
-from gaitlab.workflow import load_model_configs, notebook_outputs
+from gaitlab.core.config import ConfigError, read
+from gaitlab.workflow import gaitlab_sources as _package_sources
+from gaitlab.workflow import load_model_configs, notebook_outputs, report_papers, workflow_models
 
-MODELS = list(REGISTRY)
+MODELS = workflow_models()  # the registered models (gaitlab.models.REGISTRY) with a rules file
 TARGETS = {}  # model -> every file its rules make (each model's rules file fills its entry)
 NOTEBOOKS = {}  # notebook name -> the files it reads (filled by the model's rules file)
+#: top-level config keys that are not models: options of workflow/rules/robustness.smk
+WORKFLOW_OPTIONS = ("robustness_config", "robustness_schema", "robustness_out", "robustness_shards")
 
 
 def _merge_overrides(config):
-    """config/<model>.yaml with --configfile / --config overrides merged into it (a nested
-    override changes only the keys it names); an override of no registered model is refused."""
-    unknown = sorted(set(config) - set(MODELS))
+    """A --configfile / --config section of a model, merged into config/<model>.yaml (a nested
+    override changes only the keys it names); a key that names no model or option is refused."""
+    unknown = sorted(set(config) - set(MODELS) - set(WORKFLOW_OPTIONS))
     if unknown:
-        raise ConfigError(f"--config / --configfile key(s) {', '.join(unknown)} name no model; "
-                          f"the valid top-level keys are the models: {', '.join(MODELS)}")
-    overridden = {}
+        raise ConfigError(f"--config / --configfile key(s) {', '.join(unknown)} name no model; the valid "
+                          f"top-level keys are the models {', '.join(MODELS)} and {', '.join(WORKFLOW_OPTIONS)}")
     for m in MODELS:
-        path = f"config/{m}.yaml"
-        base = (yaml.safe_load(open(path)) or {}).get(m)
-        if base is None:
-            raise ConfigError(f"config file {path} has no top-level key {m!r}")
         if m in config:
-            overridden[m] = config[m]
+            base = read(f"config/{m}.yaml", m)
             update_config(base, config[m])
-        config[m] = base
-    return overridden
+            config[m] = base
 
 
-_OVERRIDDEN = _merge_overrides(config)
-try:
-    load_model_configs(config, validate)
-except ConfigError as exc:
-    if not _OVERRIDDEN:
-        raise
-    raise ConfigError(f"{exc}\n  (config/<model>.yaml merged with the --config / --configfile overrides of "
-                      f"{', '.join(_OVERRIDDEN)})") from None
+_merge_overrides(config)
+load_model_configs(config, validate)
 
 
 def model_config(model):
@@ -53,14 +41,11 @@ def model_config(model):
 
 
 def gaitlab_sources(*packages, drop=()):
-    """The files a job that imports these gaitlab packages reads: their .py sources (less the
-    basenames in ``drop``) and, for a model package, its package data and config/<model>.yaml,
-    which its model declaration reads (so e.g. the FMU build reruns when the config changes)."""
-    files = [f for f in _python_sources(*packages) if os.path.basename(f) not in drop]
-    for pkg in packages:
-        if pkg in REGISTRY:
-            files += sorted(glob.glob(f"src/gaitlab/{pkg}/*.yaml")) + [f"config/{pkg}.yaml"]
-    return files
+    """The files a job that imports these gaitlab packages reads: their sources and package data
+    (less the basenames in ``drop``) and, for a model package, config/<model>.yaml, which its
+    model declaration reads (so e.g. the FMU build reruns when the config changes)."""
+    files = [f for f in _package_sources(*packages) if os.path.basename(f) not in drop]
+    return files + [f"config/{pkg}.yaml" for pkg in packages if pkg in REGISTRY]
 
 
 def package_constant(model, module, name):

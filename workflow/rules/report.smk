@@ -4,14 +4,15 @@ REPORT_SECTIONS = {
     "biped": expand("results/biped/{t}.md", t=BIPED_TABLES),
     "hopper": [rules.hopper_claims_values.output.verdicts],
 }
-REPORT_EXTRA = [(m, f) for m in MODELS for f in REPORT_SECTIONS.get(m, [])]
+REPORT_PAPERS = report_papers()  # the models with a claims file
+REPORT_EXTRA = [(m, f) for m in REPORT_PAPERS for f in REPORT_SECTIONS.get(m, [])]
 
 
 rule report:
     input:
-        claims=expand("claims/{m}.yaml", m=MODELS),
-        values=expand("results/{m}/claims_values.json", m=MODELS),
-        configs=[model_config(m)["config"] for m in MODELS],  # the choices, as the run used them
+        claims=expand("claims/{m}.yaml", m=REPORT_PAPERS),
+        values=expand("results/{m}/claims_values.json", m=REPORT_PAPERS),
+        configs=[model_config(m)["config"] for m in REPORT_PAPERS],  # the choices, as the run used them
         sections=[f for _, f in REPORT_EXTRA],
         code=gaitlab_sources("core"),
     output:
@@ -23,7 +24,7 @@ rule report:
         "results/benchmarks/report/report.tsv"
     params:
         papers=lambda w, input: " ".join(
-            f"--paper {m} {c} {v} {g}" for m, c, v, g in zip(MODELS, input.claims, input["values"], input.configs)
+            f"--paper {m} {c} {v} {g}" for m, c, v, g in zip(REPORT_PAPERS, input.claims, input["values"], input.configs)
         )
         + "".join(f" --section {m} {f}" for m, f in REPORT_EXTRA),
     shell:

@@ -25,7 +25,9 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import minimize
 
-from .fast import Biped
+from ..core import solve
+from ..core.status import Status
+from .fast import PARAM_NAMES, Biped
 from .gaitrel import Gait, Relations
 
 RTOL, ATOL = 1e-12, 1e-12
@@ -43,8 +45,12 @@ class SearchResult:
     objective_calls: int
     n_rhs: int
     gait: dict | None = None
-    message: str = ""
+    message: str = ""  # the status (gaitlab.core.status.Status) first, then any detail
     history: list = field(default_factory=list)
+
+    @property
+    def status(self) -> Status:
+        return Status(self.message.split(":")[0]) if self.message.split(":")[0] in set(Status) else Status.NOT_CONVERGED
 
 
 class Problem1:
@@ -139,58 +145,21 @@ def nelder_mead(problem, z0, fatol: float = 1e-10, xatol: float = 1e-4, maxiter:
 
 def newton(problem, z0, tol: float = 1e-10, max_iter: int = 30, rel_step: float = 1e-7,
            broyden: bool = True) -> SearchResult:
-    """Newton's method on the residuals with a forward-difference Jacobian.
+    """Newton's method on the residuals with a forward-difference Jacobian (the shared
+    :func:`gaitlab.core.solve.newton`).
 
     With ``broyden`` the Jacobian is computed once by differences and then
     updated by Broyden's rank-one formula (one residual call per iteration);
     it is recomputed by differences whenever a step fails to reduce |r|.
-    Steps are halved (backtracking) until |r| decreases.
+    Steps are halved (backtracking) until |r| decreases; along a fresh Jacobian
+    down to 1e-4, after which the search ends STALLED (``message``).
     """
     n0, c0 = problem.n_rhs, problem.calls
-    z = np.asarray(z0, float)
-    r = problem.residual(z)
-    hist = [float(np.max(np.abs(r)))]
-    it = 0
-    J = None
-    ok = bool(np.all(np.isfinite(r)) and np.max(np.abs(r)) <= tol)
-    while not ok and it < max_iter and np.all(np.isfinite(r)):
-        it += 1
-        if J is None:
-            J = np.empty((len(r), len(z)))
-            for j in range(len(z)):
-                h = rel_step * max(1.0, abs(z[j]))
-                zj = z.copy(); zj[j] += h
-                J[:, j] = (problem.residual(zj) - r) / h
-        step = np.linalg.solve(J, -r)
-        lam, accepted = 1.0, False
-        while lam > 1e-4:
-            zn = z + lam * step
-            rn = problem.residual(zn)
-            if np.all(np.isfinite(rn)) and np.max(np.abs(rn)) < np.max(np.abs(r)):
-                accepted = True
-                break
-            lam /= 2
-            if broyden and lam < 0.5:
-                break  # a poor secant model: refresh the Jacobian instead of backtracking further
-        if not accepted:
-            if broyden and J is not None and lam >= 0.25:
-                J = None  # retry with a fresh finite-difference Jacobian
-                continue
-            z, r = zn, rn
-            hist.append(float(np.max(np.abs(r))))
-            break
-        dz, dr = zn - z, rn - r
-        z, r = zn, rn
-        if broyden:
-            J = J + np.outer(dr - J @ dz, dz) / (dz @ dz)
-        else:
-            J = None
-        hist.append(float(np.max(np.abs(r))))
-        ok = bool(np.all(np.isfinite(r)) and np.max(np.abs(r)) <= tol)
-    res = _result("newton-broyden" if broyden else "newton", problem, z, r, it, problem.calls - c0,
-                  problem.n_rhs - n0, ok, "converged" if ok else "not converged")
-    res.history = hist
-    return res
+    res = solve.newton(problem.residual, z0, tol, max_iter, fd_step=rel_step, broyden=broyden)
+    out = _result(res.method, problem, res.x, res.fx, res.iterations, problem.calls - c0,
+                  problem.n_rhs - n0, res.success, str(res.status))
+    out.history = res.history
+    return out
 
 
 def _result(method, problem, z, r, it, calls, nrhs, ok, msg) -> SearchResult:
@@ -209,9 +178,57 @@ def _result(method, problem, z, r, it, calls, nrhs, ok, msg) -> SearchResult:
                         n_rhs=nrhs, gait=gait, message=msg)
 
 
-def default_search(p, a0=0.20, b0=-1.0, selector=2, tol=1e-10) -> SearchResult:
-    """Our default: Newton on Problem 1's residuals."""
-    return newton(Problem1(p, selector), [a0, b0], tol=tol)
+#: parameter sets of the search's robustness test and benchmark (our choice; the thesis
+#: searched at Table 1 only): the changes to Table 1 (the model's declared defaults) --
+#: heavy and light hip, heavy and light legs, long and short legs, the leg's mass towards
+#: the hip or the foot, shallow and steep slopes (``psi_deg`` in degrees).  All start from
+#: (7.2); (7.2) is outside Problem 1's domain (no real root of (5.13), residual inf) for
+#: m_H <= 3 kg and for psi <= 1.5 deg, so the grid's lightest hip is 5 kg and its shallowest
+#: slope 2 deg (tests/test_biped_search.py checks the clear failure there).
+GRID = [
+    {}, {"mH": 5.0}, {"mH": 7.0}, {"mH": 15.0}, {"mH": 20.0}, {"mH": 30.0}, {"m": 2.0}, {"m": 3.0}, {"m": 7.0},
+    {"a": 0.4, "b": 0.4}, {"a": 0.45, "b": 0.45}, {"a": 0.6, "b": 0.6}, {"a": 0.65, "b": 0.65}, {"a": 0.75, "b": 0.75},
+    {"a": 0.3, "b": 0.7}, {"a": 0.7, "b": 0.3}, {"a": 0.6, "b": 0.4},
+    {"psi_deg": 2.0}, {"psi_deg": 2.5}, {"psi_deg": 4.0}, {"psi_deg": 5.0},
+    {"a": 0.6, "b": 0.6, "psi_deg": 4.5},
+]
+
+
+def grid_params(change: dict) -> tuple:
+    """(m, mH, a, b, g, psi): the model's defaults (Table 1, 3 deg) with ``change`` applied (range-checked)."""
+    from ..models import spec  # noqa: PLC0415 (the registry imports the model packages)
+    over = {k: v for k, v in change.items() if k != "psi_deg"}
+    if "psi_deg" in change:
+        over["psi"] = math.radians(change["psi_deg"])
+    return spec("biped").parameter_values(PARAM_NAMES, **over)
+
+
+def grid_label(change: dict) -> str:
+    return ",".join(f"{k}={v}" for k, v in change.items()) or "table1"
+
+
+#: the default search's methods, in order: Newton-Broyden with proper backtracking, then
+#: Levenberg-Marquardt (a damped step where the Newton direction misleads), then the
+#: thesis' Nelder-Mead (derivative-free, polished by Newton to the tolerance)
+DEFAULT_CHAIN = solve.DEFAULT_CHAIN
+
+
+def default_search(p, a0=0.20, b0=-1.0, selector=2, tol=1e-10, chain=DEFAULT_CHAIN) -> SearchResult:
+    """Our default: the solver chain on Problem 1's residuals; ``method`` names the path that found
+    the gait ("newton-broyden", "levenberg-marquardt", "nelder-mead+newton", ...).  If none does,
+    ``success`` is False and ``message`` starts with "no_gait_found", with the best residual."""
+    problem = Problem1(p, selector)
+    n0, c0 = problem.n_rhs, problem.calls
+    res = solve.solve(problem.residual, [a0, b0], tol, chain)
+    if res.success:
+        msg = str(res.status)
+    else:
+        tried = ", ".join(f"{a.method}: {a.status} ({a.residual:.1e})" for a in res.attempts)
+        msg = f"{Status.NO_GAIT}: best residual {res.residual:.3e} (tolerance {tol:.0e}); {tried}"
+    out = _result(res.method, problem, res.x, res.fx, res.iterations, problem.calls - c0,
+                  problem.n_rhs - n0, res.success, msg)
+    out.history = res.history
+    return out
 
 
 def main(argv=None):
@@ -221,10 +238,12 @@ def main(argv=None):
     ap.add_argument("--b0", type=float, default=-1.0)
     ap.add_argument("--selector", type=int, default=2)
     args = ap.parse_args(argv)
-    p = (5.0, 10.0, 0.5, 0.5, 9.81, math.radians(args.psi_deg))
+    p = grid_params({"psi_deg": args.psi_deg})
     for meth in (nelder_mead, newton):
         r = meth(Problem1(p, args.selector), [args.a0, args.b0])
         print(json.dumps(asdict(r), indent=1))
+    r = default_search(p, args.a0, args.b0, args.selector)
+    print(json.dumps(asdict(r), indent=1))
 
 
 if __name__ == "__main__":

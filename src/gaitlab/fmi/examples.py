@@ -52,9 +52,9 @@ def build_model() -> HybridModel:
                     Parameter("c", c, "kg/s", "linear drag in the drag zone", 0.3, min=0.0, max=100.0),
                     Parameter("s_line", s_line, "m", "start of the drag zone", 2.0, min=0.0, max=1e3),
                     Parameter("v_rest", v_rest, "m/s", "slowest bounce", 0.05, min=0.0, min_open=True, max=10.0)],
-        discretes=[Discrete("bounces", bounces, "1", "number of bounces", 0.0),
+        discretes=[Discrete("bounces", bounces, "1", "number of bounces", 0.0, integer=True),
                    Discrete("t_bounce", t_bounce, "s", "time of the last bounce", 0.0),
-                   Discrete("resting", resting, "1", "1 once the ball rests", 0.0)],
+                   Discrete("resting", resting, "1", "1 once the ball rests", 0.0, integer=True)],
         outputs=[Output("energy", sp.Symbol("energy"), "J", "kinetic plus potential energy (zero at n = s = 0)",
                         expr=m * (ds**2 + dn**2) / 2 + m * g * (n * sp.cos(alpha) - s * sp.sin(alpha)))],
         flows={0: flow(0), 1: flow(c)},
@@ -65,7 +65,15 @@ def build_model() -> HybridModel:
 
 
 def fmu_scenario() -> dict:
-    return dict(start={"n": 1.0, "dn": 0.0, "ds": 0.5}, parameters={}, stop_time=6.0, min_events=12)
+    """The cross-check scenario: 16 events (bounces and the drag zone) up to 3.95 s, before the
+    ball comes to rest (about 4.1 s).  Two choices: it stops short of the terminal event (the FMU
+    reports a fall with ``terminateSimulation``, and fmpy's Model Exchange loop then stops without
+    sampling the post-event state, so the event-by-event comparison would miss it; the terminal
+    event is tested on its own in ``tests/test_fmi_abuse.py`` and ``tests/test_fmi_codegen.py``);
+    and ds = 0.7 keeps every event at least 0.04 s from the next, so that the cross-check's output
+    interval is stop_time / 500, which fmi-sim's fixed steps meet exactly (it would otherwise
+    step past the stop time, which the FMU refuses)."""
+    return dict(start={"n": 1.0, "dn": 0.0, "ds": 0.7}, parameters={}, stop_time=3.95, min_events=12)
 
 
 def ball_impact_times(n0: float, v0: float, g_: float, alpha_: float, e_: float, count: int) -> list[float]:

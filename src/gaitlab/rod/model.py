@@ -25,6 +25,7 @@ import sympy as sp
 
 from ..core.cache import derived_once
 from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, Parameter, State, t
+from ..core.params import build as declared_parameters
 
 # coordinates and velocities
 x, y, theta = sp.symbols("x y theta", real=True)
@@ -156,16 +157,8 @@ def potential_energy() -> sp.Expr:
 
 
 def parameters() -> list[Parameter]:
-    """Defaults: the treadmill bar of Sec. III-A, e = 0.001 (Sec. IV-C), the 18.5 deg slope."""
-    return [
-        Parameter("M", M, "kg", "mass of the bar", 0.46, min=0.0, min_open=True, max=1e3),
-        Parameter("I", I, "kg.m2", "moment of inertia about the centre of mass", 0.0125, min=0.0, min_open=True, max=1e3),
-        Parameter("L", L, "m", "length of the bar (centre of mass at its middle)", 0.57, min=0.0, min_open=True, max=100.0),
-        Parameter("e", e, "1", "coefficient of restitution along the axis", 0.001, min=0.0, min_open=True, max=1.0, max_open=True),
-        Parameter("gamma", gamma, "rad", "slope angle (0: level ground)", 0.3228859116189522, min=0.0,
-                  max=1.5707963267948966, max_open=True),
-        Parameter("g", g, "m/s2", "gravitational acceleration", 9.81, min=0.0, min_open=True, max=100.0),
-    ]
+    """Declared in rod/parameters.yaml; defaults: the treadmill bar of Sec. III-A, e = 0.001 (Sec. IV-C), 18.5 deg."""
+    return declared_parameters(__package__, {"M": M, "I": I, "L": L, "e": e, "gamma": gamma, "g": g})
 
 
 _STATES = [
@@ -203,10 +196,11 @@ def build_model(start: list[float] | None = None) -> HybridModel:
         states=[State(name, sym, unit, text, float(x0)) for (name, sym, unit, text), x0 in zip(_STATES, start)],
         parameters=pars,
         discretes=[
-            Discrete("n_collisions", n_collisions, "1", "number of collisions so far", 0.0),
+            Discrete("n_collisions", n_collisions, "1", "number of collisions so far", 0.0, integer=True),
             Discrete("t_last_collision", t_last, "s", "time of the last collision", 0.0),
-            Discrete("contact_end", contact_end, "1", "end of the last collision: +1 end A, -1 end B", 1.0),
-            Discrete("fallen", fallen, "1", "1 once the rod has fallen (the model is then frozen)", 0.0),
+            Discrete("contact_end", contact_end, "1", "end of the last collision: +1 end A, -1 end B", 1.0, integer=True),
+            Discrete("fallen", fallen, "1", "1 once the rod has fallen (the model is then frozen)", 0.0,
+                     integer=True),
         ],
         flows={0: Flow(rhs=rhs)},
         events=[_impact_event(-1), _impact_event(+1), _rest_event(-1), _rest_event(+1), fall],
