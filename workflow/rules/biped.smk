@@ -109,8 +109,8 @@ rule biped_claims_values:
         "python -m gaitlab.biped claims --data {input.data} --json {output.json} > {log} 2>&1"
 
 
-for _path in sorted(glob.glob("notebooks/biped_*.py")):
-    NOTEBOOKS[os.path.basename(_path)[:-3]] = dict(notebook=_path, code=BIPED_CODE)
+for _nb in REGISTRY["biped"].notebooks:  # they read no result and no config but the model's
+    NOTEBOOKS[_nb] = dict(notebook=f"notebooks/{_nb}.py", code=BIPED_CODE)
 
 TARGETS["biped"] = [
     "results/biped/config.yaml",
@@ -120,7 +120,7 @@ TARGETS["biped"] = [
     *expand("figures/biped/{fig}.{ext}", fig=BIPED_FIGURES, ext=["png", "svg"]),
     *rules.biped_animation.output,
     *rules.biped_claims_values.output,
-    *[f for nb in NOTEBOOKS if nb.startswith("biped_") for f in notebook_outputs(nb)],
+    *[f for nb in REGISTRY["biped"].notebooks for f in notebook_outputs(nb)],
 ]
 
 

@@ -7,6 +7,7 @@ import yaml
 from snakemake.utils import update_config, validate
 
 from gaitlab.core.config import ConfigError, read
+from gaitlab.models import REGISTRY
 from gaitlab.workflow import gaitlab_sources as _package_sources
 from gaitlab.workflow import load_model_configs, notebook_outputs, report_papers, workflow_models
 

@@ -111,7 +111,9 @@ rule rod_claims_values:
         " --data {input.data} --json {output} > {log} 2>&1"
 
 
-NOTEBOOKS["rod"] = dict(notebook="notebooks/rod.py", config=model_config("rod")["config"], code=ROD_CODE)
+for _nb in REGISTRY["rod"].notebooks:  # they read the merged config
+    NOTEBOOKS[_nb] = dict(notebook=f"notebooks/{_nb}.py", config=model_config("rod")["config"],
+                          schema=model_config("rod")["schema"], code=ROD_CODE)
 
 TARGETS["rod"] = [
     "results/rod/config.yaml",
@@ -121,7 +123,7 @@ TARGETS["rod"] = [
     *rules.rod_data_fig6.output,
     *expand("figures/rod/{fig}.{ext}", fig=ROD_FIGURES, ext=["png", "svg"]),
     *rules.rod_claims_values.output,
-    *notebook_outputs("rod"),
+    *[f for nb in REGISTRY["rod"].notebooks for f in notebook_outputs(nb)],
 ]
 
 
