@@ -45,6 +45,8 @@ def gaitlab_sources(*packages, drop=()):
     """The files a job that imports these gaitlab packages reads: their sources and package data
     (less the basenames in ``drop``) and, for a model package, config/<model>.yaml, which its
     model declaration reads (so e.g. the FMU build reruns when the config changes)."""
+    if "core" in packages and "models" not in packages:
+        packages = (*packages, "models")  # core.params reads the registry
     files = [f for f in _package_sources(*packages) if os.path.basename(f) not in drop]
     return files + [f"config/{pkg}.yaml" for pkg in packages if pkg in REGISTRY]
 
