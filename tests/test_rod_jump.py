@@ -2,12 +2,11 @@
 import math
 
 import numpy as np
-import yaml
 
-from gaitlab.core.config import value
+from gaitlab.core.config import load, value
 from gaitlab.rod import analysis
 
-CFG = yaml.safe_load(open("config/rod.yaml"))["rod"]
+CFG = load("config/rod.yaml", "workflow/schemas/rod.schema.yaml", "rod")  # defaults filled
 PARAMS = analysis.bar_params(CFG, "experimental_bar", 0.0)
 INPUTS = (math.radians(-30.0), value(CFG["fig4"]["horizontal_speed"]), -1.0, 0.0)  # theta-, vx, vy, w
 
