@@ -131,7 +131,7 @@ for eq, (ours, theirs) in printed.items():
 # %%
 from gaitlab.core.config import load
 
-cfg = load("config/rod.yaml", "workflow/schemas/rod.schema.yaml", "rod")  # validated; the running bar is the model's default
+cfg = load("results/rod/config.yaml", "workflow/schemas/rod.schema.yaml", "rod")  # validated, as the pipeline ran it
 params = analysis.bar_params(cfg, "running_bar")
 res = analysis.fixed_point_analysis(params)
 print("closed form", res["closed_form"])

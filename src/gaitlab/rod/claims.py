@@ -1,8 +1,6 @@
 """Our value for every claim of claims/rod.yaml, from the pipeline's results."""
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import sympy as sp
 
@@ -106,6 +104,3 @@ def check_region_point(a_f: float) -> bool:
 
     return all(stability_conditions(0.0, -1.0 / a_f, a_f).values())
 
-
-def hmax_peak_deg(data: dict) -> float:
-    return math.degrees(data["theta_minus"][int(np.argmax(data["H_max"]))])
