@@ -28,6 +28,7 @@ for _model in MODELS:
 
 
 include: "workflow/rules/fmu.smk"
+include: "workflow/rules/robustness.smk"
 include: "workflow/rules/notebooks.smk"
 include: "workflow/rules/report.smk"
 
@@ -43,4 +44,5 @@ rule all:
     input:
         [f for m in MODELS for f in TARGETS[m]],
         FMU_TARGETS,
+        ROBUSTNESS_TARGETS,
         REPORT_TARGETS,

@@ -1,4 +1,5 @@
-"""End to end: the WHOLE DAG (rod, biped, hopper, FMUs, notebooks, report) from a clean copy.
+"""End to end: the WHOLE DAG (rod, biped, hopper, FMUs, robustness sweeps on small grids, notebooks,
+report) from a clean copy.
 
 Every job runs shadowed (``GAITLAB_SHADOW=minimal``) with ``PYTHONPATH=src`` relative to
 the job's directory, so a job that reads a file -- data or code -- it did not declare
@@ -27,7 +28,8 @@ MODELS = ["rod", "biped", "hopper"]
 
 
 def smk(cwd: Path, *args, shadow=False, check=True):
-    env = dict(os.environ, PYTHONPATH="src", PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}")
+    env = dict(os.environ, PYTHONPATH="src", PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}",
+               GAITLAB_ROBUSTNESS_CONFIG="config/robustness_small.yaml")  # the sweeps on tiny grids
     env.pop("GAITLAB_SHADOW", None)
     if shadow:
         env["GAITLAB_SHADOW"] = "minimal"

@@ -2,21 +2,28 @@
 # merged by point index (byte-identical whatever the shard count), then summarised.
 # Runs locally or unchanged on SLURM: snakemake --profile profiles/slurm ...
 # Config file and output folder may be overridden: --config robustness_config=... robustness_out=...
+import glob
+import os
+
 import yaml as _rob_yaml
 
-ROB_CONFIG = config.get("robustness_config", "config/robustness.yaml")
+# (GAITLAB_ROBUSTNESS_CONFIG: the tests' whole-DAG run uses config/robustness_small.yaml)
+ROB_CONFIG = config.get("robustness_config", os.environ.get("GAITLAB_ROBUSTNESS_CONFIG", "config/robustness.yaml"))
 ROB_SCHEMA = config.get("robustness_schema", "workflow/schemas/robustness.schema.yaml")
 ROB_OUT = config.get("robustness_out", "results/robustness")
 with open(ROB_CONFIG) as _fh:
     ROB_SHARDS = int(config.get("robustness_shards", _rob_yaml.safe_load(_fh)["robustness"]["shards"]))
 ROB_TASKS = ["attractor", "chart", "basin", "push", "slope_step", "rod_survival"]
 ROB_CLI = "python -m gaitlab.biped.robustness"
+# the sweeps walk the compiled model (gaitlab.fmi.capi builds the generated C with the shared layer)
+ROB_CODE = gaitlab_sources("core", "biped", "rod", "fmi") + sorted(glob.glob("src/gaitlab/fmi/c/*"))
 
 
 rule robust_shard:
     input:
         config=ROB_CONFIG,
         schema=ROB_SCHEMA,
+        code=ROB_CODE,
     output:
         ROB_OUT + "/shards/{task}/{i}_of_{n}.json",
     wildcard_constraints:
@@ -51,6 +58,7 @@ rule robust_cascade:
     input:
         config=ROB_CONFIG,
         schema=ROB_SCHEMA,
+        code=ROB_CODE,
     output:
         ROB_OUT + "/cascade.json",
     resources:
@@ -68,6 +76,7 @@ rule robust_summary:
         schema=ROB_SCHEMA,
         sweeps=expand(ROB_OUT + "/{task}.json", task=ROB_TASKS),
         cascade=ROB_OUT + "/cascade.json",
+        code=ROB_CODE,
     output:
         ROB_OUT + "/summary.json",
         ROB_OUT + "/claims_values.json",
@@ -81,6 +90,9 @@ rule robust_summary:
 rule robust_figures:
     input:
         summary=ROB_OUT + "/summary.json",
+        sweeps=expand(ROB_OUT + "/{task}.json", task=ROB_TASKS),
+        cascade=ROB_OUT + "/cascade.json",
+        code=ROB_CODE,
     output:
         expand("figures/robustness/{fig}.png", fig=["bifurcation", "chart", "basin", "push", "rod_survival"]),
     log:
@@ -93,3 +105,8 @@ rule robustness_all:
     input:
         ROB_OUT + "/summary.json",
         rules.robust_figures.output,
+
+
+# the robustness notebook computes its own small examples with the compiled engine
+NOTEBOOKS["biped_4_robustness"] = dict(notebook="notebooks/biped_4_robustness.py", code=ROB_CODE)
+ROBUSTNESS_TARGETS = [*rules.robustness_all.input, *notebook_outputs("biped_4_robustness")]
