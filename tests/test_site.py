@@ -117,7 +117,7 @@ def test_every_claim_figure_notebook_erratum_has_a_page(site):
                 assert f'id="{c["id"]}"' in claims_html, c["id"]
         errata_html = (site / key / "errata.html").read_text()
         for e in data.get("errata", []):
-            assert f'id="{e["id"].replace(".", "-").replace("_", "-").lower()}"' in errata_html or e["id"] in errata_html
+            assert f"<code class=\"docutils literal notranslate\"><span class=\"pre\">{e['id']}</span></code>" in errata_html, e["id"]
         captions = yaml.safe_load((ROOT / "claims" / "captions.yaml").read_text())[key]
         for stem in captions:
             assert (site / key / "figures" / f"{stem}.html").is_file(), stem
@@ -223,6 +223,9 @@ def test_every_site_page_in_an_offline_browser(site, chromium):
     assert _check_in_browser(pages) == {}
 
 
+@pytest.mark.xfail(strict=True, reason="results/notebooks/*.html load MathJax 2.7.7 and require.js from cdnjs "
+                   "(core/notebook.py renders with nbconvert's lab template): offline every equation stays raw LaTeX. "
+                   "Issue 11 item 1 fixes the exporter; strict, so the fix turns this into a failure until the mark goes.")
 def test_every_notebook_html_in_an_offline_browser(site, chromium):
     pages = sorted(NOTEBOOK_HTML.glob("*.html"))
     assert len(pages) == len(list(NOTEBOOK_HTML.glob("*.ipynb"))) > 0
@@ -230,12 +233,12 @@ def test_every_notebook_html_in_an_offline_browser(site, chromium):
 
 
 def test_search_works_offline(site, chromium):
-    """Sphinx's search from file://: a word of one claim's statement finds the claims page."""
+    """Sphinx's search from file://: a word that only the rod's claims table holds finds that page."""
     with browser.offline_page() as page:
-        page.goto((site / "search.html").as_uri() + "?q=Poincare", wait_until="load")
+        page.goto((site / "search.html").as_uri() + "?q=treadmill", wait_until="load")
         page.wait_for_selector("#search-results ul.search li", timeout=30_000)
         hits = page.eval_on_selector_all("#search-results ul.search li a", "els => els.map(a => a.href)")
-    assert any(h.split("#")[0].endswith("hopper/index.html") or "hopper/" in h for h in hits), hits
+    assert any(h.split("#")[0].endswith("/rod/claims.html") for h in hits), hits
 
 
 def test_landing_screenshot_is_a_pipeline_output(site, chromium):

@@ -32,7 +32,11 @@ def main(argv=None) -> int:
         if not (root / "claims").is_dir():
             ap.error(f"--root {root}: not a gaitlab checkout (no claims/ folder)")
         from .build import build
-        build(root.resolve(), args.paper, Path(args.out))
+        try:
+            build(root.resolve(), args.paper, Path(args.out))
+        except (FileNotFoundError, ValueError, KeyError, RuntimeError) as exc:  # bad or missing input: say which
+            print(f"error: {exc.args[0] if isinstance(exc, KeyError) else exc}", file=sys.stderr)
+            return 1
         return 0
     page = Path(args.page)
     if not page.is_file() or page.suffix != ".html":

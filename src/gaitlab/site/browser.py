@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import os
 import re
-import tempfile
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from html.parser import HTMLParser
@@ -171,13 +170,10 @@ def screenshot(page_path: Path, png: Path) -> Path:
         rep = load(page, page_path)
         if rep.failed_requests or rep.console_errors:
             raise RuntimeError(f"{page_path}: failed requests {rep.failed_requests}, console errors {rep.console_errors}")
-        fd, tmp = tempfile.mkstemp(dir=png.parent, prefix=f".{png.name}.", suffix=".png")
-        os.close(fd)
+        tmp = png.with_name(f".{png.name}.part.png")  # moved into place only once complete
         try:
-            page.screenshot(path=tmp, full_page=True, animations="disabled")
-            os.chmod(tmp, 0o644)
+            page.screenshot(path=str(tmp), full_page=True, animations="disabled")
             os.replace(tmp, png)
-        except BaseException:
-            os.unlink(tmp)
-            raise
+        finally:
+            tmp.unlink(missing_ok=True)
     return png

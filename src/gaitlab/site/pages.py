@@ -12,23 +12,13 @@ import re
 
 import yaml
 
-from .data import VERDICT_CLASS, VERDICTS, Paper, config_value, headlines
+from gaitlab.core.report import _fmt  # the report's number format: the site and its plain-text twin agree
 
-# the notebooks and figures of a paper are the files whose names start with its key
+from .data import VERDICT_CLASS, VERDICTS, Paper, config_value, headlines
 
 
 def _e(x) -> str:
     return html.escape(str(x), quote=True)
-
-
-def _fmt(v) -> str:
-    if v is None:
-        return "—"
-    if isinstance(v, bool):
-        return "yes" if v else "no"
-    if isinstance(v, float):
-        return f"{v:.6g}"
-    return str(v)
 
 
 def verdict_badge(verdict: str, text: str | None = None) -> str:
@@ -92,13 +82,13 @@ def claims_page(p: Paper) -> str:
     missing = sum(not c.tol_reason for c in p.claims)
     note = (f"\nThe claims file gives no reason for {missing} of the {len(p.claims)} tolerances "
             "(a `tol_reason:` field per claim would carry it; see [About](../about.md)).\n" if missing else "")
-    return (f"# Claims\n\n*{_md(p.title)}*\n\nEvery number and checkable statement the paper publishes, beside ours. "
+    return (f"# Claims ({p.key})\n\n*{_md(p.title)}*\n\nEvery number and checkable statement the paper publishes, beside ours. "
             f"The verdicts are defined on [one page](../verdicts.md).\n{note}\n{cause_table(p, 'claims.html')}\n"
             f"{table}")
 
 
 def errata_page(p: Paper) -> str:
-    out = [f"# Errata\n\n*{_md(p.title)}*\n",
+    out = [f"# Errata ({p.key})\n\n*{_md(p.title)}*\n",
            f"{len(p.errata)} misprints found by the derivations, each checked by the test named.\n"]
     for e in p.errata:
         out.append(f"({e['id']})=\n:::{{admonition}} Erratum in {_md(e['equation'])} — `{e['id']}`\n:class: note\n\n"
@@ -108,7 +98,7 @@ def errata_page(p: Paper) -> str:
 
 
 def choices_page(p: Paper) -> str:
-    out = [f"# Choices\n\n*{_md(p.title)}*\n",
+    out = [f"# Choices ({p.key})\n\n*{_md(p.title)}*\n",
            f"Where the paper is silent we chose; each choice is declared in `config/{p.key}.yaml` under `choices:`.\n"]
     for c in p.choices:
         out.append(f"({p.key}.choice.{c['id']})=\n## `{c['id']}`\n\n{_md(c['text'])}\n")
