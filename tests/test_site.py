@@ -15,8 +15,8 @@ import sys
 from pathlib import Path
 
 import pytest
-
 from conftest import ROOT, snakemake
+
 from gaitlab.core.claims import DIFFERS, NOT_REPRODUCIBLE, REPRODUCED, Verdict
 from gaitlab.site import browser
 from gaitlab.site.build import build, figures_of
@@ -78,7 +78,7 @@ def test_figures_and_captions_must_name_the_same_set(tmp_path):
 
 def test_command_line_refuses_bad_input_before_any_work(tmp_path):
     def run(*args):
-        return subprocess.run([sys.executable, "-m", "gaitlab.site", *args], cwd=ROOT, capture_output=True, text=True)
+        return subprocess.run([sys.executable, "-m", "gaitlab.site", *args], cwd=ROOT, capture_output=True, text=True, check=False)
 
     p = run("build", "--paper", "rod", "--paper", "walrus", "--out", str(tmp_path / "s"))
     assert p.returncode == 2 and "walrus" in p.stderr and "rod, biped, hopper" in p.stderr
@@ -208,10 +208,10 @@ def _check_in_browser(pages: list[Path]) -> dict[str, dict]:
     with browser.offline_page() as page:
         for path in pages:
             rep = browser.load(page, path)
-            found = {k: v for k, v in dict(failed_requests=rep.failed_requests, console_errors=rep.console_errors,
-                                           raw_math=rep.raw_math, broken_images=rep.broken_images,
-                                           broken_links=browser.broken_links(rep.links),
-                                           overflow_px=rep.overflow_px).items() if v}
+            found = {k: v for k, v in {"failed_requests": rep.failed_requests, "console_errors": rep.console_errors,
+                                           "raw_math": rep.raw_math, "broken_images": rep.broken_images,
+                                           "broken_links": browser.broken_links(rep.links),
+                                           "overflow_px": rep.overflow_px}.items() if v}
             if found:
                 problems[str(path.relative_to(ROOT))] = found
     return problems

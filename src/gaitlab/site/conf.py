@@ -16,34 +16,34 @@ HERE = Path(__file__).parent
 
 
 def settings(provenance: dict[str, str]) -> dict:
-    return dict(
-        project="gaitlab",
-        copyright="the gaitlab authors",
-        author="the gaitlab authors",
-        extensions=["myst_nb", "sphinx-mathjax-offline"],
-        myst_enable_extensions=["dollarmath", "amsmath", "colon_fence"],
-        myst_heading_anchors=3,
-        nb_execution_mode="off",
+    return {
+        "project": "gaitlab",
+        "copyright": "the gaitlab authors",
+        "author": "the gaitlab authors",
+        "extensions": ["myst_nb", "sphinx-mathjax-offline"],
+        "myst_enable_extensions": ["dollarmath", "amsmath", "colon_fence"],
+        "myst_heading_anchors": 3,
+        "nb_execution_mode": "off",
         # sympy's LaTeX outputs come as $...$ / $$...$$; MathJax only looks inside math and output elements
-        mathjax3_config={"tex": {"inlineMath": [["$", "$"], ["\\(", "\\)"]],
+        "mathjax3_config": {"tex": {"inlineMath": [["$", "$"], ["\\(", "\\)"]],
                                  "displayMath": [["$$", "$$"], ["\\[", "\\]"]], "processEscapes": True}},
-        nb_merge_streams=True,
-        exclude_patterns=["_build", "**.ipynb_checkpoints"],
-        html_theme="alabaster",
-        html_theme_options={"page_width": "1200px", "sidebar_width": "220px", "fixed_sidebar": False,
+        "nb_merge_streams": True,
+        "exclude_patterns": ["_build", "**.ipynb_checkpoints"],
+        "html_theme": "alabaster",
+        "html_theme_options": {"page_width": "1200px", "sidebar_width": "220px", "fixed_sidebar": False,
                             "show_powered_by": False},
-        html_sidebars={"**": ["about.html", "navigation.html", "searchbox.html"]},
-        html_static_path=[str(HERE / "static")],
-        html_css_files=["site.css"],
-        templates_path=[str(HERE / "templates")],
-        html_context={"provenance": provenance},
-        html_copy_source=False,
-        html_show_sourcelink=False,
-        html_show_search_summary=False,
-        html_last_updated_fmt=None,
-        html_title="gaitlab: three papers on impacting legged machines, reproduced",
-        suppress_warnings=["mystnb.unknown_mime_type"],
-    )
+        "html_sidebars": {"**": ["about.html", "navigation.html", "searchbox.html"]},
+        "html_static_path": [str(HERE / "static")],
+        "html_css_files": ["site.css"],
+        "templates_path": [str(HERE / "templates")],
+        "html_context": {"provenance": provenance},
+        "html_copy_source": False,
+        "html_show_sourcelink": False,
+        "html_show_search_summary": False,
+        "html_last_updated_fmt": None,
+        "html_title": "gaitlab: three papers on impacting legged machines, reproduced",
+        "suppress_warnings": ["mystnb.unknown_mime_type"],
+    }
 
 
 def setup(app) -> None:

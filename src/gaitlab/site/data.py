@@ -16,7 +16,14 @@ from pathlib import Path
 
 import yaml
 
-from gaitlab.core.claims import DIFFERS, NOT_REPRODUCIBLE, REPRODUCED, Verdict, judge_all, load
+from gaitlab.core.claims import (
+    DIFFERS,
+    NOT_REPRODUCIBLE,
+    REPRODUCED,
+    Verdict,
+    judge_all,
+    load,
+)
 from gaitlab.core.io import read_json
 
 # the one verdict vocabulary of the site, in display order, with its definition
@@ -117,8 +124,8 @@ def relative_difference(v: Verdict) -> float | None:
 def headlines(p: Paper) -> list[str]:
     """Three to five findings in prose, every number in them counted or read from the results."""
     n = len(p.claims)
-    out = [f"{p.counts[REPRODUCED]} of {n} published claims are reproduced within their tolerance, "
-           f"{p.counts[DIFFERS]} differ and {p.counts[NOT_REPRODUCIBLE]} cannot be reproduced from what is published."]
+    out = [(f"{p.counts[REPRODUCED]} of {n} published claims are reproduced within their tolerance, "
+           f"{p.counts[DIFFERS]} differ and {p.counts[NOT_REPRODUCIBLE]} cannot be reproduced from what is published.")]
     for verdict, label in ((DIFFERS, "differences"), (NOT_REPRODUCIBLE, "claims we cannot reproduce")):
         groups = p.causes(verdict)
         if groups:

@@ -12,7 +12,9 @@ import re
 
 import yaml
 
-from gaitlab.core.report import _fmt  # the report's number format: the site and its plain-text twin agree
+from gaitlab.core.report import (
+    _fmt,  # the report's number format: the site and its plain-text twin agree
+)
 
 from .data import VERDICT_CLASS, VERDICTS, Paper, config_value, headlines
 
@@ -43,8 +45,8 @@ def cause_table(p: Paper, claims_href: str) -> str:
             first = members[0].verdict.id
             rows.append(f'<tr class="cause"><td></td><td class="num">{len(members)}</td>'
                         f'<td><a href="{claims_href}#{_e(first)}">{_e(cause)}</a></td></tr>')
-    return _html_block(['<table class="causes"><thead><tr><th>verdict</th><th>claims</th><th>root cause</th></tr>'
-                        '</thead><tbody>', *rows, "</tbody></table>"])
+    return _html_block([('<table class="causes"><thead><tr><th>verdict</th><th>claims</th><th>root cause</th></tr>'
+                        '</thead><tbody>'), *rows, "</tbody></table>"])
 
 
 def card(p: Paper, notebooks: list[str]) -> str:
