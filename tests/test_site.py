@@ -43,19 +43,21 @@ def test_reason_key_blanks_numbers_and_parenthesised_detail():
 
 def test_causes_shared_reason_explicit_field_and_singletons():
     verdicts = [
-        _v("a", DIFFERS, "gain from dead-beat design 1.0 (ours)"),
-        _v("b", DIFFERS, "gain from dead-beat design 2.5 (ours)"),
-        _v("c", DIFFERS, "one of a kind", source="Table 9"),
-        _v("d", NOT_REPRODUCIBLE, "gain from dead-beat design 3"),  # same words, other verdict: not grouped with a, b
-        _v("e", DIFFERS, "whatever", source="Fig. 1"),
+        _v("a", DIFFERS, "gain from dead-beat design 1.0 (ours); the paper's rule is unstated"),
+        _v("b", DIFFERS, "gain from dead-beat design 2.5 (ours); the paper's rule is unstated"),
+        _v("c", DIFFERS, "one of a kind. More detail here"),
+        _v("d", NOT_REPRODUCIBLE, "gain from dead-beat design 3; the paper's rule is unstated"),  # other verdict
+        _v("e", DIFFERS, "whatever"),
         _v("f", REPRODUCED, ""),
+        _v("g", DIFFERS, "word " * 60),
     ]
     causes = derive_causes(verdicts, explicit={"e": "the published inputs are a guess"})
     assert causes["a"] == causes["b"] == ("gain from dead-beat design 1.0 (ours)", True)
-    assert causes["c"] == ("single findings on Table 9", True)
-    assert causes["d"] == ("single findings on Eq. (1)", True)
+    assert causes["c"] == ("one of a kind", True)
+    assert causes["d"] == ("gain from dead-beat design 3", True)
     assert causes["e"] == ("the published inputs are a guess", False)
     assert causes["f"] == ("", False)
+    assert causes["g"][0].endswith(" …") and len(causes["g"][0]) <= 162
 
 
 def test_config_value_names_the_bad_path():

@@ -77,10 +77,10 @@ def reason_key(text: str) -> str:
 
 def derive_causes(verdicts: list[Verdict], explicit: dict[str, str]) -> dict[str, tuple[str, bool]]:
     """The root cause of each non-reproduced claim: its `cause:` field when the
-    claims file has one; otherwise the reason text it shares with other claims of
-    the same verdict (numbers blanked), shown by its first occurrence; a reason no
-    other claim shares is grouped under the claim's source (e.g. "Table 2")."""
-    shapes = Counter((v.verdict, reason_key(v.how)) for v in verdicts if v.verdict != REPRODUCED)
+    claims file has one; otherwise its reason text (numbers and parenthesised
+    detail blanked), which claims of one verdict share when the same reason explains
+    them.  A group is named by the first sentence of its first member's reason; the
+    claims page keeps every reason in full."""
     first: dict[tuple[str, str], str] = {}
     out = {}
     for v in verdicts:
@@ -89,12 +89,14 @@ def derive_causes(verdicts: list[Verdict], explicit: dict[str, str]) -> dict[str
         elif v.id in explicit:
             out[v.id] = (explicit[v.id], False)
         else:
-            shape = (v.verdict, reason_key(v.how))
-            if shapes[shape] > 1:
-                out[v.id] = (first.setdefault(shape, v.how), True)
-            else:
-                out[v.id] = (f"single findings on {v.source}", True)
+            out[v.id] = (first.setdefault((v.verdict, reason_key(v.how)), label(v.how)), True)
     return out
+
+
+def label(reason: str, limit: int = 160) -> str:
+    """A reason's first sentence, cut at a word boundary to ``limit`` characters."""
+    text = first_sentence(reason) or "no reason given"
+    return text if len(text) <= limit else text[:limit].rsplit(" ", 1)[0] + " …"
 
 
 def load_paper(claims_path: str | Path, values_path: str | Path, config_path: str | Path) -> Paper:
@@ -126,12 +128,12 @@ def headlines(p: Paper) -> list[str]:
     n = len(p.claims)
     out = [(f"{p.counts[REPRODUCED]} of {n} published claims are reproduced within their tolerance, "
            f"{p.counts[DIFFERS]} differ and {p.counts[NOT_REPRODUCIBLE]} cannot be reproduced from what is published.")]
-    for verdict, label in ((DIFFERS, "differences"), (NOT_REPRODUCIBLE, "claims we cannot reproduce")):
+    for verdict, what in ((DIFFERS, "differences"), (NOT_REPRODUCIBLE, "claims we cannot reproduce")):
         groups = p.causes(verdict)
         if groups:
             cause, members = groups[0]
             share = "share one cause" if len(members) > 1 else "has its own cause"
-            out.append(f"The largest group of {label}, {len(members)} of {p.counts[verdict]}, {share}: {cause.rstrip('.')}.")
+            out.append(f"The largest group of {what}, {len(members)} of {p.counts[verdict]}, {share}: {cause.rstrip('.')}.")
     matched, total = p.formula_checks
     if total:
         out.append(f"{matched} of {total} printed closed forms agree with our symbolic derivation.")
@@ -142,9 +144,19 @@ def headlines(p: Paper) -> list[str]:
     return out[:5]
 
 
+_ABBREVIATIONS = {"fig", "figs", "eq", "eqs", "sec", "secs", "tab", "ref", "vs", "e.g", "i.e", "cf", "al", "approx"}
+
+
 def first_sentence(text: str) -> str:
-    """Up to the first full stop or semicolon that ends a clause (not a decimal point)."""
-    return re.split(r"(?<=[^\d])[.;](\s|$)", text.strip(), maxsplit=1)[0].rstrip(".")
+    """Up to the first semicolon, or the first full stop that ends a sentence: followed by a
+    space and not closing an abbreviation ("Fig. 4") or a decimal number ("0.5")."""
+    text = text.strip()
+    for m in re.finditer(r";|\.(?=\s|$)", text):
+        word = re.findall(r"[\w.]+$", text[:m.start()])
+        if m.group() == "." and word and word[0].lower() in _ABBREVIATIONS:
+            continue
+        return text[:m.start()].strip()
+    return text
 
 
 def config_value(cfg: dict, dotted: str):
