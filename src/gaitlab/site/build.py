@@ -10,6 +10,8 @@ Sphinx finished without a warning, so a failed build leaves the old site intact.
 from __future__ import annotations
 
 import json
+import os
+import re
 import shutil
 import tempfile
 from contextlib import redirect_stderr, redirect_stdout
@@ -117,6 +119,29 @@ def stage(inputs: list[Inputs], root: Path, src: Path) -> None:
         for nb in i.notebooks:
             (src / k / "notebooks").mkdir(parents=True, exist_ok=True)
             shutil.copyfile(nb, src / k / "notebooks" / nb.name)
+            copy_linked_images(nb, src / k / "notebooks", src)
+
+
+_IMAGE_LINK = re.compile(r"!\[[^\]]*\]\(([^)\s]+)\)")
+
+
+def copy_linked_images(nb: Path, dest_dir: Path, src: Path) -> None:
+    """Copy the files a notebook's Markdown links as images (relative to where the notebook
+    was written) to the same relative place beside its staged copy, so its links hold there."""
+    cells = json.loads(nb.read_text())["cells"]
+    for cell in cells:
+        if cell["cell_type"] != "markdown":
+            continue
+        for link in _IMAGE_LINK.findall("".join(cell["source"])):
+            if "://" in link or link.startswith("/"):
+                continue
+            origin = (nb.parent / link).resolve()
+            dest = Path(os.path.normpath(dest_dir / link))
+            if not origin.is_file() or src.resolve() not in dest.resolve().parents:
+                raise FileNotFoundError(f"{nb}: image link {link!r} names no file inside the repository "
+                                        f"({origin} missing, or it would land outside the site)")
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(origin, dest)
 
 
 def sphinx_build(src: Path, out: Path, doctrees: Path) -> None:
