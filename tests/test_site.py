@@ -171,7 +171,8 @@ def test_provenance_on_every_page_and_no_clock(site):
 def test_build_is_byte_reproducible_and_atomic(site, tmp_path):
     """A second build elsewhere gives the same bytes; a failing build leaves the previous site untouched."""
     again = build(ROOT, PAPERS, tmp_path / "site")
-    files = sorted(p.relative_to(site) for p in site.rglob("*") if p.is_file())
+    # Snakemake marks a directory output with an empty .snakemake_timestamp: not the site's
+    files = sorted(p.relative_to(site) for p in site.rglob("*") if p.is_file() and p.name != ".snakemake_timestamp")
     assert files == sorted(p.relative_to(again) for p in again.rglob("*") if p.is_file())
     differ = [str(f) for f in files if (site / f).read_bytes() != (again / f).read_bytes()]
     assert differ == []

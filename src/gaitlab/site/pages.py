@@ -70,8 +70,8 @@ def claims_page(p: Paper) -> str:
     for c in p.claims:
         v = c.verdict
         tol = _e(v.tolerance) + (f'<div class="why">{_e(c.tol_reason)}</div>' if c.tol_reason else "")
-        cause = (f'<div class="cause-of">root cause: {_e(c.cause)}</div>'
-                 if c.cause and c.cause != v.how else "")
+        # a derived cause is this reason's own first sentence (or a sibling's): shown only when the claims file names it
+        cause = f'<div class="cause-of">root cause: {_e(c.cause)}</div>' if c.cause and not c.cause_derived else ""
         rows.append(
             f'<tr id="{_e(v.id)}" class="{VERDICT_CLASS[v.verdict]}">'
             f'<td class="id"><a class="anchor" href="#{_e(v.id)}">{_e(v.id)}</a></td><td class="claim">{_e(v.statement)}'
@@ -119,7 +119,9 @@ def figure_page(p: Paper, stem: str, file: str, cap: dict) -> str:
     number = re.sub(r"^[^\d]*", "", cap["title"])
     related = [c for c in p.claims if number and number in _fig_numbers(c.verdict.source)]
     inputs = {path: config_value(p.config, path) for path in cap.get("inputs", [])}
-    out = [f"# {cap['title']}: {cap['caption'].rstrip('.')}\n",
+    # a long caption stays beside the figure only: as a heading it would fill the screen and the navigation
+    heading = cap["title"] if len(cap["caption"]) > 70 else f"{cap['title']}: {cap['caption'].rstrip('.')}"
+    out = [f"# {heading}\n",
            ":::::{container} fig-pair\n", f"```{{image}} {file}\n:alt: our {cap['title']}\n:class: ours\n```\n",
            "::::{container} fig-side\n", f"**The paper's caption.** {cap['caption']}\n"]
     if cap.get("text"):
@@ -141,7 +143,7 @@ def figure_page(p: Paper, stem: str, file: str, cap: dict) -> str:
 
 def paper_page(p: Paper, figures: list[tuple[str, dict]], notebooks: list[str]) -> str:
     findings = "\n".join(f"- {h}" for h in headlines(p))
-    figs = "\n".join(f"- [{cap['title']}: {cap['caption'].rstrip('.')}](figures/{stem}.md)" for stem, cap in figures)
+    figs = "\n".join(f"- [{cap['title']}](figures/{stem}.md): {cap['caption']}" for stem, cap in figures)
     nbs = "\n".join(f"- [{n}](notebooks/{n}.ipynb)" for n in notebooks) or "None."
     toc = "\n".join(["```{toctree}", ":hidden:", "", "claims", "errata", "choices",
                      *[f"figures/{stem}" for stem, _ in figures], *[f"notebooks/{n}" for n in notebooks], "```"])
