@@ -51,7 +51,7 @@ biped:
   fig4_1:
     title: "Figure 4.1"
     caption: "Illustration of a complete step of a periodic gait. The values $q_1$, $q_2$ are the angles in degrees of the stance leg (red) and swing leg (green) respectively."
-    inputs: [parameters, stable_gait]
+    inputs: [parameters, slopes_deg]
   fig7_1:
     title: "Figure 7.1"
     caption: "Eigenvalues of the transition matrix $\\Xi(x_{\\star}^{-}, x_{\\star}^{+})$ for the stable periodic gait with $\\psi = 3.00$ degrees."
@@ -115,7 +115,7 @@ biped:
   walker:
     title: "Animation"
     caption: "Not a figure of the thesis: an animation of the stable gait, for orientation."
-    inputs: [parameters, stable_gait]
+    inputs: [parameters, slopes_deg]
     file: walker.gif
 hopper:
   fig4_hold:

@@ -15,9 +15,11 @@ rule site:
         captions="claims/captions.yaml",
         values=expand("results/{m}/claims_values.json", m=REPORT_PAPERS),
         configs=expand("config/{m}.yaml", m=REPORT_PAPERS),
+        schemas=expand("workflow/schemas/{m}.schema.yaml", m=REPORT_PAPERS),
         papers=SITE_PAPER_FILES,
         fmu="fmu/README.md",
         lock="environment.lock",
+        defaults=sorted(glob.glob("src/gaitlab/*/parameters.yaml")),
         code=gaitlab_sources("core", "site") + sorted(glob.glob("src/gaitlab/site/*/*")) + ["src/gaitlab/site/about.md"],
     output:
         directory("results/site"),

@@ -60,7 +60,7 @@ def gather(root: Path, keys: list[str]) -> list[Inputs]:
     out = []
     for key in keys:
         paper = load_paper(_need(root / "claims" / f"{key}.yaml"), _need(root / "results" / key / "claims_values.json"),
-                           _need(root / "config" / f"{key}.yaml"))
+                           _need(root / "config" / f"{key}.yaml"), _need(root / "workflow" / "schemas" / f"{key}.schema.yaml"))
         notebooks = sorted((root / "results" / "notebooks").glob(f"{key}*.ipynb"))
         if not notebooks:
             raise FileNotFoundError(f"site input missing: no results/notebooks/{key}*.ipynb")

@@ -14,8 +14,6 @@ from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
 from gaitlab.core.claims import (
     DIFFERS,
     NOT_REPRODUCIBLE,
@@ -24,6 +22,7 @@ from gaitlab.core.claims import (
     judge_all,
     load,
 )
+from gaitlab.core.config import load as load_config
 from gaitlab.core.io import read_json
 
 # the one verdict vocabulary of the site, in display order, with its definition
@@ -99,7 +98,10 @@ def label(reason: str, limit: int = 160) -> str:
     return text if len(text) <= limit else text[:limit].rsplit(" ", 1)[0] + " …"
 
 
-def load_paper(claims_path: str | Path, values_path: str | Path, config_path: str | Path) -> Paper:
+def load_paper(claims_path: str | Path, values_path: str | Path, config_path: str | Path,
+               schema_path: str | Path) -> Paper:
+    """One paper's data; its config validated and completed as the pipeline's jobs see it
+    (parameters the config leaves out take the model's declared defaults, with their source)."""
     data = load(claims_path)
     values = read_json(values_path)
     verdicts = judge_all(data, values, require_all=True)
@@ -108,7 +110,7 @@ def load_paper(claims_path: str | Path, values_path: str | Path, config_path: st
     causes = derive_causes(verdicts, {i: c["cause"] for i, c in raw.items() if c.get("cause")})
     claims = [Claim(v, str(raw[v.id].get("unit", "")), str(raw[v.id].get("tol_reason", "")), *causes[v.id])
               for v in verdicts]
-    cfg = (yaml.safe_load(Path(config_path).read_text()) or {}).get(key, {})
+    cfg = load_config(config_path, schema_path, key)
     formulas = [v for v in values.values() if isinstance(v, dict) and "symbolic_match" in v]
     return Paper(key=key, title=data["paper"]["title"], authors=data["paper"]["authors"], claims=claims,
                  errata=list(data.get("errata", [])), choices=list(cfg.get("choices", [])), config=cfg,

@@ -132,8 +132,9 @@ def figure_page(p: Paper, stem: str, file: str, cap: dict) -> str:
                 for c in related]
     out.append("::::\n:::::\n")
     out.append("## Inputs we chose\n")
-    out.append(("From `config/" + p.key + ".yaml` (parameters with their source; inputs the paper leaves open are "
-                f"listed under [Choices](../choices.md)):\n\n```yaml\n{yaml.safe_dump(inputs, sort_keys=False, width=100)}```\n")
+    out.append((f"From `config/{p.key}.yaml` as the pipeline validates it (a parameter it leaves out takes the model's "
+                f"declared default, in `src/gaitlab/{p.key}/parameters.yaml`), each with its source; inputs the paper "
+                f"leaves open are listed under [Choices](../choices.md):\n\n```yaml\n{yaml.safe_dump(inputs, sort_keys=False, width=100)}```\n")
                if inputs else "None: this figure has no model input.\n")
     svg = file.rsplit(".", 1)[0] + ".svg"
     if file.endswith(".png"):

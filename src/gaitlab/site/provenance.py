@@ -23,18 +23,20 @@ def commit(root: Path) -> str:
     return head + ("+modified" if dirty else "")
 
 
-def files_hash(paths: list[Path]) -> str:
-    """sha256 over the files' names and bytes, in sorted order; the first 16 hex digits."""
+def files_hash(root: Path, paths: list[Path]) -> str:
+    """sha256 over the files' paths (relative to ``root``) and bytes, in sorted order; the first 16 hex digits."""
     h = hashlib.sha256()
     for p in sorted(paths):
-        h.update(p.name.encode() + b"\0" + p.read_bytes() + b"\0")
+        h.update(p.relative_to(root).as_posix().encode() + b"\0" + p.read_bytes() + b"\0")
     return h.hexdigest()[:16]
 
 
 def provenance(root: Path) -> dict[str, str]:
+    root = root.resolve()
     return {
         "commit": commit(root),
-        "config": files_hash(list((root / "config").glob("*.yaml"))),
-        "lock": files_hash([root / "environment.lock"]),
+        # the configs and the parameter defaults they complete (declared once, in each model's package)
+        "config": files_hash(root, list((root / "config").glob("*.yaml")) + list((root / "src" / "gaitlab").glob("*/parameters.yaml"))),
+        "lock": files_hash(root, [root / "environment.lock"]),
         "command": REBUILD,
     }
