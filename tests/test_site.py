@@ -169,16 +169,20 @@ def test_provenance_on_every_page_and_no_clock(site):
 
 
 def test_build_is_byte_reproducible_and_atomic(site, tmp_path):
-    """A second build elsewhere gives the same bytes; a failing build leaves the previous site untouched."""
+    """Two builds in different places give the same bytes; a failing build leaves the previous site untouched.
+
+    (Two fresh builds, not one against results/site: the commit in the footer is not a
+    Snakemake input, so results/site may carry an older commit of the same inputs.)"""
+    first = build(ROOT, PAPERS, tmp_path / "first" / "site")
     again = build(ROOT, PAPERS, tmp_path / "site")
-    # Snakemake marks a directory output with an empty .snakemake_timestamp: not the site's
-    files = sorted(p.relative_to(site) for p in site.rglob("*") if p.is_file() and p.name != ".snakemake_timestamp")
+    files = sorted(p.relative_to(first) for p in first.rglob("*") if p.is_file())
     assert files == sorted(p.relative_to(again) for p in again.rglob("*") if p.is_file())
-    differ = [str(f) for f in files if (site / f).read_bytes() != (again / f).read_bytes()]
+    assert len(files) > 100
+    differ = [str(f) for f in files if (first / f).read_bytes() != (again / f).read_bytes()]
     assert differ == []
     broken = tmp_path / "broken"
     shutil.copytree(ROOT / "claims", broken / "claims")
-    for d in ("config", "results", "figures", "fmu"):
+    for d in ("config", "results", "figures", "fmu", "workflow", "src"):
         (broken / d).symlink_to(ROOT / d)
     (broken / "environment.lock").symlink_to(ROOT / "environment.lock")
     text = (broken / "claims" / "captions.yaml").read_text().replace("inputs: [running_bar, fig9]",
@@ -188,6 +192,7 @@ def test_build_is_byte_reproducible_and_atomic(site, tmp_path):
         build(broken, PAPERS, again)
     assert sorted(p.relative_to(again) for p in again.rglob("*") if p.is_file()) == files
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []  # no temporary left behind
+    assert {p.name for p in site.iterdir()} >= {"index.html", "search.html", "_static"}
 
 
 # --- in the browser ------------------------------------------------------------------------------------------
