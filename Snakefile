@@ -31,6 +31,7 @@ include: "workflow/rules/fmu.smk"
 include: "workflow/rules/robustness.smk"
 include: "workflow/rules/notebooks.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/site.smk"
 
 # GAITLAB_SHADOW=minimal runs every job in a directory that holds only its declared inputs:
 # the pipeline test builds the whole DAG so, proving that no job reads an undeclared file
@@ -46,3 +47,4 @@ rule all:
         FMU_TARGETS,
         ROBUSTNESS_TARGETS,
         REPORT_TARGETS,
+        SITE_TARGETS,

@@ -76,7 +76,7 @@ rule rod_figure:
         claims=lambda w: ["claims/rod.yaml"] if w.fig == "fig7" else [],  # fig7 marks the paper's point
         code=ROD_PLOT_CODE,
     output:
-        png=report("figures/rod/{fig}.png", caption="../report/rod_figure.rst", category="Rod"),
+        png="figures/rod/{fig}.png",
         svg="figures/rod/{fig}.svg",
     wildcard_constraints:
         fig="|".join(ROD_FIGURES),

@@ -1,21 +1,27 @@
 # The offline site (results/site/): the reader's front door to every claim, figure,
 # notebook, erratum and FMU, and a screenshot of its landing page taken offline in
-# headless Chromium.  Needs REPORT_PAPERS (report.smk) and each model's <NAME>_TARGETS.
+# headless Chromium.  Needs each model's TARGETS (its rules file).
 import glob
+import os
 import re
+import shutil
 
+SITE_PAPERS = report_papers()  # the models with a claims file
 # what each paper's pages show: its figures and executed notebooks, as the model's rules list them
-SITE_PAPER_FILES = [f for m in REPORT_PAPERS for f in globals()[f"{m.upper()}_TARGETS"]
-                    if f.startswith("figures/") or f.endswith(".ipynb")]
+SITE_PAPER_FILES = [f for m in SITE_PAPERS for f in TARGETS[m] if f.startswith("figures/") or f.endswith(".ipynb")]
+# the landing page's screenshot needs Debian's chromium (scripts/install_browser.sh); without it the
+# pipeline completes without the screenshot, unless GAITLAB_REQUIRE_BROWSER=1 (CI) makes it required
+SITE_BROWSER = bool(shutil.which("chromium") or os.path.exists("/usr/bin/chromium")
+                    or os.environ.get("GAITLAB_REQUIRE_BROWSER") == "1")
 
 
 rule site:
     input:
-        claims=expand("claims/{m}.yaml", m=REPORT_PAPERS),
+        claims=expand("claims/{m}.yaml", m=SITE_PAPERS),
         captions="claims/captions.yaml",
-        values=expand("results/{m}/claims_values.json", m=REPORT_PAPERS),
-        configs=expand("config/{m}.yaml", m=REPORT_PAPERS),
-        schemas=expand("workflow/schemas/{m}.schema.yaml", m=REPORT_PAPERS),
+        values=expand("results/{m}/claims_values.json", m=SITE_PAPERS),
+        configs=expand("config/{m}.yaml", m=SITE_PAPERS),
+        schemas=expand("workflow/schemas/{m}.schema.yaml", m=SITE_PAPERS),
         papers=SITE_PAPER_FILES,
         fmu="fmu/README.md",
         lock="environment.lock",
@@ -28,7 +34,7 @@ rule site:
     benchmark:
         "results/benchmarks/site/site.tsv"
     params:
-        papers=" ".join(f"--paper {m}" for m in REPORT_PAPERS),
+        papers=" ".join(f"--paper {m}" for m in SITE_PAPERS),
     shell:
         "python -m gaitlab.site build --root . {params.papers} --out {output} > {log} 2>&1"
 
@@ -51,7 +57,7 @@ rule site_screenshot:
 import yaml as _yaml
 
 SITE_CAPTIONS = _yaml.safe_load(open("claims/captions.yaml"))
-SITE_TITLES = {m: _yaml.safe_load(open(f"claims/{m}.yaml"))["paper"]["title"] for m in REPORT_PAPERS}
+SITE_TITLES = {m: _yaml.safe_load(open(f"claims/{m}.yaml"))["paper"]["title"] for m in SITE_PAPERS}
 
 
 def _plain(tex: str) -> str:
@@ -80,6 +86,6 @@ rule site_report_figure:
 
 
 SITE_REPORT_FIGURES = [f"results/report/figures/{m}/{s}.{site_figure_file(m, s).rsplit('.', 1)[1]}"
-                       for m in REPORT_PAPERS for s in SITE_CAPTIONS.get(m, {})]
+                       for m in SITE_PAPERS for s in SITE_CAPTIONS.get(m, {})]
 
-SITE_TARGETS = ["results/site", "results/report/site_landing.png", *SITE_REPORT_FIGURES]
+SITE_TARGETS = ["results/site", *(["results/report/site_landing.png"] if SITE_BROWSER else []), *SITE_REPORT_FIGURES]
