@@ -28,8 +28,10 @@ for _model in MODELS:
 
 
 include: "workflow/rules/fmu.smk"
+include: "workflow/rules/robustness.smk"
 include: "workflow/rules/notebooks.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/site.smk"
 
 # GAITLAB_SHADOW=minimal runs every job in a directory that holds only its declared inputs:
 # the pipeline test builds the whole DAG so, proving that no job reads an undeclared file
@@ -43,4 +45,6 @@ rule all:
     input:
         [f for m in MODELS for f in TARGETS[m]],
         FMU_TARGETS,
+        ROBUSTNESS_TARGETS,
         REPORT_TARGETS,
+        SITE_TARGETS,
