@@ -8,7 +8,7 @@ package's ``analysis.py``; the hook string is then the only thing to change.)
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
@@ -64,7 +64,7 @@ def biped(overrides: dict[str, float]) -> Gait:
     if not res.success:
         raise GaitNotFound(f"biped: no gait found from (a0, b0) = (0.20, -1.0) at {dict(zip(PARAM_NAMES, p))} "
                            f"(residual {res.residual:.3g}: {res.message})")
-    gait = gait_from(res, p)
+    gait = gait_from(asdict(res), p)
     J, info = returnmap.jacobian_variational(Biped(*p), returnmap.read(gait.x_plus))
     names = ("q1", "q2", "dq1", "dq2")
     return Gait("just after a heel strike: the post-impact state [q1, q2, dq1, dq2]",

@@ -9,7 +9,9 @@ import argparse
 import sys
 from pathlib import Path
 
-KNOWN_PAPERS = ("rod", "biped", "hopper")
+from ..models import names
+
+KNOWN_PAPERS = tuple(names())  # every registered model (the paper it reproduces)
 
 
 def main(argv=None) -> int:
