@@ -21,6 +21,7 @@
 import numpy as np
 import sympy as sp
 import yaml
+from IPython.display import display
 
 from gaitlab.core.config import load
 from gaitlab.core.io import read_json
@@ -292,7 +293,7 @@ for gait in G.GAITS:
     E_ref = float(C.design_energy().subs(pv))
     tr = fh.simulate_hops(np.array(r["z_star"]) + np.array(cfg["simulation"]["perturbation"]), 6, dt_out=1e-4)
     onames = [o.name for o in fh.model.outputs]
-    out = lambda t_, x_, d_, name: fh.sim.num.outputs(t_, x_, d_, fh.p)[onames.index(name)]  # noqa: E731
+    out = lambda t_, x_, d_, name, fh=fh, onames=onames: fh.sim.num.outputs(t_, x_, d_, fh.p)[onames.index(name)]
     miss = [out(e.t, e.x_minus, e.d_minus, "energy") - E_ref for e in tr.events if e.name == "liftoff"]
     ext = np.nonzero(tr.mode == H.EXTENSION)[0]
     power = [out(tr.t[i], tr.x[i], tr.d[i], "tau2") * tr.x[i, fh.names.index("dth2")] for i in ext]

@@ -25,13 +25,11 @@
 # to the centre of mass, $l=L/2$.
 
 # %%
-import math
 
 import numpy as np
 import sympy as sp
 
 from gaitlab.rod import analysis, fixed_point as fp, model as rm, simplified
-from gaitlab.rod.returnmap import SimulatedMap, symbolic_jacobian
 
 sp.init_printing()
 model = rm.build_model()

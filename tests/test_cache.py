@@ -61,10 +61,10 @@ def test_hit_gives_the_same_model_and_numerics(cache_dir):
     assert cache.last_outcome["gaitlab.rod.model.build_model"] == "hit"
     assert again == first and again.cache_key == first.cache_key is not None
     stored, fresh = NumericModel(again), lambdify_all(first)
-    stored._fn
+    assert stored._fn is not None
     assert cache.last_outcome["numeric"] == "miss"
     stored = NumericModel(build_model())
-    stored._fn
+    assert stored._fn is not None
     assert cache.last_outcome["numeric"] == "hit"
     rng = np.random.default_rng(7)
     p = first.parameter_vector()

@@ -1,7 +1,6 @@
 """The C layer under misuse: every bad call returns an error status and logs a
 message naming the problem; FMU states round-trip (get/set and serialized);
 Reset restores the start."""
-import ctypes
 from pathlib import Path
 
 import numpy as np

@@ -3,7 +3,6 @@ suite and fmi-sim (CS) with no report, and the gl_check driver (instantiate/free
 round trips, misuse) leaks nothing.  The sanitizers are shown to be live by a
 planted leak and a planted overflow."""
 import subprocess
-from pathlib import Path
 
 import pytest
 

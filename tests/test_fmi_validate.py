@@ -1,6 +1,5 @@
 """Both validators (fmpy and fmu-manipulation-toolbox's fmutool -check) find no
 problem in any FMU, FMI 2.0 and 3.0; and they do find a planted one."""
-import shutil
 import zipfile
 
 import pytest

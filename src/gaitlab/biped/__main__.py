@@ -45,7 +45,7 @@ def _table(args, cfg):
 
 
 def _figure(args, cfg):
-    from . import figures  # noqa: PLC0415 (matplotlib only when drawing; the analyses never read figures.py)
+    from . import figures
     if args.name not in figures.FIGURES:
         print(f"python -m gaitlab.biped figure: unknown figure {args.name!r}; known: {', '.join(figures.FIGURES)}",
               file=sys.stderr)
@@ -54,7 +54,7 @@ def _figure(args, cfg):
 
 
 def _animation(args, cfg):
-    from . import figures  # noqa: PLC0415 (matplotlib only when drawing)
+    from . import figures
     figures.make("animation", cfg, _saved(args, figures.ANIMATION["animation"]), [args.gif])
 
 

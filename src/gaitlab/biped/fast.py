@@ -10,7 +10,7 @@ counted in :attr:`Biped.n_rhs`.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import sympy as sp
@@ -22,7 +22,7 @@ from .model import build_model
 PARAM_NAMES = ("m", "mH", "a", "b", "g", "psi")
 
 
-@lru_cache(maxsize=None)
+@cache
 def _compiled():
     model = build_model()
     x = sp.Matrix(model.x)
@@ -38,7 +38,7 @@ def _compiled():
     reset = sp.Matrix([strike.reset[s] for s in model.x])
     s_expr = dyn.q1 + dyn.q2 + 2 * dyn.psi  # the indicator near the strike (swing foot in front)
     args = (*model.x, *p)
-    lam = lambda e: sp.lambdify(args, e, modules="math", cse=True)  # noqa: E731
+    lam = lambda e: sp.lambdify(args, e, modules="math", cse=True)
     return {
         "f": lam(list(f)),
         "J": lam(J.tolist()),
@@ -78,11 +78,11 @@ class Biped:
     n_rhs: int = field(default=0, init=False)
 
     @classmethod
-    def from_params(cls, params: dict) -> "Biped":
+    def from_params(cls, params: dict) -> Biped:
         return cls(**{k: float(params[k]) for k in PARAM_NAMES})
 
     @classmethod
-    def default(cls, **overrides) -> "Biped":
+    def default(cls, **overrides) -> Biped:
         """The model's default parameters (config/biped.yaml), range-checked, with overrides."""
         model = build_model()
         values = dict(zip([q.name for q in model.parameters], model.parameter_vector(overrides)))

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 
@@ -19,11 +19,11 @@ from .impact import impact_matrix_momentum
 PARAMS = (dyn.m, dyn.mH, dyn.a, dyn.b, dyn.g, dyn.psi)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _compiled():
     Pq = impact_matrix_momentum()
     f0 = red.f0_expression()
-    lam = lambda args, e: sp.lambdify((*args, *PARAMS), e, modules="math", cse=True)  # noqa: E731
+    lam = lambda args, e: sp.lambdify((*args, *PARAMS), e, modules="math", cse=True)
     return {
         "Pq": lam((dyn.q1, dyn.q2), Pq.tolist()),
         "energy": lam((dyn.q1, dyn.q2, dyn.dq1, dyn.dq2), dyn.energy()),

@@ -12,7 +12,7 @@ q+ = P q-, dq+ = P dq+_old, so that (3.7) holds unchanged for the next step.
 """
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import sympy as sp
@@ -41,7 +41,7 @@ def _omega_cross(w, r: sp.Matrix) -> sp.Matrix:
     return sp.Matrix([-w * r[1], w * r[0]])
 
 
-@lru_cache(maxsize=None)
+@cache
 def momentum_matrices() -> tuple[sp.Matrix, sp.Matrix]:
     """Q+ and Q- of (3.17): [L_biped about the new foot, L_old-stance-leg about the hip].
 
@@ -84,7 +84,7 @@ def printed_momentum_matrices(variant: str = "text") -> tuple[sp.Matrix, sp.Matr
     return Qp, Qm
 
 
-@lru_cache(maxsize=None)
+@cache
 def impact_matrix_momentum() -> sp.Matrix:
     """P_q(q) of (3.33)-(3.34): dq+ = P Q+^-1 Q- dq-, relabelled."""
     Qp, Qm = momentum_matrices()
@@ -96,7 +96,7 @@ def impact_matrix_momentum() -> sp.Matrix:
 z1, z2, dz1, dz2 = sp.symbols("z1 z2 dz1 dz2", real=True)
 
 
-@lru_cache(maxsize=None)
+@cache
 def excess_coordinates() -> tuple[sp.Matrix, sp.Matrix]:
     """M_x (3.22) and E = dUpsilon/dx (3.25) of the dynamics in x = [q1, q2, z1, z2] (3.19)."""
     K = kinetic_energy(coords=(q1, q2), rates=(dq1, dq2), origin=(z1, z2))
@@ -121,7 +121,7 @@ def impact_system() -> tuple[sp.Matrix, sp.Matrix]:
     return A, rhs
 
 
-@lru_cache(maxsize=None)
+@cache
 def _impact_system_numeric():
     from .dynamics import g, m
     A, rhs = impact_system()
@@ -142,7 +142,7 @@ def impact_map_excess(x_minus, params) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate([q_minus[::-1], dq_old[::-1]]), F
 
 
-@lru_cache(maxsize=None)
+@cache
 def _momentum_map_numeric():
     from .dynamics import g, m
     args = (q1, q2, dq1, dq2, m, mH, a, b, g, psi)

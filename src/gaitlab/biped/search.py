@@ -196,7 +196,7 @@ GRID = [
 
 def grid_params(change: dict) -> tuple:
     """(m, mH, a, b, g, psi): the model's defaults (Table 1, 3 deg) with ``change`` applied (range-checked)."""
-    from ..models import spec  # noqa: PLC0415 (the registry imports the model packages)
+    from ..models import spec
     over = {k: v for k, v in change.items() if k != "psi_deg"}
     if "psi_deg" in change:
         over["psi"] = math.radians(change["psi_deg"])

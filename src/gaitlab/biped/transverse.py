@@ -16,7 +16,7 @@ orbit obtained by integrating phi'' = f0 and (6.10) together in time.
 """
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import sympy as sp
@@ -61,7 +61,7 @@ def error_dynamics() -> tuple[sp.Expr, sp.Expr]:
     return ghat, h
 
 
-@lru_cache(maxsize=None)
+@cache
 def linearization_coefficients() -> dict[str, sp.Expr]:
     """alpha0, beta0, gamma0, g, g_y, g_dy, h_I, h_y, h_dy as expressions of
     (theta, dtheta, ddtheta, phi, dphi, ddphi, dddphi)."""
@@ -84,7 +84,7 @@ def linearization_coefficients() -> dict[str, sp.Expr]:
     }
 
 
-@lru_cache(maxsize=None)
+@cache
 def _dF_printed():
     """dF (6.23) built from the printed (3.17)/(3.34) Q- (the erratum), for the comparison only."""
     from .impact import printed_momentum_matrices
@@ -95,7 +95,7 @@ def _dF_printed():
     return sp.lambdify((*xv, *PARAMS), F.jacobian(xv).tolist(), modules="math", cse=True)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _compiled():
     co = linearization_coefficients()
     dddphi = sp.Symbol("dddphi", real=True)

@@ -32,7 +32,8 @@ import tempfile
 from contextlib import contextmanager
 from importlib import import_module
 from pathlib import Path
-from typing import Callable, Iterator, TypeVar
+from typing import TypeVar
+from collections.abc import Callable, Iterator
 
 import sympy
 
@@ -61,7 +62,7 @@ def _package_dir(module_name: str) -> Path:
     return Path(top.__file__).resolve().parent
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _tree_digest(root: Path) -> str:
     """Hash of the relative paths and bytes of every source/data file under ``root``."""
     h = hashlib.sha256()

@@ -30,9 +30,10 @@ import copy
 import difflib
 import json
 import math
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
+from collections.abc import Iterator
 
 import jsonschema
 import yaml
@@ -111,7 +112,7 @@ def expand(source: dict, package: str) -> dict:
     return _expand(_inline(body, defs), package)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _schema(package: str) -> dict:
     from importlib import resources
 

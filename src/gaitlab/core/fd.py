@@ -9,7 +9,7 @@ differences, ``(4 J(h/2) - J(h)) / 3`` (error O(h^4)).
 """
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 

@@ -15,7 +15,8 @@ import marshal
 import types
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any, Callable
+from typing import Any
+from collections.abc import Callable
 
 import numpy as np
 import sympy as sp

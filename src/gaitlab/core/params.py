@@ -13,9 +13,9 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from functools import lru_cache
+from functools import cache
 from importlib import resources
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import sympy as sp
 import yaml
@@ -84,7 +84,7 @@ def read(text: str, where: str) -> tuple[tuple[Declaration, ...], dict]:
     return decls, dict(doc.get("data") or {})
 
 
-@lru_cache(maxsize=None)
+@cache
 def _load(package: str) -> tuple[tuple[Declaration, ...], dict]:
     text = resources.files(package).joinpath(FILE).read_text()
     return read(text, f"{package}/{FILE}")

@@ -10,9 +10,9 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-from .io import atomic_path  # noqa: E402
+from .io import atomic_path
 
 matplotlib.rcParams.update({
     "svg.hashsalt": "gaitlab",

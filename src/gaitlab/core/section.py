@@ -15,7 +15,7 @@ A :class:`Section` of a :class:`~gaitlab.core.hybrid.HybridModel` says
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 

@@ -8,7 +8,7 @@ the FMUs are cross-checked against.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from scipy.integrate import solve_ivp

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 from scipy.optimize import minimize
@@ -40,7 +40,7 @@ class SolveResult:
     calls: int  # evaluations of F, finite-difference columns included
     history: list[float] = field(default_factory=list)  # residual after each accepted step
     fx: np.ndarray | None = None  # F(x)
-    attempts: list["SolveResult"] = field(default_factory=list)  # the failed methods before this one
+    attempts: list[SolveResult] = field(default_factory=list)  # the failed methods before this one
 
     @property
     def success(self) -> bool:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import re
-from functools import lru_cache
+from functools import lru_cache, cache
 
 #: spellings of "no unit"
 DIMENSIONLESS = ("", "1")
@@ -31,7 +31,7 @@ def registry():
     return pint.UnitRegistry()
 
 
-@lru_cache(maxsize=None)
+@cache
 def parse(unit: str):
     """The pint unit of ``unit``; :class:`UnitError` if pint cannot read it."""
     if unit in DIMENSIONLESS:

@@ -19,7 +19,7 @@ from __future__ import annotations
 import ctypes as C
 import hashlib
 from pathlib import Path
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 

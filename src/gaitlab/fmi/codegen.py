@@ -13,7 +13,7 @@ import hashlib
 import math
 import re
 from pathlib import Path
-from typing import Sequence
+from collections.abc import Sequence
 
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
@@ -141,7 +141,7 @@ def generate_header(model: HybridModel) -> str:
               f"#define GL_MAX_STEP {float(getattr(model, 'max_step', 0.0) or 0.0)!r}",
               f"#define GL_N_LOG_CATEGORIES {len(LOG_CATEGORIES)}",
               "#define GL_LOG_CATEGORIES " + ", ".join(_c_string(c) for c in LOG_CATEGORIES),
-              f"/* the internals carry the model identifier: two FMUs' C layers never clash when linked together */"]
+              "/* the internals carry the model identifier: two FMUs' C layers never clash when linked together */"]
     lines += [f"#define {n} {ident}_{n}" for n in external_names()]
     lines += ['#include "gl_model_api.h"', "#endif", ""]
     return "\n".join(lines)

@@ -22,7 +22,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .build import C_DIR, FMI_HEADERS, SANITIZE, SHARED, build_fmu, write_sources
+from .build import C_DIR, FMI_HEADERS, SANITIZE, build_fmu, write_sources
 from .registry import load_model, scenario
 
 CHECK_FLAGS = ["-std=c99", "-Wall", "-Wextra", "-Werror", *SANITIZE]

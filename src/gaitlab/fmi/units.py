@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cache
 
 from ..core.units import UnitError, parse, registry  # the one pint registry of gaitlab
 
@@ -57,7 +57,7 @@ def _name(units) -> str:
     return f"{part(num) or '1'}/{part(den)}"
 
 
-@lru_cache(maxsize=None)
+@cache
 def fmi_unit(unit: str) -> FmiUnit:
     """The FMI definition of ``unit``; "" and "1" are dimensionless ("1")."""
     if unit.strip() in ("", "1"):

@@ -43,14 +43,14 @@ def _matrices(args, cfg):
 
 
 def _gait(args, cfg):
-    from .figures import gait_figure  # noqa: PLC0415 (matplotlib only when drawing)
+    from .figures import gait_figure
     res, run = analysis.gait_run(cfg, args.name, read_json(args.table2))
     write_json(args.json, res)
     gait_figure(args.name, run, [args.png, args.svg])  # drawn from the live run: its trajectory is not saved
 
 
 def _basin(args, cfg):
-    from .figures import basin_figure  # noqa: PLC0415 (matplotlib only when drawing)
+    from .figures import basin_figure
     runs = _gait_runs(args)
     res = analysis.basin_report(cfg, read_json(args.table2), runs)
     write_json(args.json, res)

@@ -313,7 +313,7 @@ def basin_report(cfg, t2: dict, runs: dict) -> dict:
 
     ``t2``: table2.json; ``runs``: gait -> its saved gait run (fig<N>_<gait>.json).
     """
-    from . import basin as B  # noqa: PLC0415 (basin imports this module)
+    from . import basin as B
     per = {g: B.measure_gait(cfg, g, t2[g], runs[g]) for g in G.GAITS}
     summ = B.summarize(per, float(cfg["basin"]["narrow"]), {g: t2[g]["inverse"]["rho_Abar"] for g in G.GAITS})
     return dict(scale_coords=dict(linear=B.LINEAR_COORDS, full=B.FULL_COORDS), settings=cfg["basin"],

@@ -86,7 +86,7 @@ class Lyapunov:
     rho: float
 
     @classmethod
-    def of(cls, J, scale) -> "Lyapunov | None":
+    def of(cls, J, scale) -> Lyapunov | None:
         J = np.asarray(J, float)
         scale = np.asarray(scale, float)
         rho = float(np.max(np.abs(np.linalg.eigvals(J))))
@@ -270,8 +270,8 @@ def ray_name(ray: dict) -> str:
 def measure_gait(cfg, gait: str, t2_gait: dict, run: dict, engine: str = "python") -> dict:
     """Both sweeps for one gait: t2_gait is its entry of table2.json, run its gait json;
     ``engine`` ("python" or "c") runs the full model's hops."""
-    from . import analysis as an  # noqa: PLC0415 (analysis imports the full model)
-    from .poincare import FullHopper  # noqa: PLC0415
+    from . import analysis as an
+    from .poincare import FullHopper
     opts = cfg["basin"]
     pl = an.plant(cfg)
     scale = section_scales(pl, float(cfg["plant"]["dd0"]["value"]))

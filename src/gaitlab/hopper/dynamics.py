@@ -12,7 +12,7 @@ leg thrust ``f`` along the spring.  In flight the leg is locked at ``d = l0``.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 
@@ -79,7 +79,7 @@ def _torso_and_leg_kinetic(r1, r2, v1, v2, w1, w2):
     return (m1 * v1.dot(v1) + m2 * v2.dot(v2) + J1 * w1**2 + J2 * w2**2) / 2
 
 
-@lru_cache(maxsize=None)
+@cache
 def stance() -> Lagrangian:
     """Stance, Eq. (2): q = [th1, th2, d]; toe a hinge, spring along the leg."""
     q, dq = [th1, th2, d], [dth1, dth2, dd]
@@ -93,7 +93,7 @@ def stance() -> Lagrangian:
     return lagrange(T, V, q, dq, [0, tau2, f])
 
 
-@lru_cache(maxsize=None)
+@cache
 def flight() -> Lagrangian:
     """Flight, Eq. (4): q = [th1, th2, x, y] with (x, y) the COM; leg locked at l0."""
     q, dq = [th1, th2, x, y], [dth1, dth2, dx, dy]

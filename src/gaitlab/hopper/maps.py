@@ -35,7 +35,7 @@ class Plant:
     g: float = 9.8
 
     @classmethod
-    def from_mapping(cls, values) -> "Plant":
+    def from_mapping(cls, values) -> Plant:
         return cls(**{k: float(values[k]) for k in cls.__dataclass_fields__})
 
     @property

@@ -50,7 +50,7 @@ def _known(args, names):
 
 
 def _figure(args, cfg):
-    from . import figures  # noqa: PLC0415 (matplotlib only when drawing; the analyses never read figures.py)
+    from . import figures
     _known(args, figures.FIGURES)
     data = {Path(p).stem: read_json(p) for p in args.data}
     overlay = (core_claims.claim(core_claims.load(args.claims), "rod.experiment_point")

@@ -11,7 +11,7 @@ from functools import lru_cache
 import sympy as sp
 
 from . import model as rm
-from .model import I, M, e, g, gamma, l
+from .model import e, g, gamma, l
 
 # the state just after collision k, in the contact frame of the paper
 theta_p, dtheta_p, Ldot_p = sp.symbols("theta_p dtheta_p Ldot_p", real=True)
