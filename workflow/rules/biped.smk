@@ -3,7 +3,7 @@
 BIPED_STAGES = package_constant("biped", "analysis", "STAGES")  # stage -> the stages it reads
 BIPED_TABLES = package_constant("biped", "analysis", "TABLES")  # table -> the stages it reads
 BIPED_FIGURES = package_constant("biped", "figures", "FIGURES")  # figure -> the stages it draws
-BIPED_CODE = gaitlab_sources("core", "biped", drop=("figures.py", "plotting.py"))
+BIPED_CODE = gaitlab_sources("core", "biped", drop=("figures.py", "figures.yaml", "plotting.py"))
 BIPED_PLOT_CODE = gaitlab_sources("core", "biped")
 
 

@@ -7,7 +7,10 @@ from __future__ import annotations
 
 import math
 
+from pathlib import Path
+
 import numpy as np
+import yaml
 from scipy.integrate import solve_ivp
 
 from ..core.io import atomic_path
@@ -223,49 +226,44 @@ def _mult(st, k):
             ("return-map Jacobian, finite differences (b)", st[k]["multipliers"]["fd"])]
 
 
+#: the walk and step-period figures, as data (figures.yaml beside this file)
+RECIPES = yaml.safe_load((Path(__file__).with_name("figures.yaml")).read_text())
+
+
+def _walk_figure(name: str, cfg: dict, x: dict, paths) -> None:
+    r = RECIPES["walks"][name]
+    steps = cfg["simulation"]["steps"] if r["steps"] == "steps" else int(r["steps"])
+    draw = {"time": fig_time, "phase": fig_phase}[r["drawing"]]
+    draw(params(cfg, cfg["slopes_deg"][r["slope"]]), x[r["start"]], steps, r["title"], paths)
+
+
+def _period_figure(name: str, res: dict, paths) -> None:
+    r = RECIPES["periods"][name]
+    fixed = res.get("convergence", {}).get("T_star") if r["fixed_point"] else None
+    fig_periods(res["runs"][r["run"]]["T"], fixed, r["title"], paths)
+
+
 def make(name: str, cfg: dict, res: dict, paths) -> None:
     """Figure ``name`` from ``res``, the merged results of the stages :data:`FIGURES` names for it."""
-    p3 = params(cfg, cfg["slopes_deg"]["stable"])
-    p5 = params(cfg, cfg["slopes_deg"]["bifurcation"])
     x = _start_states(cfg, res) if "gaits" in res else {}
-    n = cfg["simulation"]["steps"]
-    Ts = res["convergence"]["T_star"] if "convergence" in res else None
     st = res.get("stability")
-    if name == "fig2_1":
+    if name in RECIPES["walks"]:
+        _walk_figure(name, cfg, x, paths)
+    elif name in RECIPES["periods"]:
+        _period_figure(name, res, paths)
+    elif name == "fig2_1":
         fig_2_1(paths)
     elif name == "fig2_2":
         fig_2_2(paths)
     elif name == "fig4_1":
-        fig_4_1(p3, x["xs"], paths)
-    elif name == "fig7_1":
-        fig_multipliers(_mult(st, "stable"), "Multipliers, stable gait at 3 deg", paths)
-    elif name == "fig7_2":
-        fig_time(p3, x["xs"], 8, "Stable gait at 3 deg, unperturbed", paths)
-    elif name == "fig7_3":
-        fig_phase(p3, x["xs"], 4, "Phase portrait, stable gait at 3 deg", paths)
-    elif name == "fig7_4":
-        fig_periods(res["runs"]["stable"]["T"], Ts, "Step periods, stable gait at 3 deg", paths)
-    elif name == "fig7_5":
-        fig_phase(p3, x["xp"], 16, "Phase portrait, stable gait with perturbation (7.7)", paths)
-    elif name == "fig7_6":
-        fig_time(p3, x["xp"], 14, "Stable gait with perturbation (7.7)", paths)
-    elif name == "fig7_7":
-        fig_periods(res["runs"]["perturbed"]["T"], Ts, "Step periods with perturbation (7.7)", paths)
-    elif name == "fig7_8":
-        fig_multipliers(_mult(st, "unstable"), "Multipliers, unstable gait at 3 deg", paths)
-    elif name == "fig7_9":
-        fig_phase(p3, x["xu"], n, "Phase portrait, from the unstable gait at 3 deg", paths)
-    elif name == "fig7_10":
-        fig_periods(res["runs"]["unstable"]["T"], Ts, "Step periods from the unstable gait", paths)
-    elif name == "fig7_11":
-        fig_time(p3, x["xu"], n, "From the unstable gait at 3 deg", paths)
-    elif name == "fig7_12":
-        fig_periods(res["runs"]["psi5"]["T"], None, "Step periods at 5 deg (symmetric gait + (7.7))", paths)
+        fig_4_1(params(cfg, cfg["slopes_deg"]["stable"]), x["xs"], paths)
+    elif name in ("fig7_1", "fig7_8"):
+        which = "stable" if name == "fig7_1" else "unstable"
+        fig_multipliers(_mult(st, which), f"Multipliers, {which} gait at 3 deg", paths)
     elif name == "fig7_13":
-        fig_phase(p5, x["x5"], cfg["simulation"]["steps_bifurcation"], "Phase portrait at 5 deg (last 8 steps)", paths,
-                  transient=cfg["simulation"]["steps_bifurcation"] - 8)
-    elif name == "fig7_14":
-        fig_time(p5, x["x5"], 40, "Gait at 5 deg from the symmetric gait + (7.7)", paths)
+        steps = cfg["simulation"]["steps_bifurcation"]
+        fig_phase(params(cfg, cfg["slopes_deg"]["bifurcation"]), x["x5"], steps,
+                  "Phase portrait at 5 deg (last 8 steps)", paths, transient=steps - 8)
     elif name == "fig7_15":
         entries = [("symmetric gait, Xi (a)", st["psi5_symmetric"]["multipliers"]["xi"]),
                    ("symmetric gait, variational (b)", st["psi5_symmetric"]["multipliers"]["variational"])]
@@ -274,6 +272,6 @@ def make(name: str, cfg: dict, res: dict, paths) -> None:
                             res["psi5_asymmetric"]["multipliers"]))
         fig_multipliers(entries, "Multipliers at 5 deg", paths)
     elif name == "animation":
-        animation(p3, x["xs"], 8, paths[0])
+        animation(params(cfg, cfg["slopes_deg"]["stable"]), x["xs"], 8, paths[0])
     else:
         raise ValueError(f"figure {name!r} is not one of {[*FIGURES, *ANIMATION]}")
