@@ -11,16 +11,16 @@ import time
 
 import numpy as np
 
-from gaitlab.hopper import model as H
+from gaitlab.hopper import model as hopper_model
 from gaitlab.hopper.poincare import FullHopper
 
 
 def main() -> None:
     t0 = time.perf_counter()
-    H.build_model.cache_clear()
-    H.build_model()
+    hopper_model.build_model.cache_clear()
+    hopper_model.build_model()
     t_build = time.perf_counter() - t0
-    fh = FullHopper(H.UPRIGHT_SCENARIO)
+    fh = FullHopper(hopper_model.UPRIGHT_SCENARIO)
     z = np.array([0.031, 0.284, 0.0, 0.841])
     t0 = time.perf_counter()
     tr = fh.simulate_hops(z, 50)

@@ -29,9 +29,9 @@ from conftest import clean_copy, snakemake  # noqa: E402
 
 def rod_collisions_per_second(n_events: int = 200) -> tuple[float, int]:
     from gaitlab.core.simulate import Simulator
-    from gaitlab.rod import model as rm
+    from gaitlab.rod import model as rod_model
 
-    model = rm.build_model()
+    model = rod_model.build_model()
     sim = Simulator(model)
     # a stable bouncing motion is not needed: count collisions of the first n_events, restarting from the fixed point
     start = [s.start for s in model.states]

@@ -23,11 +23,11 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def _shard(args):
     task, overrides, i, n = args
-    from gaitlab.biped import robustness as R
-    cfg = R.load_config(ROOT / "config" / "robustness.yaml", ROOT / "workflow" / "schemas" / "robustness.schema.yaml")
+    from gaitlab.biped import robustness
+    cfg = robustness.load_config(ROOT / "config" / "robustness.yaml", ROOT / "workflow" / "schemas" / "robustness.schema.yaml")
     cfg[task].update(overrides)
     t = time.process_time()
-    rows = R.shard(cfg, task, i, n)["rows"]
+    rows = robustness.shard(cfg, task, i, n)["rows"]
     return len(rows), time.process_time() - t
 
 

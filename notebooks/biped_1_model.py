@@ -14,13 +14,13 @@
 import numpy as np
 import sympy as sp
 
-from gaitlab.biped import dynamics as dyn
+from gaitlab.biped import dynamics as biped_dynamics
 from gaitlab.biped import impact
 from gaitlab.biped.fast import PARAM_NAMES
 from gaitlab.models import spec
 
 sp.init_printing()
-pts = dyn.points()
+pts = biped_dynamics.points()
 pts
 
 # %% [markdown]
@@ -29,20 +29,20 @@ pts
 # $C$ from the Christoffel symbols of $M$, $G = \partial P / \partial q$.
 
 # %%
-M, C, G = dyn.euler_lagrange()
+M, C, G = biped_dynamics.euler_lagrange()
 M, C, G
 
 # %% [markdown]
 # The printed (3.8)–(3.10) with $p_1 \dots p_5$:
 
 # %%
-Mp, Cp, Gp = dyn.printed_eom()
+Mp, Cp, Gp = biped_dynamics.printed_eom()
 assert sp.simplify(M - Mp) == sp.zeros(2, 2)
 assert sp.simplify(C - Cp) == sp.zeros(2, 2)
 assert sp.simplify(G - Gp) == sp.zeros(2, 1)
 # the raw Lagrange equations agree with M ddq + C dq + G
-assert sp.simplify(dyn.lagrange_residual() - (M * dyn.ddq + C * dyn.dq + G)) == sp.zeros(2, 1)
-dyn.P_EOM
+assert sp.simplify(biped_dynamics.lagrange_residual() - (M * biped_dynamics.ddq + C * biped_dynamics.dq + G)) == sp.zeros(2, 1)
+biped_dynamics.P_EOM
 
 # %% [markdown]
 # ## The switching surface (3.29)–(3.31)
@@ -52,9 +52,9 @@ dyn.P_EOM
 # $q_1 = q_2$ is the legs passing each other.
 
 # %%
-assert sp.simplify(dyn.swing_foot_clearance() - dyn.l * dyn.switching_function()) == 0
-s, d = dyn.q1 + dyn.q2 + 2 * dyn.psi, dyn.q2 - dyn.q1
-assert sp.simplify(sp.expand_trig(dyn.switching_function() - 2 * sp.sin(s / 2) * sp.sin(d / 2))) == 0
+assert sp.simplify(biped_dynamics.swing_foot_clearance() - biped_dynamics.l * biped_dynamics.switching_function()) == 0
+s, d = biped_dynamics.q1 + biped_dynamics.q2 + 2 * biped_dynamics.psi, biped_dynamics.q2 - biped_dynamics.q1
+assert sp.simplify(sp.expand_trig(biped_dynamics.switching_function() - 2 * sp.sin(s / 2) * sp.sin(d / 2))) == 0
 
 # %% [markdown]
 # ## B.2 — Impact map by conservation of angular momentum (3.12)–(3.18)

@@ -9,22 +9,22 @@
 import numpy as np
 import sympy as sp
 
-from gaitlab.biped import dynamics as dyn
-from gaitlab.biped import reduced as red
+from gaitlab.biped import dynamics as biped_dynamics
+from gaitlab.biped import reduced
 from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.gaitrel import Relations
 from gaitlab.biped.search import Problem1, Problem2, nelder_mead, newton
 from gaitlab.models import spec
 
 sp.init_printing()
-(a1, b1, g1), (a2, b2, g2) = red.alpha_beta_gamma()
+(a1, b1, g1), (a2, b2, g2) = reduced.alpha_beta_gamma()
 a1, b1, g1, a2, b2, g2
 
 # %% [markdown]
 # ## (4.4)–(4.6) against the printed coefficients
 
 # %%
-for got, printed in zip((a1, b1, g1, a2, b2, g2), (*red.printed_alpha_beta_gamma()[0], *red.printed_alpha_beta_gamma()[1])):
+for got, printed in zip((a1, b1, g1, a2, b2, g2), (*reduced.printed_alpha_beta_gamma()[0], *reduced.printed_alpha_beta_gamma()[1])):
     assert sp.simplify(got - printed) == 0
 
 # %% [markdown]
@@ -33,10 +33,10 @@ for got, printed in zip((a1, b1, g1, a2, b2, g2), (*red.printed_alpha_beta_gamma
 # equations (4.16) hold, and the family (4.28) solves the linear ODE (4.19).
 
 # %%
-mu = red.mu_from_kinetic_energy()
-assert sp.simplify(mu - red.dphi) == 0
-assert red.weights_residual() == (0, 0)
-assert red.mu_family_residual() == 0
+mu = reduced.mu_from_kinetic_energy()
+assert sp.simplify(mu - reduced.dphi) == 0
+assert reduced.weights_residual() == (0, 0)
+assert reduced.mu_family_residual() == 0
 mu
 
 # %% [markdown]
@@ -46,27 +46,27 @@ mu
 
 # %%
 p3 = spec("biped").parameter_values(PARAM_NAMES)  # Table 1, psi = 3 deg (biped/parameters.yaml)
-num = {getattr(dyn, name): v for name, v in zip(PARAM_NAMES, p3)}
-f0 = red.f0_expression().subs(num)
+num = {getattr(biped_dynamics, name): v for name, v in zip(PARAM_NAMES, p3)}
+f0 = reduced.f0_expression().subs(num)
 rng = np.random.default_rng(1)
 for _ in range(4):
-    pt = {red.theta: rng.uniform(-.3, .3), red.phi: rng.uniform(-.3, .3), red.dphi: rng.uniform(-1, 1), red.E0: rng.uniform(1, 8)}
+    pt = {reduced.theta: rng.uniform(-.3, .3), reduced.phi: rng.uniform(-.3, .3), reduced.dphi: rng.uniform(-1, 1), reduced.E0: rng.uniform(1, 8)}
     v = float(f0.subs(pt))
-    assert abs(float(red.printed_f0().subs(num).subs(pt)) - v) < 1e-9 * abs(v)
-    assert abs(float(red.printed_f0_text().subs(num).subs(pt)) - v) < 1e-9 * abs(v)
+    assert abs(float(reduced.printed_f0().subs(num).subs(pt)) - v) < 1e-9 * abs(v)
+    assert abs(float(reduced.printed_f0_text().subs(num).subs(pt)) - v) < 1e-9 * abs(v)
     print(v)
 
 # %% [markdown]
 # ## B.3 — the gait relations (5.5), (5.6), (5.9) and the quadratic (5.13)–(5.14)
 
 # %%
-pt = {red.ga: 0.21, red.gb: -1.1, red.gd: -1.4, red.gh: -1.7, **num}
-for u, v in zip(red.velocity_map_at_impact(), red.printed_velocity_map()):  # (5.7) vs the printed (5.8)
+pt = {reduced.ga: 0.21, reduced.gb: -1.1, reduced.gd: -1.4, reduced.gh: -1.7, **num}
+for u, v in zip(reduced.velocity_map_at_impact(), reduced.printed_velocity_map()):  # (5.7) vs the printed (5.8)
     assert abs(float(u.subs(pt)) - float(v.subs(pt))) < 1e-12
-rel, printed = red.gait_relations(), red.printed_gait_relations()
-for k in (red.gf, red.gh):
+rel, printed = reduced.gait_relations(), reduced.printed_gait_relations()
+for k in (reduced.gf, reduced.gh):
     assert abs(float(rel[k].subs(pt)) - float(printed[k].subs(pt))) < 1e-12
-A, B, C = red.printed_quadratic()
+A, B, C = reduced.printed_quadratic()
 An, Bn, Cn = Relations(p3).quadratic(0.21, -1.1)
 assert np.allclose([An, Bn, Cn], [float(x.subs(pt)) for x in (A, B, C)], rtol=1e-10)
 An, Bn, Cn

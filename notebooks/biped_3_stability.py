@@ -9,9 +9,9 @@
 import numpy as np
 import sympy as sp
 
-from gaitlab.biped import reduced as red
-from gaitlab.biped import returnmap as rm
-from gaitlab.biped import transverse as tv
+from gaitlab.biped import reduced
+from gaitlab.biped import returnmap as biped_returnmap
+from gaitlab.biped import transverse
 from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.gaitrel import Relations
 from gaitlab.biped.search import Problem1, newton
@@ -25,10 +25,10 @@ sp.init_printing()
 # lacks the square on $p_2$ (**erratum**; `aby_weighted.m` has it).
 
 # %%
-a0, b0, c0 = tv.weighted_abg()
-pa0, pb0, pc0 = tv.printed_weighted_abg()
+a0, b0, c0 = transverse.weighted_abg()
+pa0, pb0, pc0 = transverse.printed_weighted_abg()
 assert sp.simplify(b0 - pb0) == 0 and sp.simplify(c0 - pc0) == 0
-assert sp.simplify(a0 - (red.p1 * red.p3 - red.p2**2 * sp.cos(red.theta - red.phi)**2)) == 0
+assert sp.simplify(a0 - (reduced.p1 * reduced.p3 - reduced.p2**2 * sp.cos(reduced.theta - reduced.phi)**2)) == 0
 sp.simplify(a0 - pa0)
 
 # %% [markdown]
@@ -37,7 +37,7 @@ sp.simplify(a0 - pa0)
 # $g(\theta,\dot\theta,0,0) \equiv 0$ and $g_I = 0$ in $A(t)$ (6.21); $h_I$ is the directional derivative (6.18).
 
 # %%
-co = tv.linearization_coefficients()
+co = transverse.linearization_coefficients()
 assert sp.simplify(co["g0"]) == 0
 sp.count_ops(co["h_I"]), sp.count_ops(co["h_y"])
 
@@ -49,8 +49,8 @@ rng = np.random.default_rng(2)
 p_num = spec("biped").parameter_values(PARAM_NAMES)  # Table 1, psi = 3 deg (biped/parameters.yaml)
 for _ in range(3):
     th, dth, ph, dph = rng.uniform(-.3, .3), rng.uniform(-1.5, -.5), rng.uniform(-.3, .3), rng.uniform(-1, 1)
-    A = tv.A_entries(th, dth, 0.3, ph, dph, 0.7, -0.2, p_num)
-    a11, a13 = tv.printed_a11_a13(th, dth, ph, dph, p_num)
+    A = transverse.A_entries(th, dth, 0.3, ph, dph, 0.7, -0.2, p_num)
+    a11, a13 = transverse.printed_a11_a13(th, dth, ph, dph, p_num)
     assert abs(A[0, 0] - a11) < 1e-10 and abs(A[0, 2] - a13) < 1e-10
     print(A.round(4))
 
@@ -61,12 +61,12 @@ for _ in range(3):
 p3 = p_num
 res = newton(Problem1(p3, 2), [0.20, -1.0], tol=1e-11)
 gait = Relations(p3).gait(res.x[0], res.x[1], res.gait["d"])
-Xi, info = tv.xi_matrix(gait, p3)
+Xi, info = transverse.xi_matrix(gait, p3)
 B = Biped(*p3)
-y = rm.read(gait.x_plus)
-J_var, vinfo = rm.jacobian_variational(B, y)
-J_fd = rm.jacobian_fd(B, y)
-lam = {k: rm.multipliers(M) for k, M in (("Xi", Xi), ("variational", J_var), ("finite differences", J_fd))}
+y = biped_returnmap.read(gait.x_plus)
+J_var, vinfo = biped_returnmap.jacobian_variational(B, y)
+J_fd = biped_returnmap.jacobian_fd(B, y)
+lam = {k: biped_returnmap.multipliers(M) for k, M in (("Xi", Xi), ("variational", J_var), ("finite differences", J_fd))}
 for k, v in lam.items():
     print(f"{k:20s}", np.round(v, 8))
 assert np.max(np.abs(lam["Xi"] - lam["variational"])) < 1e-7
@@ -89,11 +89,11 @@ assert np.min(np.abs(np.linalg.eigvals(vinfo["monodromy"]) - 1)) < 1e-8
 
 # %%
 xm, xp = np.array(gait.x_minus), np.array(gait.x_plus)
-Pm, Pp = tv.printed_projections(xm, B.f(xm)[2:], xp, B.f(xp)[2:], p3[-1])
+Pm, Pp = transverse.printed_projections(xm, B.f(xm)[2:], xp, B.f(xp)[2:], p3[-1])
 assert np.max(np.abs(Pp - info["P_plus"])) < 1e-10
 Xi_printed = Pp @ info["dF"] @ Pm @ info["Phi"]
 assert np.allclose(np.sort_complex(np.linalg.eigvals(Xi_printed)), np.sort_complex(np.linalg.eigvals(Xi)), atol=1e-9)
-Xi_maple, _ = tv.xi_matrix(gait, p3, "maple")
+Xi_maple, _ = transverse.xi_matrix(gait, p3, "maple")
 np.linalg.eigvals(Xi_maple)
 
 # %% [markdown]

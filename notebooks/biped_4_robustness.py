@@ -24,11 +24,11 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 
-from gaitlab.biped import basin as Bs
-from gaitlab.biped import bifurcation as Bf
-from gaitlab.biped import engine as E
-from gaitlab.biped import push as Pu
-from gaitlab.biped import returnmap as rm
+from gaitlab.biped import basin as biped_basin
+from gaitlab.biped import bifurcation
+from gaitlab.biped import engine as biped_engine
+from gaitlab.biped import push
+from gaitlab.biped import returnmap as biped_returnmap
 from gaitlab.biped.fast import Biped
 from gaitlab.biped.model import stable_gait_start
 
@@ -41,7 +41,7 @@ X3 = np.array(stable_gait_start())
 
 # %%
 x0 = X3 + 0.01
-w = E.walk(E.parameters(math.radians(3.0)), x0, 10)
+w = biped_engine.walk(biped_engine.parameters(math.radians(3.0)), x0, 10)
 ref = Biped.default().walk(x0, 10)
 dT = np.max(np.abs(w.T - [s.T for s in ref]))
 dx = np.max(np.abs(w.x_plus - [s.x_plus for s in ref]))
@@ -58,7 +58,7 @@ assert dT < 1e-8 and dx < 1e-8
 # %%
 cfg = {"bifurcation": {"psi_start_deg": 3.0, "psi_min_deg": 2.0, "psi_max_deg": 6.0, "dpsi_deg": 0.1, "steps_per_interval": 20, "levels": 4,
                            "flip_tol_deg": 1e-6}}
-casc = Bf.cascade(cfg)
+casc = bifurcation.cascade(cfg)
 for f in casc["flips"]:
     print(f"period {f['period']} -> {2 * f['period']}: psi = {f['psi_deg']:.7f} deg, bracket {f['width_deg']:.1e} deg,"
           f" verified {f['verified']}, multiplier there {f['multiplier']:.7f}")
@@ -75,9 +75,9 @@ f1 = casc["flips"][0]
 
 def lam_min_variational(psi_deg):
     B = Biped.default(psi=math.radians(psi_deg))
-    y, _ = rm.periodic_orbit(B, np.array(f1["y"]))
-    J, _ = rm.jacobian_variational(B, y)
-    return min(v.real for v in rm.multipliers(J) if abs(v.imag) < 1e-12)
+    y, _ = biped_returnmap.periodic_orbit(B, np.array(f1["y"]))
+    J, _ = biped_returnmap.jacobian_variational(B, y)
+    return min(v.real for v in biped_returnmap.multipliers(J) if abs(v.imag) < 1e-12)
 
 
 below, above = lam_min_variational(f1["psi_deg"] - 1e-6), lam_min_variational(f1["psi_deg"] + 1e-6)
@@ -92,7 +92,7 @@ assert below > -1 > above
 
 # %%
 psis = np.linspace(4.0, 5.3, 131)
-att = [Bf.attractor_point(p, 200, 64, 1e-6) for p in psis]
+att = [bifurcation.attractor_point(p, 200, 64, 1e-6) for p in psis]
 fig, ax = plt.subplots(figsize=(7, 4))
 for r in att:
     ax.plot([r["psi_deg"]] * len(r["T"]), r["T"], "k.", ms=1.5)
@@ -106,7 +106,7 @@ ax.set_xlim(4.0, 5.3)
 ax.set_xlabel("slope psi (deg)")
 ax.set_ylabel("step period (s)")
 at5 = min(att, key=lambda r: abs(r["psi_deg"] - 5.0))
-print(f"period at {at5['psi_deg']:.3f} deg: {at5['period']}; fall from", Bf.fall_slope(att)["psi_deg"], "deg on this grid")
+print(f"period at {at5['psi_deg']:.3f} deg: {at5['period']}; fall from", bifurcation.fall_slope(att)["psi_deg"], "deg on this grid")
 assert at5["period"] == 4  # 5 deg lies between the period-2 and period-4 flips
 
 # %% [markdown]
@@ -117,11 +117,11 @@ assert at5["period"] == 4  # 5 deg lies between the period-2 and period-4 flips
 
 # %%
 spec = {"psi_deg": 3.0, "plane": ["dq1", "dq2"], "half_width": [0.5, 2.5], "n": 61, "max_steps": 50, "tol": 1e-4}
-ystar = Bs.fixed_point(3.0)
-rows = [Bs.point(spec, i, j, ystar) for i in range(spec["n"]) for j in range(spec["n"])]
-summ = Bs.summary(spec, rows)
+ystar = biped_basin.fixed_point(3.0)
+rows = [biped_basin.point(spec, i, j, ystar) for i in range(spec["n"]) for j in range(spec["n"])]
+summ = biped_basin.summary(spec, rows)
 print(summ)
-u, v = Bs.grid(spec)
+u, v = biped_basin.grid(spec)
 conv = np.zeros((len(u), len(v)))
 for r in rows:
     conv[r["i"], r["j"]] = r["cls"] == "converges"
@@ -141,8 +141,8 @@ assert conv[spec["n"] // 2, spec["n"] // 2] == 1  # the fixed point itself conve
 # %%
 ps = {"max_steps": 50, "impulse_max": 10.0, "impulse_scan": 0.05, "step_max_deg": 3.0, "step_scan_deg": 0.02, "bisections": 8}
 res = {name: fn(3.0, s, ps)["largest"] for name, fn, s in
-       (("forward push (N s)", Pu.push_point, 1), ("backward push (N s)", Pu.push_point, -1),
-        ("steeper slope step (deg)", Pu.slope_step_point, 1), ("shallower slope step (deg)", Pu.slope_step_point, -1))}
+       (("forward push (N s)", push.push_point, 1), ("backward push (N s)", push.push_point, -1),
+        ("steeper slope step (deg)", push.slope_step_point, 1), ("shallower slope step (deg)", push.slope_step_point, -1))}
 for k, v in res.items():
     print(f"{k:28s} {v:.4f}")
 assert all(v > 0 for v in res.values())

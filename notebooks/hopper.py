@@ -25,11 +25,11 @@ from IPython.display import display
 
 from gaitlab.core.config import load
 from gaitlab.core.io import read_json
-from gaitlab.hopper import controller as C
-from gaitlab.hopper import dynamics as D
-from gaitlab.hopper import gaits as G
+from gaitlab.hopper import controller
+from gaitlab.hopper import dynamics as hopper_dynamics
+from gaitlab.hopper import gaits as hopper_gaits
 from gaitlab.hopper.figures import FIG_OF_GAIT
-from gaitlab.hopper import model as H
+from gaitlab.hopper import model as hopper_model
 from gaitlab.hopper.maps import Plant
 
 np.set_printoptions(precision=4, suppress=True)
@@ -45,7 +45,7 @@ for c in cfg["choices"]:
 # $\theta_1 + \theta_2$.  Inputs: the joint torque $\tau_2$ on the relative angle and the thrust $f$ along $d$.
 
 # %%
-st = D.stance()
+st = hopper_dynamics.stance()
 print("T =", st.kinetic)
 print("V =", st.potential)
 display(sp.simplify(st.mass))
@@ -59,15 +59,15 @@ display(st.rhs.applyfunc(sp.factor))
 
 # %%
 a1, a2, a3 = sp.symbols("a1 a2 a3")
-m1, m2, J1, J2, l0, l1, K, g = D.m1, D.m2, D.J1, D.J2, D.l0, D.l1, D.K, D.g
-th1, d, dth1, dd = D.th1, D.d, D.dth1, D.dd
+m1, m2, J1, J2, l0, l1, K, g = hopper_dynamics.m1, hopper_dynamics.m2, hopper_dynamics.J1, hopper_dynamics.J2, hopper_dynamics.l0, hopper_dynamics.l1, hopper_dynamics.K, hopper_dynamics.g
+th1, d, dth1, dd = hopper_dynamics.th1, hopper_dynamics.d, hopper_dynamics.dth1, hopper_dynamics.dd
 res = st.mass * sp.Matrix([a1, a2, a3]) - st.rhs
 I_d = J1 + J2 + m1 * (d + l1 / 2) ** 2 + m2 * (d + l1) ** 2
 printed = [I_d * a1 + J2 * a2 + 2 * (m1 + m2) * d * dd * dth1 + (m1 + 2 * m2) * dd * l1 * dth1
            - m2 * g * sp.sin(th1) * (d + l1) - m1 * g * sp.sin(th1) * (d + l1 / 2),
-           J2 * a1 + J2 * a2 - D.tau2,
+           J2 * a1 + J2 * a2 - hopper_dynamics.tau2,
            (m1 + m2) * a3 + K * (d - l0) - (m1 + m2) * d * dth1**2 - (m1 / 2 + m2) * l1 * dth1**2
-           + (m1 + m2) * g * sp.cos(th1) - D.f]
+           + (m1 + m2) * g * sp.cos(th1) - hopper_dynamics.f]
 for k in range(3):
     assert sp.simplify(res[k] - printed[k]) == 0
 print("appendix (2), corrected, equals the Lagrange equations")
@@ -80,7 +80,7 @@ print("appendix (2), corrected, equals the Lagrange equations")
 qdd = st.mass.LUsolve(st.rhs)
 E = st.energy
 dE = sum(sp.diff(E, q) * v for q, v in zip(st.q, st.dq)) + sum(sp.diff(E, v) * a for v, a in zip(st.dq, qdd))
-assert sp.simplify(dE - (D.tau2 * D.dth2 + D.f * D.dd)) == 0
+assert sp.simplify(dE - (hopper_dynamics.tau2 * hopper_dynamics.dth2 + hopper_dynamics.f * hopper_dynamics.dd)) == 0
 
 # %% [markdown]
 # ## 2. Flight (Eq. (4)), lift-off (3), touch-down (5)
@@ -90,10 +90,10 @@ assert sp.simplify(dE - (D.tau2 * D.dth2 + D.f * D.dd)) == 0
 # (the printed (4) lacks the bracket around $I_f$: erratum `hopper.eqA4_bracket`).
 
 # %%
-fl = D.flight()
+fl = hopper_dynamics.flight()
 qf = fl.mass.LUsolve(fl.rhs)
-assert sp.simplify(D.I_f * qf[0] + D.J2 * qf[1]) == 0 and sp.simplify(qf[3] + D.g) == 0
-print("I_f =", sp.simplify(D.I_f), "   I_s - M r_c^2 - I_f =", sp.simplify(D.I_s - D.M * D.r_c0**2 - D.I_f))
+assert sp.simplify(hopper_dynamics.I_f * qf[0] + hopper_dynamics.J2 * qf[1]) == 0 and sp.simplify(qf[3] + hopper_dynamics.g) == 0
+print("I_f =", sp.simplify(hopper_dynamics.I_f), "   I_s - M r_c^2 - I_f =", sp.simplify(hopper_dynamics.I_s - hopper_dynamics.M * hopper_dynamics.r_c0**2 - hopper_dynamics.I_f))
 
 # %% [markdown]
 # Touch-down is plastic at the toe; the spring transmits no impulse, so the radial velocity is kept,
@@ -103,9 +103,9 @@ print("I_f =", sp.simplify(D.I_f), "   I_s - M r_c^2 - I_f =", sp.simplify(D.I_s
 # printed "$I_f/I_g$" is $I_f/I_s$; the repeated normalized forms are garbled: errata `hopper.eq12_*`).
 
 # %%
-display(sp.simplify(D.touchdown_dth1()))
-display(D.touchdown_dd())
-print("lift-off COM velocity (3):", list(D.liftoff_com_velocity()))
+display(sp.simplify(hopper_dynamics.touchdown_dth1()))
+display(hopper_dynamics.touchdown_dd())
+print("lift-off COM velocity (3):", list(hopper_dynamics.liftoff_com_velocity()))
 
 # %% [markdown]
 # ## 3. The closed loop as one HybridModel
@@ -118,11 +118,11 @@ print("lift-off COM velocity (3):", list(D.liftoff_com_velocity()))
 # eleventh, first-order state.
 
 # %%
-model = H.build_model()
+model = hopper_model.build_model()
 print(model.modes)
 for ev in model.events:
     print(f"{ev.name:10s} modes {ev.modes} -> {ev.next_mode}: indicator {ev.indicator}")
-print("upper-body reference (7):", C.th2_reference(sp.Symbol("t"))[0])
+print("upper-body reference (7):", controller.th2_reference(sp.Symbol("t"))[0])
 
 # %% [markdown]
 # **The energy regulation (8).**  The paper compensates "the energy loss during stance phase", and
@@ -146,8 +146,8 @@ f_law = e_ / u_
 df = sp.diff(f_law, tt).subs(e_.diff(tt), -f_law * (-u_.diff(tt)) - P)  # e' = -f d' - P, d' = -u'
 assert sp.simplify(df + P / u_) == 0
 u_test = sp.Rational(1, 100)  # the model's c' = P/(l0 - d) (away from its floor at lift-off)
-assert sp.simplify(C.correction_rate(P).subs(D.d, D.l0 - u_test) - P / u_test) == 0
-print("thrust of (8): f =", C.thrust(), "with f_thrust = (E_ref - E)/(l0 - d) at the bottom and dc/dt = P/(l0 - d)")
+assert sp.simplify(controller.correction_rate(P).subs(hopper_dynamics.d, hopper_dynamics.l0 - u_test) - P / u_test) == 0
+print("thrust of (8): f =", controller.thrust(), "with f_thrust = (E_ref - E)/(l0 - d) at the bottom and dc/dt = P/(l0 - d)")
 
 # %% [markdown]
 # ## 4. Mapping matrices (9)-(13)
@@ -209,9 +209,9 @@ assert np.allclose(A_[3, :4], pl.r_c * A_[1, :4], atol=1e-12)
 
 # %%
 Ks, Kf, cf, cs = (0, 0, -2.0, 0), (2.7, 0.55, -0.2, 1.5), (0.0, 0.0, 0.8, 0.0), (0.0,) * 4
-vert = G.Vertical(dy=0.9)
-x = G.fixed_point(pl, Ks, Kf, cf, cs, vert, guess=[0.02, 0.2, -0.1, 0.15])
-P, hop = G.operating_matrices(pl, x, Ks, Kf, cf, cs, vert)
+vert = hopper_gaits.Vertical(dy=0.9)
+x = hopper_gaits.fixed_point(pl, Ks, Kf, cf, cs, vert, guess=[0.02, 0.2, -0.1, 0.15])
+P, hop = hopper_gaits.operating_matrices(pl, x, Ks, Kf, cf, cs, vert)
 Acl, Bf_cl, Bs_cl = P.closed_loop(Ks, Kf)
 rhs = Bf_cl @ np.append(cf, 0.0) + Bs_cl @ np.array(cs) + Acl[:, 4] * vert.dy
 x18 = np.linalg.solve(np.eye(4) - Acl[:4, :4], rhs[:4])
@@ -268,7 +268,7 @@ for gait, r in T2.items():
 # lift-off return map is found by Newton; $\rho(J)$ is the spectral radius of its finite-difference Jacobian.
 
 # %%
-for gait in G.GAITS:
+for gait in hopper_gaits.GAITS:
     r = read_json(f"results/hopper/{FIG_OF_GAIT[gait]}_{gait}.json")
     s = r["summary"]
     print(f"{gait:8s} z* = {np.round(r['z_star'], 4)}  rho(J full) = {r['rho']:.3f}  rho(J linear hop map) = "
@@ -286,23 +286,23 @@ for gait in G.GAITS:
 # %%
 from gaitlab.hopper.poincare import FullHopper
 
-for gait in G.GAITS:
+for gait in hopper_gaits.GAITS:
     r = read_json(f"results/hopper/{FIG_OF_GAIT[gait]}_{gait}.json")
     fh = FullHopper(r["params"])
     pv = dict(zip(fh.model.p, fh.p))
-    E_ref = float(C.design_energy().subs(pv))
+    E_ref = float(controller.design_energy().subs(pv))
     tr = fh.simulate_hops(np.array(r["z_star"]) + np.array(cfg["simulation"]["perturbation"]), 6, dt_out=1e-4)
     onames = [o.name for o in fh.model.outputs]
     out = lambda t_, x_, d_, name, fh=fh, onames=onames: fh.sim.num.outputs(t_, x_, d_, fh.p)[onames.index(name)]
     miss = [out(e.t, e.x_minus, e.d_minus, "energy") - E_ref for e in tr.events if e.name == "liftoff"]
-    ext = np.nonzero(tr.mode == H.EXTENSION)[0]
+    ext = np.nonzero(tr.mode == hopper_model.EXTENSION)[0]
     power = [out(tr.t[i], tr.x[i], tr.d[i], "tau2") * tr.x[i, fh.names.index("dth2")] for i in ext]
     print(f"{gait:8s} max |E_lo - E_ref| = {max(map(abs, miss)):.1e} J over {len(miss)} lift-offs; "
           f"largest joint power during extension {max(map(abs, power)):.2f} W")
     assert max(map(abs, miss)) < 1e-8  # J (choice energy_regulation)
 
 # %%
-rho = {g: read_json(f"results/hopper/{FIG_OF_GAIT[g]}_{g}.json")["rho"] for g in G.GAITS}
+rho = {g: read_json(f"results/hopper/{FIG_OF_GAIT[g]}_{g}.json")["rho"] for g in hopper_gaits.GAITS}
 print("rho(J):", {g: round(v, 3) for g, v in rho.items()}, " slowest:", max(rho, key=rho.get),
       " every gait converges:", all(v < 1 for v in rho.values()))
 assert max(rho, key=rho.get) == "mirror" and all(v < 1 for v in rho.values())  # the verdicts below
@@ -336,16 +336,16 @@ assert max(rho, key=rho.get) == "mirror" and all(v < 1 for v in rho.values())  #
 # converges up to the largest amplitude tried, $10^3$ times the scale):
 
 # %%
-from gaitlab.hopper import analysis as an
-from gaitlab.hopper import basin as B
+from gaitlab.hopper import analysis as hopper_analysis
+from gaitlab.hopper import basin as hopper_basin
 
-scale = B.section_scales(pl, cfg["plant"]["dd0"]["value"])
+scale = hopper_basin.section_scales(pl, cfg["plant"]["dd0"]["value"])
 assert np.isclose(scale[1], cfg["plant"]["dd0"]["value"] / pl.r_c) and np.isclose(scale[0], np.pi / 3)
 inv = T2["double"]["inverse"]
-Ks_d, Kf_d, _, cs_d = an.published_gait(cfg, "double")
-lin = an.linear_analysis(pl, Ks_d, Kf_d, np.array(inv["c_f"]), cs_d, G.Vertical(dy=inv["dy"]), guess=inv["x"])
+Ks_d, Kf_d, _, cs_d = hopper_analysis.published_gait(cfg, "double")
+lin = hopper_analysis.linear_analysis(pl, Ks_d, Kf_d, np.array(inv["c_f"]), cs_d, hopper_gaits.Vertical(dy=inv["dy"]), guess=inv["x"])
 A_fix = lin["Abar_fix"][:4, :4]
-const = B.sweep(B.PointMap(lambda x: ("ok", A_fix @ x)), np.zeros(4), A_fix, scale, B.LINEAR_COORDS,
+const = hopper_basin.sweep(hopper_basin.PointMap(lambda x: ("ok", A_fix @ x)), np.zeros(4), A_fix, scale, hopper_basin.LINEAR_COORDS,
                 dict(cfg["basin"], r_max=1e3))
 print(f"double: rho(A_fix) = {np.max(np.abs(np.linalg.eigvals(A_fix))):.3f}, constant-matrix basin radius >= {const['radius']:g}")
 assert const["radius"] == 1e3
@@ -358,7 +358,7 @@ assert const["radius"] == 1e3
 BA = read_json("results/hopper/basin.json")["summary"]
 for gait, v in BA["gaits"].items():
     print(f"{gait:8s} full model {v['full_radius']:.3f} along {v['full_narrowest']} (rho(J) = {v['full_rho']:.3f}; "
-          f"next amplitude: {B.describe(v['full_bound_status'])})  paper's recursive map {v['linear_radius']:.3f}  "
+          f"next amplitude: {hopper_basin.describe(v['full_bound_status'])})  paper's recursive map {v['linear_radius']:.3f}  "
           f"narrow: {v['narrow']}")
     assert v["full_radius"] <= v["linear_radius"]  # the full model never converges from farther than the map
     assert (v["full_rho"] >= 1) == (v["full_radius"] == 0.0)

@@ -29,10 +29,10 @@
 import numpy as np
 import sympy as sp
 
-from gaitlab.rod import analysis, fixed_point as fp, model as rm, simplified
+from gaitlab.rod import analysis as rod_analysis, fixed_point, model as rod_model, simplified
 
 sp.init_printing()
-model = rm.build_model()
+model = rod_model.build_model()
 [(s.name, s.unit, s.description) for s in model.states]
 
 # %% [markdown]
@@ -43,16 +43,16 @@ model = rm.build_model()
 # hinge), and the angular momentum about the contact point (3).  sympy solves them:
 
 # %%
-imp = rm.impact_map(-1)
-imp[rm.dtheta]
+imp = rod_model.impact_map(-1)
+imp[rod_model.dtheta]
 
 # %% [markdown]
 # This is Eq. (3): $(Ml^2+I)\dot\theta^+ = Ml(\dot x^-\cos\varphi-\dot y^-\sin\varphi)+I\dot\theta^-$.
 
 # %%
-phi = rm.theta + rm.gamma
-eq3 = (rm.M * rm.l * (rm.dx * sp.cos(phi) - rm.dy * sp.sin(phi)) + rm.I * rm.dtheta) / (rm.M * rm.l**2 + rm.I)
-assert sp.simplify(imp[rm.dtheta] - eq3) == 0
+phi = rod_model.theta + rod_model.gamma
+eq3 = (rod_model.M * rod_model.l * (rod_model.dx * sp.cos(phi) - rod_model.dy * sp.sin(phi)) + rod_model.I * rod_model.dtheta) / (rod_model.M * rod_model.l**2 + rod_model.I)
+assert sp.simplify(imp[rod_model.dtheta] - eq3) == 0
 
 # %% [markdown]
 # The post-collision velocity of the centre is $v^+=\dot L^+u+l\dot\theta^+u_\perp$.
@@ -64,8 +64,8 @@ err = simplified.printed_velocity_error()
 err
 
 # %%
-u = rm.axis(rm.theta)
-assert sp.simplify(err - (-rm.e * rm.axial_velocity(rm.theta, rm.dx, rm.dy)) * u) == sp.zeros(2, 1)
+u = rod_model.axis(rod_model.theta)
+assert sp.simplify(err - (-rod_model.e * rod_model.axial_velocity(rod_model.theta, rod_model.dx, rod_model.dy)) * u) == sp.zeros(2, 1)
 
 # %% [markdown]
 # ## 2. The fixed point (13)–(22)
@@ -73,7 +73,7 @@ assert sp.simplify(err - (-rm.e * rm.axial_velocity(rm.theta, rm.dx, rm.dy)) * u
 # `gaitlab.rod.fixed_point.derive` solves the conditions of Sec. IV step by step:
 
 # %%
-cf = fp.derive()
+cf = fixed_point.derive()
 for name, value in cf.steps.items():
     print(f"{name:35s} {value}")
 
@@ -83,12 +83,12 @@ for name, value in cf.steps.items():
 
 # %%
 w, vy = sp.symbols("w v_y", positive=True)
-xd = rm.l * w
+xd = rod_model.l * w
 printed_steps = {
-    "(8) x_f": 2 * xd * (vy + xd * sp.tan(rm.gamma)) / rm.g,
-    "(9) t_f": 2 * (vy + xd * sp.tan(rm.gamma)) / rm.g,
-    "(11) dy-_{k+1}": -vy - 2 * xd * sp.tan(rm.gamma),
-    "(17) dy+": 2 * rm.e * sp.tan(rm.gamma) / (1 - rm.e) * xd,
+    "(8) x_f": 2 * xd * (vy + xd * sp.tan(rod_model.gamma)) / rod_model.g,
+    "(9) t_f": 2 * (vy + xd * sp.tan(rod_model.gamma)) / rod_model.g,
+    "(11) dy-_{k+1}": -vy - 2 * xd * sp.tan(rod_model.gamma),
+    "(17) dy+": 2 * rod_model.e * sp.tan(rod_model.gamma) / (1 - rod_model.e) * xd,
 }
 for key, printed_form in printed_steps.items():
     assert sp.simplify(cf.steps[key] - printed_form) == 0, key
@@ -105,7 +105,7 @@ cf.dtheta, cf.Ldot, cf.mean_speed
 # They equal the printed (20)–(22):
 
 # %%
-e, g, gam, l = rm.e, rm.g, rm.gamma, rm.l
+e, g, gam, l = rod_model.e, rod_model.g, rod_model.gamma, rod_model.l
 printed = {
     "(20)": (cf.dtheta, sp.sqrt((1 - e) * sp.pi * g / (2 * (1 + e) * l * sp.tan(gam)))),
     "(21)": (cf.Ldot, sp.sqrt(2 * e**2 * sp.pi * l * g * sp.tan(gam) / ((1 + e) * (1 - e)))),
@@ -130,8 +130,8 @@ for eq, (ours, theirs) in printed.items():
 from gaitlab.core.config import load
 
 cfg = load("results/rod/config.yaml", "workflow/schemas/rod.schema.yaml", "rod")  # validated, as the pipeline ran it
-params = analysis.bar_params(cfg, "running_bar")
-res = analysis.fixed_point_analysis(params)
+params = rod_analysis.bar_params(cfg, "running_bar")
+res = rod_analysis.fixed_point_analysis(params)
 print("closed form", res["closed_form"])
 print("Newton     ", res["newton"])
 assert np.allclose(res["closed_form"], res["newton"], rtol=1e-8, atol=1e-9)
@@ -167,7 +167,7 @@ assert lam[0] < 1e-6 and lam[-1] > 1
 # %%
 parts = simplified.partials_at_fixed_point()
 assert parts["F_theta_k"] == 0 and parts["F_omega"] == 1
-a_f_printed = rm.M * l * sp.pi * g / (rm.M * l**2 + rm.I) * sp.sqrt(2 * (1 + e) * l * sp.tan(gam) / ((1 - e) * sp.pi * g))
+a_f_printed = rod_model.M * l * sp.pi * g / (rod_model.M * l**2 + rod_model.I) * sp.sqrt(2 * (1 + e) * l * sp.tan(gam) / ((1 - e) * sp.pi * g))
 assert formulas_equal(parts["a_f"], a_f_printed, SAMPLE_RANGES)
 parts["a_f"]
 

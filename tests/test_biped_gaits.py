@@ -5,17 +5,17 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from gaitlab.biped import dynamics as dyn
-from gaitlab.biped import reduced as red
-from gaitlab.biped import returnmap as rm
-from gaitlab.biped import transverse as tv
+from gaitlab.biped import dynamics as biped_dynamics
+from gaitlab.biped import reduced
+from gaitlab.biped import returnmap as biped_returnmap
+from gaitlab.biped import transverse
 from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.gaitrel import Relations
 from gaitlab.biped.search import Problem1, Problem2, newton
 from gaitlab.models import spec
 
 P3 = spec("biped").parameter_values(PARAM_NAMES)  # Table 1 at psi = 3 deg, declared in biped/parameters.yaml
-NUM = {getattr(dyn, name): v for name, v in zip(PARAM_NAMES, P3)}
+NUM = {getattr(biped_dynamics, name): v for name, v in zip(PARAM_NAMES, P3)}
 
 
 @pytest.fixture(scope="module")
@@ -26,41 +26,41 @@ def stable():
 
 
 def test_reduced_dynamics_4_6_and_weight_4_24():
-    got = red.alpha_beta_gamma()
-    printed = red.printed_alpha_beta_gamma()
+    got = reduced.alpha_beta_gamma()
+    printed = reduced.printed_alpha_beta_gamma()
     for g_row, p_row in zip(got, printed):
         for u, v in zip(g_row, p_row):
             assert sp.simplify(u - v) == 0
-    assert sp.simplify(red.mu_from_kinetic_energy() - red.dphi) == 0  # (4.24)
-    assert red.weights_residual() == (0, 0)  # (4.16) holds with mu = phi'
-    assert red.mu_family_residual() == 0  # (4.28) solves (4.19)
+    assert sp.simplify(reduced.mu_from_kinetic_energy() - reduced.dphi) == 0  # (4.24)
+    assert reduced.weights_residual() == (0, 0)  # (4.16) holds with mu = phi'
+    assert reduced.mu_family_residual() == 0  # (4.28) solves (4.19)
 
 
 def test_f0_matches_printed_5_19_at_random_points():
-    f0 = red.f0_expression().subs(NUM)
-    pf, pt = red.printed_f0().subs(NUM), red.printed_f0_text().subs(NUM)
+    f0 = reduced.f0_expression().subs(NUM)
+    pf, pt = reduced.printed_f0().subs(NUM), reduced.printed_f0_text().subs(NUM)
     rng = np.random.default_rng(7)
     for _ in range(5):
-        pt_ = {red.theta: rng.uniform(-.3, .3), red.phi: rng.uniform(-.3, .3), red.dphi: rng.uniform(-1, 1),
-               red.E0: rng.uniform(1, 8)}
+        pt_ = {reduced.theta: rng.uniform(-.3, .3), reduced.phi: rng.uniform(-.3, .3), reduced.dphi: rng.uniform(-1, 1),
+               reduced.E0: rng.uniform(1, 8)}
         v = float(f0.subs(pt_))
         assert float(pf.subs(pt_)) == pytest.approx(v, rel=1e-10)
         assert float(pt.subs(pt_)) == pytest.approx(v, rel=1e-10)
 
 
 def test_gait_relations_5_9_and_quadratic_5_14():
-    rel, printed = red.gait_relations(), red.printed_gait_relations()
-    pt = {red.ga: 0.21, red.gb: -1.1, red.gd: -1.4, **NUM}
-    for k in (red.gf, red.gh):
+    rel, printed = reduced.gait_relations(), reduced.printed_gait_relations()
+    pt = {reduced.ga: 0.21, reduced.gb: -1.1, reduced.gd: -1.4, **NUM}
+    for k in (reduced.gf, reduced.gh):
         assert float(rel[k].subs(pt)) == pytest.approx(float(printed[k].subs(pt)), rel=1e-12)
-    A, B, C = (float(x.subs(pt)) for x in red.printed_quadratic())
+    A, B, C = (float(x.subs(pt)) for x in reduced.printed_quadratic())
     An, Bn, Cn = Relations(P3).quadratic(0.21, -1.1)
     assert (An, Bn, Cn) == pytest.approx((A, B, C), rel=1e-10)
 
 
 def test_velocity_map_5_8():
-    got, printed = red.velocity_map_at_impact(), red.printed_velocity_map()
-    pt = {red.ga: 0.21, red.gd: -1.4, red.gh: -1.7, **NUM}
+    got, printed = reduced.velocity_map_at_impact(), reduced.printed_velocity_map()
+    pt = {reduced.ga: 0.21, reduced.gd: -1.4, reduced.gh: -1.7, **NUM}
     for u, v in zip(got, printed):
         assert float(u.subs(pt)) == pytest.approx(float(v.subs(pt)), rel=1e-12)
 
@@ -90,12 +90,12 @@ def test_problem2_finds_the_same_gait(stable):
 
 def test_two_stability_methods_agree_to_six_digits(stable):
     B = Biped(*P3)
-    y = rm.read(stable.x_plus)
-    J_fd = rm.jacobian_fd(B, y)
-    J_var, info = rm.jacobian_variational(B, y)
+    y = biped_returnmap.read(stable.x_plus)
+    J_fd = biped_returnmap.jacobian_fd(B, y)
+    J_var, info = biped_returnmap.jacobian_variational(B, y)
     np.testing.assert_allclose(J_var, J_fd, atol=1e-7)
-    Xi, _ = tv.xi_matrix(stable, P3)
-    lam_xi, lam_var, lam_fd = (rm.multipliers(M) for M in (Xi, J_var, J_fd))
+    Xi, _ = transverse.xi_matrix(stable, P3)
+    lam_xi, lam_var, lam_fd = (biped_returnmap.multipliers(M) for M in (Xi, J_var, J_fd))
     np.testing.assert_allclose(lam_xi, lam_var, atol=1e-7)
     np.testing.assert_allclose(lam_fd, lam_var, atol=1e-7)
     # the 4x4 monodromy with saltation has the extra multiplier 1 (the flow direction)
@@ -104,25 +104,25 @@ def test_two_stability_methods_agree_to_six_digits(stable):
 
 
 def test_weighted_abg_6_11_erratum():
-    got = tv.weighted_abg()
-    printed = tv.printed_weighted_abg()
+    got = transverse.weighted_abg()
+    printed = transverse.printed_weighted_abg()
     assert sp.simplify(got[1] - printed[1]) == 0 and sp.simplify(got[2] - printed[2]) == 0
     # alpha0 as printed has p2 where p2**2 belongs
-    c = sp.cos(red.theta - red.phi)
-    assert sp.simplify(got[0] - (red.p1 * red.p3 - red.p2**2 * c**2)) == 0
+    c = sp.cos(reduced.theta - reduced.phi)
+    assert sp.simplify(got[0] - (reduced.p1 * reduced.p3 - reduced.p2**2 * c**2)) == 0
     assert sp.simplify(got[0] - printed[0]) != 0
 
 
 def test_g_vanishes_on_the_constraint():
-    co = tv.linearization_coefficients()
+    co = transverse.linearization_coefficients()
     assert sp.simplify(co["g0"]) == 0  # hence g_I = 0 in A(t)
 
 
 def test_printed_projections_6_37_give_the_same_xi(stable):
-    Xi, info = tv.xi_matrix(stable, P3)
+    Xi, info = transverse.xi_matrix(stable, P3)
     B = Biped(*P3)
     xm, xp = np.array(stable.x_minus), np.array(stable.x_plus)
-    Pm, Pp = tv.printed_projections(xm, B.f(xm)[2:], xp, B.f(xp)[2:], P3[-1])
+    Pm, Pp = transverse.printed_projections(xm, B.f(xm)[2:], xp, B.f(xp)[2:], P3[-1])
     np.testing.assert_allclose(Pp, info["P_plus"], atol=1e-10)
     Xi_printed = Pp @ info["dF"] @ Pm @ info["Phi"]
     np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(Xi_printed)),
@@ -151,9 +151,9 @@ def test_unstable_gait_and_its_multipliers():
     gt = Relations(P3).gait(res.x[0], res.x[1], res.gait["d"])
     B = Biped(*P3)
     np.testing.assert_allclose(B.step(gt.x_plus).x_plus, gt.x_plus, atol=1e-9)  # periodic
-    J, _ = rm.jacobian_variational(B, rm.read(gt.x_plus))
-    Xi, _ = tv.xi_matrix(gt, P3)
-    lam_b, lam_a = rm.multipliers(J), rm.multipliers(Xi)
+    J, _ = biped_returnmap.jacobian_variational(B, biped_returnmap.read(gt.x_plus))
+    Xi, _ = transverse.xi_matrix(gt, P3)
+    lam_b, lam_a = biped_returnmap.multipliers(J), biped_returnmap.multipliers(Xi)
     np.testing.assert_allclose(lam_a, lam_b, atol=1e-6)
     assert np.max(np.abs(lam_b)) > 1
 
@@ -162,8 +162,8 @@ def test_A_matches_printed_a11_a13():
     rng = np.random.default_rng(5)
     for _ in range(5):
         th, dth, ph, dph = rng.uniform(-.3, .3), rng.uniform(-1.5, -0.5), rng.uniform(-.3, .3), rng.uniform(-1, 1)
-        A = tv.A_entries(th, dth, 0.3, ph, dph, 0.7, -0.2, P3)
-        a11, a13 = tv.printed_a11_a13(th, dth, ph, dph, P3)
+        A = transverse.A_entries(th, dth, 0.3, ph, dph, 0.7, -0.2, P3)
+        a11, a13 = transverse.printed_a11_a13(th, dth, ph, dph, P3)
         assert A[0, 0] == pytest.approx(a11, rel=1e-10, abs=1e-12)
         assert A[0, 2] == pytest.approx(a13, rel=1e-10, abs=1e-12)
         assert list(A[1]) == [0.0, 0.0, 1.0]

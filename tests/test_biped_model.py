@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from gaitlab.biped import dynamics as dyn
+from gaitlab.biped import dynamics as biped_dynamics
 from gaitlab.biped import impact
 from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.model import build_model, fmu_scenario, heel_strike_guard, heel_strike_indicator
@@ -15,7 +15,7 @@ from gaitlab.core.simulate import Simulator
 from gaitlab.models import spec
 
 P_NUM = spec("biped").parameter_values(PARAM_NAMES)  # Table 1 at psi = 3 deg, declared in biped/parameters.yaml
-SUBS = {getattr(dyn, name): v for name, v in zip(PARAM_NAMES, P_NUM)}
+SUBS = {getattr(biped_dynamics, name): v for name, v in zip(PARAM_NAMES, P_NUM)}
 
 
 def _random_states(n, seed=1):
@@ -25,22 +25,22 @@ def _random_states(n, seed=1):
 
 
 def test_euler_lagrange_matches_printed_3_8_to_3_10():
-    M, C, G = dyn.euler_lagrange()
-    Mp, Cp, Gp = dyn.printed_eom()
+    M, C, G = biped_dynamics.euler_lagrange()
+    Mp, Cp, Gp = biped_dynamics.printed_eom()
     assert sp.simplify(M - Mp) == sp.zeros(2, 2)
     assert sp.simplify(C - Cp) == sp.zeros(2, 2)
     assert sp.simplify(G - Gp) == sp.zeros(2, 1)
     # and the Christoffel form reproduces the raw Lagrange equations
-    assert sp.simplify(dyn.lagrange_residual() - (M * dyn.ddq + C * dyn.dq + G)) == sp.zeros(2, 1)
+    assert sp.simplify(biped_dynamics.lagrange_residual() - (M * biped_dynamics.ddq + C * biped_dynamics.dq + G)) == sp.zeros(2, 1)
     # passivity: dM/dt - 2C is skew-symmetric
-    dM = sum((sp.diff(M, qi) * dqi for qi, dqi in zip(dyn.q, dyn.dq)), sp.zeros(2, 2))
+    dM = sum((sp.diff(M, qi) * dqi for qi, dqi in zip(biped_dynamics.q, biped_dynamics.dq)), sp.zeros(2, 2))
     N = sp.simplify(dM - 2 * C)
     assert sp.simplify(N + N.T) == sp.zeros(2, 2)
 
 
 def test_switching_surface_is_the_swing_foot_height():
     # (3.29)-(3.31): the foot's height above the slope is l * H(q)
-    assert sp.simplify(dyn.swing_foot_clearance() - dyn.l * dyn.switching_function()) == 0
+    assert sp.simplify(biped_dynamics.swing_foot_clearance() - biped_dynamics.l * biped_dynamics.switching_function()) == 0
 
 
 def test_momentum_matrices_Q_plus_printed_and_Q_minus_erratum():
@@ -50,18 +50,18 @@ def test_momentum_matrices_Q_plus_printed_and_Q_minus_erratum():
     assert sp.simplify(Qp - Pp) == sp.zeros(2, 2)
     # (3.17) as printed misses -p9 in Q-[1,1]; the MATLAB impact_map of Sec. 3.6 has it
     assert sp.simplify(Qm - Pm_matlab) == sp.zeros(2, 2)
-    assert sp.simplify(Qm - Pm_text) == sp.Matrix([[-dyn.a * dyn.b * dyn.m, 0], [0, 0]])
+    assert sp.simplify(Qm - Pm_text) == sp.Matrix([[-biped_dynamics.a * biped_dynamics.b * biped_dynamics.m, 0], [0, 0]])
 
 
 def test_excess_coordinate_matrices_match_3_22_and_3_25():
     Mx, E = impact.excess_coordinates()
-    l, q1, q2 = dyn.l, dyn.q1, dyn.q2
-    k = dyn.mH * l + dyn.m * dyn.b + dyn.m * l
+    l, q1, q2 = biped_dynamics.l, biped_dynamics.q1, biped_dynamics.q2
+    k = biped_dynamics.mH * l + biped_dynamics.m * biped_dynamics.b + biped_dynamics.m * l
     Mx_printed = sp.Matrix([
-        [dyn.mH * l**2 + dyn.m * dyn.b**2 + dyn.m * l**2, -dyn.m * dyn.a * l * sp.cos(q1 - q2), -sp.cos(q1) * k, -sp.sin(q1) * k],
-        [-dyn.m * dyn.a * l * sp.cos(q1 - q2), dyn.m * dyn.a**2, dyn.m * dyn.a * sp.cos(q2), dyn.m * dyn.a * sp.sin(q2)],
-        [-sp.cos(q1) * k, dyn.m * dyn.a * sp.cos(q2), 2 * dyn.m + dyn.mH, 0],
-        [-sp.sin(q1) * k, dyn.m * dyn.a * sp.sin(q2), 0, 2 * dyn.m + dyn.mH]])
+        [biped_dynamics.mH * l**2 + biped_dynamics.m * biped_dynamics.b**2 + biped_dynamics.m * l**2, -biped_dynamics.m * biped_dynamics.a * l * sp.cos(q1 - q2), -sp.cos(q1) * k, -sp.sin(q1) * k],
+        [-biped_dynamics.m * biped_dynamics.a * l * sp.cos(q1 - q2), biped_dynamics.m * biped_dynamics.a**2, biped_dynamics.m * biped_dynamics.a * sp.cos(q2), biped_dynamics.m * biped_dynamics.a * sp.sin(q2)],
+        [-sp.cos(q1) * k, biped_dynamics.m * biped_dynamics.a * sp.cos(q2), 2 * biped_dynamics.m + biped_dynamics.mH, 0],
+        [-sp.sin(q1) * k, biped_dynamics.m * biped_dynamics.a * sp.sin(q2), 0, 2 * biped_dynamics.m + biped_dynamics.mH]])
     E_printed = sp.Matrix([[-l * sp.cos(q1), l * sp.cos(q2), 1, 0], [-l * sp.sin(q1), l * sp.sin(q2), 0, 1]])
     assert sp.simplify(Mx - Mx_printed) == sp.zeros(4, 4)
     assert sp.simplify(E - E_printed) == sp.zeros(2, 4)
@@ -86,9 +86,9 @@ def test_two_impact_maps_agree():
 
 def _angular_momentum_about(point, x, qa_is_stance=True):
     """Angular momentum of the three masses about ``point`` for state x (stance foot at the origin)."""
-    pts = {k: sp.lambdify((dyn.q1, dyn.q2, dyn.a, dyn.b), v, "numpy") for k, v in dyn.points().items()}
-    vel = {k: sp.lambdify((dyn.q1, dyn.q2, dyn.dq1, dyn.dq2, dyn.a, dyn.b),
-                          v.jacobian(dyn.q) * dyn.dq, "numpy") for k, v in dyn.points().items()}
+    pts = {k: sp.lambdify((biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.a, biped_dynamics.b), v, "numpy") for k, v in biped_dynamics.points().items()}
+    vel = {k: sp.lambdify((biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.dq1, biped_dynamics.dq2, biped_dynamics.a, biped_dynamics.b),
+                          v.jacobian(biped_dynamics.q) * biped_dynamics.dq, "numpy") for k, v in biped_dynamics.points().items()}
     masses = {"m1": 5.0, "hip": 10.0, "m2": 5.0}
     total = 0.0
     for k, mk in masses.items():
@@ -100,7 +100,7 @@ def _angular_momentum_about(point, x, qa_is_stance=True):
 
 def test_angular_momentum_about_impacting_foot_conserved():
     for x in _pre_impact_states(4):
-        foot = np.ravel(sp.lambdify((dyn.q1, dyn.q2, dyn.a, dyn.b), dyn.points()["swing_foot"])(x[0], x[1], 0.5, 0.5))
+        foot = np.ravel(sp.lambdify((biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.a, biped_dynamics.b), biped_dynamics.points()["swing_foot"])(x[0], x[1], 0.5, 0.5))
         L_minus = _angular_momentum_about(foot, x)
         xp = impact.impact_map_momentum(x, P_NUM)
         # after relabelling the new stance foot (old swing foot) is the origin of the new frame
@@ -111,12 +111,12 @@ def test_angular_momentum_about_impacting_foot_conserved():
 def test_impulse_pushes_out_of_the_slope_and_new_foot_rests():
     normal = np.array([math.sin(P_NUM[-1]), math.cos(P_NUM[-1])])
     Mx, E = impact.excess_coordinates()
-    E_num = sp.lambdify((dyn.q1, dyn.q2, dyn.a, dyn.b), E, "numpy")
+    E_num = sp.lambdify((biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.a, biped_dynamics.b), E, "numpy")
     for x in _pre_impact_states(6):
         _, F = impact.impact_map_excess(x, P_NUM)
         assert F @ normal > 0
         # kinetic energy is lost at the (plastic) impact
-        K = sp.lambdify((dyn.q1, dyn.q2, dyn.dq1, dyn.dq2, dyn.m, dyn.mH, dyn.a, dyn.b), dyn.kinetic_energy())
+        K = sp.lambdify((biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.dq1, biped_dynamics.dq2, biped_dynamics.m, biped_dynamics.mH, biped_dynamics.a, biped_dynamics.b), biped_dynamics.kinetic_energy())
         xp = impact.impact_map_momentum(x, P_NUM)
         assert K(*xp, *P_NUM[:4]) < K(*x, *P_NUM[:4])
     assert E_num(0.1, -0.2, 0.5, 0.5).shape == (2, 4)
@@ -133,8 +133,8 @@ def test_energy_conserved_along_the_swing():
 
 def test_heel_strike_indicator_positive_after_reset_and_guard_rejects_passing():
     model = build_model()
-    ind = sp.lambdify(model.x + [dyn.psi], heel_strike_indicator())
-    guard = sp.lambdify(model.x + [dyn.psi], heel_strike_guard())
+    ind = sp.lambdify(model.x + [biped_dynamics.psi], heel_strike_indicator())
+    guard = sp.lambdify(model.x + [biped_dynamics.psi], heel_strike_guard())
     psi = P_NUM[-1]
     for x in _pre_impact_states(5):
         assert abs(ind(*x, psi)) < 1e-12 and guard(*x, psi) > 0

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from gaitlab.biped import returnmap as rm
+from gaitlab.biped import returnmap as biped_returnmap
 from gaitlab.biped.fast import Biped
 from gaitlab.biped.search import GRID, Problem1, default_search, grid_label, grid_params, newton
 from gaitlab.core.status import Status
@@ -15,7 +15,7 @@ PATHS = {"newton-broyden", "levenberg-marquardt", "nelder-mead+newton"}
 
 
 def _y(gait: dict) -> np.ndarray:
-    return rm.read([gait["a"], gait["e"], gait["b"], gait["f"]])
+    return biped_returnmap.read([gait["a"], gait["e"], gait["b"], gait["f"]])
 
 
 @pytest.mark.parametrize("row", GRID, ids=[grid_label(r) for r in GRID])
@@ -26,7 +26,7 @@ def test_default_search_finds_a_gait_periodic_in_the_full_simulation(row):
     assert res.method in PATHS and res.message == Status.CONVERGED and res.residual <= 1e-10
     # the full hybrid model, reference simulator: one step from x+ lands on x+ again
     y = _y(res.gait)
-    y1, ev, _ = rm.core_map(Biped(*p), "python").step(y)
+    y1, ev, _ = biped_returnmap.core_map(Biped(*p), "python").step(y)
     assert ev.name == "heel_strike"
     assert np.max(np.abs(y1 - y)) < 1e-8, (row, y1 - y)
 

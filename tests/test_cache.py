@@ -94,12 +94,12 @@ def test_change_of_source_or_of_a_read_file_misses(cache_dir, demo):
 
 
 def test_calls_with_arguments_and_the_off_switch_derive_afresh(cache_dir, monkeypatch):
-    from gaitlab.rod import model as rod
+    from gaitlab.rod import model as rod_model
     start = [0.0, 1.0, 0.1, 1.0, 0.0, 0.0]
-    m = rod.build_model(start)
+    m = rod_model.build_model(start)
     assert m.cache_key is None and [s.start for s in m.states] == start
     monkeypatch.setenv("GAITLAB_CACHE", "off")
-    rod.build_model()
+    rod_model.build_model()
     assert cache.last_outcome["gaitlab.rod.model.build_model"] == "off"
     assert not cache_dir.exists()
 

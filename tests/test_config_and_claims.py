@@ -5,7 +5,7 @@ import math
 import pytest
 import yaml
 
-from gaitlab.core import claims
+from gaitlab.core import claims as core_claims
 from gaitlab.core.config import ConfigError, load, validate
 from gaitlab.models import REGISTRY
 
@@ -179,23 +179,23 @@ def test_missing_file_and_key(tmp_path):
 
 def test_verdicts():
     c = {"id": "x", "statement": "s", "source": "src", "kind": "number", "value": 10.0, "tol": {"rel": 0.1}}
-    assert claims.judge(c, {"value": 10.9}).verdict == claims.REPRODUCED
-    assert claims.judge(c, {"value": 11.5}).verdict == claims.DIFFERS
-    assert claims.judge(c, {"value": None, "not_reproducible": "why"}).verdict == claims.NOT_REPRODUCIBLE
-    assert claims.judge(c, None).verdict == claims.NOT_REPRODUCIBLE
+    assert core_claims.judge(c, {"value": 10.9}).verdict == core_claims.REPRODUCED
+    assert core_claims.judge(c, {"value": 11.5}).verdict == core_claims.DIFFERS
+    assert core_claims.judge(c, {"value": None, "not_reproducible": "why"}).verdict == core_claims.NOT_REPRODUCIBLE
+    assert core_claims.judge(c, None).verdict == core_claims.NOT_REPRODUCIBLE
     b = {"id": "y", "statement": "s", "source": "src", "kind": "bool", "value": True}
-    assert claims.judge(b, {"value": False}).verdict == claims.DIFFERS
+    assert core_claims.judge(b, {"value": False}).verdict == core_claims.DIFFERS
     r = dict(c, tol={"rounding": 1})
-    assert claims.judge(r, {"value": 10.04}).verdict == claims.REPRODUCED
+    assert core_claims.judge(r, {"value": 10.04}).verdict == core_claims.REPRODUCED
 
 
 def test_report_demands_an_entry_for_every_claim():
     data = {"paper": {"key": "x"}, "claims": [
         {"id": "a", "statement": "s", "source": "src", "kind": "bool", "value": True},
         {"id": "b", "statement": "s", "source": "src", "kind": "bool", "value": True}]}
-    assert len(claims.judge_all(data, {"a": {"value": True}})) == 2
+    assert len(core_claims.judge_all(data, {"a": {"value": True}})) == 2
     with pytest.raises(KeyError, match=r"no computed entry for claims \['b'\]"):
-        claims.judge_all(data, {"a": {"value": True}}, require_all=True)
+        core_claims.judge_all(data, {"a": {"value": True}}, require_all=True)
 
 
 def test_workflow_validation_accepts_every_shipped_config():

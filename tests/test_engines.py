@@ -15,7 +15,7 @@ import math
 import numpy as np
 import pytest
 
-from gaitlab.biped import returnmap as brm
+from gaitlab.biped import returnmap as biped_returnmap
 from gaitlab.biped.fast import Biped
 from gaitlab.biped.search import grid_params
 from gaitlab.core.engine import engine
@@ -26,7 +26,7 @@ from gaitlab.fmi.crosscheck import start_vectors
 from gaitlab.fmi.registry import load_model, scenario
 from gaitlab.hopper.poincare import FullHopper
 from gaitlab.models import spec
-from gaitlab.rod import fixed_point as rfp
+from gaitlab.rod import fixed_point
 from gaitlab.rod.returnmap import SimulatedMap
 
 T_TOL, X_TOL = 1e-9, 1e-8
@@ -36,7 +36,7 @@ OFFSETS = [np.zeros(3), np.array([1e-3, -2e-3, 1e-3]), np.array([-5e-3, 4e-3, -3
 def _rod_maps():
     model = load_model("rod")
     params = {p.name: p.default for p in model.parameters}
-    x = np.array(rfp.fixed_point(params))
+    x = np.array(fixed_point.fixed_point(params))
     return [SimulatedMap(params, engine=e).map for e in ("python", "c")], [x * (1 + o) for o in OFFSETS]
 
 
@@ -44,8 +44,8 @@ def _biped_maps():
     gait = spec("biped").data()["stable_gait"]
     P3 = grid_params({})  # Table 1 at the stable gait's slope
     assert P3[-1] == gait["psi"]
-    y = brm.read(gait["x_plus"])
-    return [brm.core_map(Biped(*P3), e) for e in ("python", "c")], [y + o for o in OFFSETS]
+    y = biped_returnmap.read(gait["x_plus"])
+    return [biped_returnmap.core_map(Biped(*P3), e) for e in ("python", "c")], [y + o for o in OFFSETS]
 
 
 def _hopper_maps():

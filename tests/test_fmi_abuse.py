@@ -8,7 +8,7 @@ import math
 import subprocess
 import sys
 import textwrap
-import xml.etree.ElementTree as ET
+import xml.etree.ElementTree as ElementTree
 import zipfile
 from pathlib import Path
 
@@ -212,7 +212,7 @@ def test_exported_ranges_are_exactly_the_accepted_ones(real):
 def test_model_description_header_units_and_counters(real):
     with zipfile.ZipFile(cached_fmu(load_model(real.name), real.version)) as zf:
         text = zf.read("modelDescription.xml").decode()
-    root = ET.fromstring(text)
+    root = ElementTree.fromstring(text)
     for attr in ("version", "author", "license", "copyright", "generationDateAndTime"):
         assert root.get(attr), attr
     assert "Unit_" not in text
@@ -444,7 +444,7 @@ def test_two_source_fmus_link_into_one_program(tmp_path):
         src = tmp_path / name
         with zipfile.ZipFile(fmu) as zf:
             zf.extractall(src)
-            root = ET.fromstring(zf.read("modelDescription.xml"))
+            root = ElementTree.fromstring(zf.read("modelDescription.xml"))
         files = [f.get("name") for f in root.find("CoSimulation").find("SourceFiles")]
         for f in files:
             obj = tmp_path / f"{name}_{f}.o"

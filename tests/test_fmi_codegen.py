@@ -5,7 +5,7 @@ slope, the Python reference simulator, and the modelDescription.xml parsed
 back (one variable list generates the XML and the C tables).
 """
 import re
-import xml.etree.ElementTree as ET
+import xml.etree.ElementTree as ElementTree
 import zipfile
 
 import numpy as np
@@ -86,7 +86,7 @@ def test_parameter_out_of_range_is_rejected_by_name(ball, cball):
 def test_xml_and_c_tables_come_from_one_list(ball, version):
     fmu = cached_fmu(ball, version)
     with zipfile.ZipFile(fmu) as zf:
-        root = ET.fromstring(zf.read("modelDescription.xml"))
+        root = ElementTree.fromstring(zf.read("modelDescription.xml"))
         c_src = zf.read("sources/gl_model.c").decode()
     tag = "ScalarVariable" if version == 2 else "*"
     xml_vars = {int(v.get("valueReference")): v.get("name") for v in root.find("ModelVariables").iter(tag)
@@ -145,11 +145,11 @@ def test_shipped_sources_compile_standalone(ball, version, tmp_path):
 
     with zipfile.ZipFile(cached_fmu(ball, version)) as zf:
         zf.extractall(tmp_path)
-        root = ET.fromstring(zf.read("modelDescription.xml"))
+        root = ElementTree.fromstring(zf.read("modelDescription.xml"))
     if version == 2:
         files = [f.get("name") for f in root.find("CoSimulation").find("SourceFiles")]
     else:
-        files = [f.get("name") for f in ET.parse(tmp_path / "sources/buildDescription.xml").iter("SourceFile")]
+        files = [f.get("name") for f in ElementTree.parse(tmp_path / "sources/buildDescription.xml").iter("SourceFile")]
     src = tmp_path / "sources"
     subprocess.run(["cc", "-std=c99", "-shared", "-fPIC", f"-I{FMI_HEADERS}", f"-I{src}",
                     *[str(src / f) for f in files], "-o", str(tmp_path / "rebuilt.so"), "-lm"], check=True)

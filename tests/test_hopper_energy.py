@@ -9,7 +9,7 @@ import pytest
 
 from gaitlab.core.config import load, value
 from gaitlab.core.simulate import Simulator
-from gaitlab.hopper import model as H
+from gaitlab.hopper import model as hopper_model
 from gaitlab.hopper.analysis import full_params, published_gait
 from gaitlab.hopper.gaits import GAITS
 
@@ -50,11 +50,11 @@ def _run(cfg, gait, dd0=DD0, hops=HOPS, dx=0.05, th1=0.0):
     from an apex at speed dx, leg at th1 (a forward push: the torso swings from the first hop on)."""
     Ks, Kf, cf, cs = published_gait(cfg, gait) if gait else [np.zeros(4)] * 4
     params = full_params(cfg, Ks, Kf, cf, cs, dd0)
-    model = H.build_model()
+    model = hopper_model.build_model()
     sim = Simulator(model)
     x0 = [s.start for s in model.states]
     names = [s.name for s in model.states]
-    x0[names.index("y")] = H.default_apex_height(dd0)
+    x0[names.index("y")] = hopper_model.default_apex_height(dd0)
     x0[names.index("dx")], x0[names.index("th1")] = dx, th1
     tr = sim.simulate(x0, params, max_events=4 * hops, dt_out=DT)
     assert tr.status == "max_events", f"{gait}: {tr.status} {tr.message}"
@@ -64,7 +64,7 @@ def _run(cfg, gait, dd0=DD0, hops=HOPS, dx=0.05, th1=0.0):
 def _extensions(tr):
     """Sample ranges (i0, i1) of each extension: from the bottom (the last compression sample, at the
     event) to the lift-off (the last extension sample, the state just before it)."""
-    ext = np.append(tr.mode == H.EXTENSION, False)
+    ext = np.append(tr.mode == hopper_model.EXTENSION, False)
     runs, i = [], 0
     while i < len(ext) - 1:
         if ext[i]:

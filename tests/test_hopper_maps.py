@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 
 from gaitlab.core.numeric import NumericModel
-from gaitlab.hopper import gaits as G
-from gaitlab.hopper import model as H
+from gaitlab.hopper import gaits as hopper_gaits
+from gaitlab.hopper import model as hopper_model
 from gaitlab.hopper.maps import Plant, flight_matrices, gamma_fs, gamma_sf, stance_matrices
 from gaitlab.hopper.poincare import FullHopper
 
@@ -12,7 +12,7 @@ PL = Plant()
 
 
 def _model():
-    model = H.build_model()
+    model = hopper_model.build_model()
     return model, NumericModel(model), np.array(model.parameter_vector())
 
 
@@ -85,9 +85,9 @@ def test_stance_approximation_without_gravity_is_angular_momentum():
 def test_composed_poincare_matrices_and_fixed_point_formula():
     """(13) is the product of its factors; at the hop map's fixed point (18) holds."""
     Ks, Kf, cf, cs = (0, 0, -2.0, 0), (2.7, 0.55, -0.2, 1.5), (0.0, 0.0, 0.8, 0.0), (0.0,) * 4
-    vert = G.Vertical(dy=0.9)
-    x = G.fixed_point(PL, Ks, Kf, cf, cs, vert, guess=[0.02, 0.2, -0.1, 0.15])
-    P, hop = G.operating_matrices(PL, x, Ks, Kf, cf, cs, vert)
+    vert = hopper_gaits.Vertical(dy=0.9)
+    x = hopper_gaits.fixed_point(PL, Ks, Kf, cf, cs, vert, guess=[0.02, 0.2, -0.1, 0.15])
+    P, hop = hopper_gaits.operating_matrices(PL, x, Ks, Kf, cf, cs, vert)
     assert np.allclose(P.A, P.Gsf @ P.As @ P.Gfs @ P.Af)
     Acl, Bf_cl, Bs_cl = P.closed_loop(Ks, Kf)
     rhs = Bf_cl @ np.append(cf, 0.0) + Bs_cl @ np.array(cs) + Acl[:, 4] * vert.dy
@@ -100,7 +100,7 @@ def test_composed_poincare_matrices_and_fixed_point_formula():
 def test_pole_placement_dead_beat():
     rng = np.random.default_rng(3)
     F, Gm = rng.normal(size=(4, 4)), rng.normal(size=(4, 1))
-    K = G.place_gain(F, Gm, [0, 0, 0, 0])
+    K = hopper_gaits.place_gain(F, Gm, [0, 0, 0, 0])
     assert np.max(np.abs(np.linalg.eigvals(F + Gm @ K[None, :]))) < 1e-3
     assert np.allclose(np.linalg.matrix_power(F + Gm @ K[None, :], 4), 0, atol=1e-8)
 
@@ -118,4 +118,4 @@ def test_hold_fixed_point_hand_checked_in_full_model():
 
 def test_bad_gait_name():
     with pytest.raises(ValueError, match="unknown gait 'walk'; valid gaits"):
-        G.check_gait("walk")
+        hopper_gaits.check_gait("walk")

@@ -6,33 +6,33 @@ from scipy.integrate import solve_ivp
 
 from gaitlab.core.numeric import NumericModel
 from gaitlab.core.simulate import Simulator
-from gaitlab.hopper import dynamics as D
-from gaitlab.hopper import model as H
+from gaitlab.hopper import dynamics as hopper_dynamics
+from gaitlab.hopper import model as hopper_model
 from gaitlab.models import spec
 
 # Table 1, declared in hopper/parameters.yaml
-PAR = {getattr(D, k): v for k, v in spec("hopper").parameter_defaults().items() if k in ("m1", "m2", "J1", "J2", "l0", "l1", "K", "g")}
-RC0 = float(D.r_c0.subs(PAR))
+PAR = {getattr(hopper_dynamics, k): v for k, v in spec("hopper").parameter_defaults().items() if k in ("m1", "m2", "J1", "J2", "l0", "l1", "K", "g")}
+RC0 = float(hopper_dynamics.r_c0.subs(PAR))
 
 
 def test_stance_energy_rate_is_input_power():
     """dE/dt along the Lagrange equations = tau2 th2dot + f ddot (symbolic)."""
-    lag = D.stance()
+    lag = hopper_dynamics.stance()
     qdd = lag.mass.LUsolve(lag.rhs)
     E = lag.energy
     dE = sum(sp.diff(E, q) * dq for q, dq in zip(lag.q, lag.dq)) + sum(sp.diff(E, dq) * a for dq, a in zip(lag.dq, qdd))
-    assert sp.simplify(dE - (D.tau2 * D.dth2 + D.f * D.dd)) == 0
+    assert sp.simplify(dE - (hopper_dynamics.tau2 * hopper_dynamics.dth2 + hopper_dynamics.f * hopper_dynamics.dd)) == 0
 
 
 def test_stance_energy_balance_numeric():
     """Integrated: E(T) - E(0) equals the work of a time-varying torque and thrust."""
-    lag = D.stance()
+    lag = hopper_dynamics.stance()
     s = list(lag.q) + list(lag.dq)
     tt = sp.Symbol("tt")
-    u = {D.tau2: 3 * sp.sin(7 * tt), D.f: 40 + 20 * sp.cos(11 * tt)}
+    u = {hopper_dynamics.tau2: 3 * sp.sin(7 * tt), hopper_dynamics.f: 40 + 20 * sp.cos(11 * tt)}
     qdd = lag.mass.subs(PAR).LUsolve(lag.rhs.subs(PAR).subs(u))
     acc = sp.lambdify((tt, s), list(qdd))
-    power = sp.lambdify((tt, s), (u[D.tau2] * D.dth2 + u[D.f] * D.dd))
+    power = sp.lambdify((tt, s), (u[hopper_dynamics.tau2] * hopper_dynamics.dth2 + u[hopper_dynamics.f] * hopper_dynamics.dd))
     energy = sp.lambdify([s], lag.energy.subs(PAR))
 
     def rhs(t, z):
@@ -47,14 +47,14 @@ def test_stance_energy_balance_numeric():
 
 def test_flight_angular_momentum_about_com_conserved():
     """Eq. (4): I_f th1dd + J2 th2dd = 0 for any joint torque."""
-    lag = D.flight()
+    lag = hopper_dynamics.flight()
     qdd = lag.mass.LUsolve(lag.rhs)
-    assert sp.simplify(D.I_f * qdd[0] + D.J2 * qdd[1]) == 0
-    assert sp.simplify(qdd[3] + D.g) == 0 and sp.simplify(qdd[2]) == 0
+    assert sp.simplify(hopper_dynamics.I_f * qdd[0] + hopper_dynamics.J2 * qdd[1]) == 0
+    assert sp.simplify(qdd[3] + hopper_dynamics.g) == 0 and sp.simplify(qdd[2]) == 0
 
 
 def _num():
-    model = H.build_model()
+    model = hopper_model.build_model()
     return model, NumericModel(model), np.array(model.parameter_vector())
 
 
@@ -62,8 +62,8 @@ def test_touchdown_conserves_angular_momentum_about_toe():
     model, num, p = _num()
     i = model.event_index("touchdown")
     rng = np.random.default_rng(4)
-    Lf = sp.lambdify((model.x, sp.Symbol("xt")), D.angular_momentum_about_toe_flight(sp.Symbol("xt")).subs(PAR))
-    Ls = sp.lambdify([model.x], D.angular_momentum_about_toe_stance().subs(PAR))
+    Lf = sp.lambdify((model.x, sp.Symbol("xt")), hopper_dynamics.angular_momentum_about_toe_flight(sp.Symbol("xt")).subs(PAR))
+    Ls = sp.lambdify([model.x], hopper_dynamics.angular_momentum_about_toe_stance().subs(PAR))
     for _ in range(5):
         th1 = rng.uniform(-0.3, 0.3)
         x = np.array([0.3, RC0 * np.cos(th1), th1, rng.uniform(-0.4, 0.4), 0.291,
@@ -73,7 +73,7 @@ def test_touchdown_conserves_angular_momentum_about_toe():
         toe = dp[[v.name for v in model.discretes].index("toe_x")]
         assert Ls(xp) == pytest.approx(Lf(x, toe), rel=1e-12, abs=1e-12)
         # toe position: COM minus r_c0 along the leg
-        assert toe == pytest.approx(x[0] - float(D.r_c0.subs(PAR)) * np.sin(th1), abs=1e-12)
+        assert toe == pytest.approx(x[0] - float(hopper_dynamics.r_c0.subs(PAR)) * np.sin(th1), abs=1e-12)
         # radial velocity kept, angles kept
         assert xp[9] == pytest.approx(np.sin(th1) * x[5] + np.cos(th1) * x[6], abs=1e-12)
         assert xp[2] == x[2] and xp[3] == x[3] and xp[8] == x[8]
@@ -103,7 +103,7 @@ def test_touchdown_loses_energy_and_liftoff_keeps_it():
 
 def test_closed_loop_vertical_hopping_is_periodic_and_resets_are_valid():
     """Hold gait from a vertical apex: every reset valid, lift-off speed = dd0 (energy regulation)."""
-    model = H.build_model()
+    model = hopper_model.build_model()
     sim = Simulator(model)
     tr = sim.simulate([v.start for v in model.states], max_events=12)
     assert tr.status == "max_events", tr.message
@@ -116,7 +116,7 @@ def test_closed_loop_vertical_hopping_is_periodic_and_resets_are_valid():
 
 def test_flight_energy_changes_only_by_joint_work():
     """In flight with a moving torso: dE = integral of tau2 th2dot (tau2 from the output)."""
-    model = H.build_model()
+    model = hopper_model.build_model()
     sim = Simulator(model)
     p = dict(Kf3=0.0, cf3=0.0)
     x0 = [v.start for v in model.states]
@@ -125,7 +125,7 @@ def test_flight_energy_changes_only_by_joint_work():
     names = [v.name for v in model.discretes]
     d0[names.index("th2_delta")] = 0.4
     d0[names.index("T_phase")] = 0.2
-    tr = sim.simulate(x0, p, d0=d0, mode0=H.FLIGHT_UP, t_end=0.25, dt_out=1e-4)
+    tr = sim.simulate(x0, p, d0=d0, mode0=hopper_model.FLIGHT_UP, t_end=0.25, dt_out=1e-4)
     num = sim.num
     pv = np.array(model.parameter_vector(p))
     outs = np.array([num.outputs(tt, xx, dd, pv) for tt, xx, dd in zip(tr.t, tr.x, tr.d)])
@@ -138,8 +138,8 @@ def test_flight_energy_changes_only_by_joint_work():
 
 def test_fmu_scenario_runs_and_hops_forward():
     """The FMU cross-check scenario: valid resets, enough events, steady forward hopping."""
-    model = H.build_model()
-    sc = H.fmu_scenario()
+    model = hopper_model.build_model()
+    sc = hopper_model.fmu_scenario()
     assert set(sc["start"]) == {s.name for s in model.states}
     sim = Simulator(model)
     x0 = [sc["start"][s.name] for s in model.states]
@@ -164,8 +164,8 @@ def test_choice_c_f_enters_only_through_u0():
 
 def test_choice_swing_ends_before_the_transition():
     """choice swing_duration: th2' = 0 at every touch-down and lift-off of the scenario (Sec. 2.1.2)."""
-    model = H.build_model()
-    sc = H.fmu_scenario()
+    model = hopper_model.build_model()
+    sc = hopper_model.fmu_scenario()
     tr = Simulator(model).simulate([sc["start"][s.name] for s in model.states], sc["parameters"], t_end=2.0)
     trans = [e for e in tr.events if e.name in ("touchdown", "liftoff")]
     assert len(trans) > 8
@@ -174,7 +174,7 @@ def test_choice_swing_ends_before_the_transition():
 
 def test_choice_fall_is_terminal():
     """choice fall: a hop that tips over ends with the terminal event and fallen = 1."""
-    model = H.build_model()
+    model = hopper_model.build_model()
     x0 = [v.start for v in model.states]
     x0[7] = 3.0  # a violent spin of the leg
     tr = Simulator(model).simulate(x0, max_events=20)

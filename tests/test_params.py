@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from gaitlab.core import params, units
+from gaitlab.core import params, units as core_units
 from gaitlab.core.config import schema, schema_text
 from gaitlab.models import REGISTRY, ModelSpec, spec
 
@@ -30,13 +30,13 @@ def test_parameter_lists_are_the_declarations(models):
 def test_every_unit_is_pint_parsable_and_every_entry_has_a_source():
     for name, s in REGISTRY.items():
         for d in s.declarations():
-            units.parse(d.unit)
+            core_units.parse(d.unit)
             assert d.source.strip() and d.description.strip(), (name, d.name)
             assert d.unit not in ("",), (name, d.name, "dimensionless is spelt '1'")
 
 
 def _rad_power(unit_a: str, unit_b: str) -> dict:
-    product = units.parse(unit_a) * units.parse(unit_b)
+    product = core_units.parse(unit_a) * core_units.parse(unit_b)
     return {k: v for k, v in dict(product._units).items() if v}
 
 
@@ -48,7 +48,7 @@ def test_hopper_gains_have_a_unit_per_entry():
     stance = [model_units[k] for k in ("th1", "dth1", "th2", "dd")]  # x_s = [th1, th1d, th2, dd]
     for gain, ref, state in (("Kf", "cf", flight), ("Ks", "cs", stance)):
         for i, u in enumerate(state, start=1):
-            assert units.parse(hopper[f"{ref}{i}"]) == units.parse(u)
+            assert core_units.parse(hopper[f"{ref}{i}"]) == core_units.parse(u)
             assert _rad_power(hopper[f"{gain}{i}"], u) == {"radian": 1}, (gain, i)
     assert hopper["Kf2"] == "s" and hopper["Kf4"] == "rad*s/m" and "per unit" not in str(hopper)
 
@@ -72,7 +72,7 @@ def test_schema_ranges_are_the_models(models):
         for node in nodes:
             par = model.parameter(node["x-parameter"])
             bounds = node if node.get("x-bare") else node["properties"]["value"]
-            back = {k: units.convert(v, node["x-unit"], par.unit) for k, v in bounds.items()
+            back = {k: core_units.convert(v, node["x-unit"], par.unit) for k, v in bounds.items()
                     if k in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum")}
             lo = back.get("exclusiveMinimum", back.get("minimum"))
             hi = back.get("exclusiveMaximum", back.get("maximum"))
@@ -133,15 +133,15 @@ def test_build_requires_exactly_the_declared_symbols():
     ("1", {}), ("m/s^2", {"m": 1, "s": -2}), ("rad/s", {"s": -1, "rad": 1}),
 ])
 def test_base_exponents(unit, expected):
-    assert units.base_exponents(unit) == expected
+    assert core_units.base_exponents(unit) == expected
 
 
 def test_unit_conversion():
-    assert units.convert(460, "g", "kg") == pytest.approx(0.46, rel=1e-15)
-    assert units.convert(0.2424, "kg m^2", "kg*m^2") == 0.2424  # two spellings: the value itself
-    assert units.convert(180, "deg", "rad") == pytest.approx(3.141592653589793, rel=1e-15)
-    with pytest.raises(units.UnitError, match="cannot be converted"):
-        units.convert(1.0, "kg", "m")
+    assert core_units.convert(460, "g", "kg") == pytest.approx(0.46, rel=1e-15)
+    assert core_units.convert(0.2424, "kg m^2", "kg*m^2") == 0.2424  # two spellings: the value itself
+    assert core_units.convert(180, "deg", "rad") == pytest.approx(3.141592653589793, rel=1e-15)
+    with pytest.raises(core_units.UnitError, match="cannot be converted"):
+        core_units.convert(1.0, "kg", "m")
 
 
 def test_fmu_identifier_is_the_models_own_name(models):

@@ -22,7 +22,7 @@ import pytest
 import yaml
 from conftest import clean_copy
 
-from gaitlab.core import claims
+from gaitlab.core import claims as core_claims
 
 MODELS = ["rod", "biped", "hopper"]
 
@@ -67,15 +67,15 @@ def test_rerun_has_nothing_to_do(built):
 def test_verdicts_follow_the_tolerances(built):
     """Each verdict recomputed here from the claim's own tolerance, not by claims.judge."""
     for m in MODELS:
-        data = claims.load(built / f"claims/{m}.yaml")
+        data = core_claims.load(built / f"claims/{m}.yaml")
         values = _json(built, f"results/{m}/claims_values.json")
-        verdicts = {v.id: v for v in claims.judge_all(data, values, require_all=True)}
+        verdicts = {v.id: v for v in core_claims.judge_all(data, values, require_all=True)}
         for c in data["claims"]:
             if c["kind"] == "overlay":
                 continue
             v, mine = verdicts[c["id"]], values[c["id"]]
             if "not_reproducible" in mine:
-                assert v.verdict == claims.NOT_REPRODUCIBLE, c["id"]
+                assert v.verdict == core_claims.NOT_REPRODUCIBLE, c["id"]
                 continue
             paper = mine.get("paper_value", c.get("value"))
             if c["kind"] == "bool":
@@ -87,16 +87,16 @@ def test_verdicts_follow_the_tolerances(built):
                 else:
                     bound = tol.get("abs", 0.0) + tol.get("rel", 0.0) * abs(float(paper))
                     expected = math.isfinite(ours) and abs(ours - float(paper)) <= bound
-            assert v.verdict == (claims.REPRODUCED if expected else claims.DIFFERS), (c["id"], mine, paper)
+            assert v.verdict == (core_claims.REPRODUCED if expected else core_claims.DIFFERS), (c["id"], mine, paper)
         report = (built / "results/report/report.md").read_text()
         assert all(cid in report for cid in verdicts), m
 
 
 def test_rod_fixed_point_against_the_closed_form(built):
-    from gaitlab.rod import fixed_point as fp
+    from gaitlab.rod import fixed_point
 
     res = _json(built, "results/rod/fixed_point.json")
-    closed = np.array(fp.fixed_point(res["params"]))  # (19)-(21), evaluated here
+    closed = np.array(fixed_point.fixed_point(res["params"]))  # (19)-(21), evaluated here
     assert np.max(np.abs(np.array(res["newton"]) - closed)) < 1e-7
     assert abs(res["mean_speed_simulated"] - res["mean_speed"]) < 1e-6 * abs(res["mean_speed"])
     assert np.max(np.abs(np.array(res["J_fd"]) - np.array(res["J_sym"]))) < 1e-4

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from gaitlab.biped import robustness as R
+from gaitlab.biped import robustness
 from gaitlab.core.io import write_json
 from gaitlab.core.sweep import merge, run_shard, shard_range
 
@@ -46,13 +46,13 @@ def _cli(*args):
 
 @pytest.mark.parametrize("task", ["attractor", "basin"])
 def test_one_and_three_shards_byte_identical(tmp_path, task):
-    cfg = R.load_config(SMALL, SCHEMA)
+    cfg = robustness.load_config(SMALL, SCHEMA)
     outs = {}
     for n in (1, 3):
         files = []
         for i in range(n):
             f = tmp_path / f"{task}_{i}_of_{n}.json"
-            write_json(f, R.shard(cfg, task, i, n))
+            write_json(f, robustness.shard(cfg, task, i, n))
             files.append(str(f))
         out = tmp_path / f"{task}_{n}.json"
         r = _cli("merge", "--out", out, *files)

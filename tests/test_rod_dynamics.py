@@ -5,11 +5,11 @@ import numpy as np
 import pytest
 
 from gaitlab.core.simulate import MAX_EVENTS, TERMINAL, Simulator
-from gaitlab.rod import fixed_point as fp
-from gaitlab.rod import model as rm
+from gaitlab.rod import fixed_point
+from gaitlab.rod import model as rod_model
 from gaitlab.rod.returnmap import SimulatedMap, symbolic_jacobian
 
-MODEL = rm.build_model()
+MODEL = rod_model.build_model()
 SIM = Simulator(MODEL)
 P = {p.name: p.default for p in MODEL.parameters}
 PV = np.array(MODEL.parameter_vector())
@@ -61,18 +61,18 @@ def test_energy_is_conserved_in_flight():
 def test_closed_form_fixed_point_is_periodic_in_the_full_simulation():
     tr = SIM.simulate([s.start for s in MODEL.states], PV, max_events=4)
     assert tr.status == MAX_EVENTS
-    cf = fp.derive()
-    T = fp.evaluate(cf.flight_time, P)
+    cf = fixed_point.derive()
+    T = fixed_point.evaluate(cf.flight_time, P)
     np.testing.assert_allclose(np.diff(tr.event_times()), T, rtol=1e-7)
     smap = SimulatedMap(P)
-    xf = np.array(fp.fixed_point(P))
+    xf = np.array(fixed_point.fixed_point(P))
     np.testing.assert_allclose(smap(xf), xf, rtol=1e-7, atol=1e-8)
 
 
 @pytest.mark.parametrize("gamma_deg", [12.0, 30.0])
 def test_finite_difference_jacobian_matches_symbolic(gamma_deg):
     par = dict(P, gamma=math.radians(gamma_deg))
-    xf = np.array(fp.fixed_point(par))
+    xf = np.array(fixed_point.fixed_point(par))
     smap = SimulatedMap(par)
     J_fd = smap.jacobian_fd(xf)
     J_sym = symbolic_jacobian(xf, smap.step(xf).flight_time, par)
@@ -80,15 +80,15 @@ def test_finite_difference_jacobian_matches_symbolic(gamma_deg):
 
 
 def test_newton_on_simulated_map_finds_closed_form_from_a_distance():
-    xf = np.array(fp.fixed_point(P))
+    xf = np.array(fixed_point.fixed_point(P))
     x, _ = SimulatedMap(P).newton(xf * np.array([1.02, 0.98, 1.0]))
     np.testing.assert_allclose(x, xf, rtol=1e-7, atol=1e-8)
 
 
 def test_failed_running_terminates_instead_of_chattering():
-    xf = np.array(fp.fixed_point(P))
+    xf = np.array(fixed_point.fixed_point(P))
     xf[0] += 0.05
-    tr = SIM.simulate(fp.full_state(*xf, P), PV, max_events=200, max_interval=5.0)
+    tr = SIM.simulate(fixed_point.full_state(*xf, P), PV, max_events=200, max_interval=5.0)
     assert tr.status == TERMINAL
     assert len(tr.events) < 50
 

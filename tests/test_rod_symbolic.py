@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from gaitlab.rod import fixed_point as fp
-from gaitlab.rod import model as rm
+from gaitlab.rod import fixed_point
+from gaitlab.rod import model as rod_model
 from gaitlab.rod import simplified
 from gaitlab.rod.returnmap import symbolic_step
 
@@ -19,27 +19,27 @@ def random_params(n):
 
 def test_eq3_is_angular_momentum_about_the_contact():
     # hand-derived: H about the contact = I w + M l (v . across) for the end-A contact
-    imp = rm.impact_map(-1)
-    across = rm.across(rm.theta)
-    H_before = rm.I * rm.dtheta + rm.M * rm.l * (across[0] * rm.dx + across[1] * rm.dy)
-    H_after = rm.I * imp[rm.dtheta] + rm.M * rm.l * (across[0] * imp[rm.dx] + across[1] * imp[rm.dy])
+    imp = rod_model.impact_map(-1)
+    across = rod_model.across(rod_model.theta)
+    H_before = rod_model.I * rod_model.dtheta + rod_model.M * rod_model.l * (across[0] * rod_model.dx + across[1] * rod_model.dy)
+    H_after = rod_model.I * imp[rod_model.dtheta] + rod_model.M * rod_model.l * (across[0] * imp[rod_model.dx] + across[1] * imp[rod_model.dy])
     assert sp.simplify(H_after - H_before) == 0
 
 
 def test_post_collision_velocity_has_axial_term():
     """Erratum rod.eq34_35: (34)-(35) miss the axial rebound -e Ldot- u."""
     err = simplified.printed_velocity_error()
-    ldot_minus = rm.axial_velocity(rm.theta, rm.dx, rm.dy)
-    assert sp.simplify(err + rm.e * ldot_minus * rm.axis(rm.theta)) == sp.zeros(2, 1)
+    ldot_minus = rod_model.axial_velocity(rod_model.theta, rod_model.dx, rod_model.dy)
+    assert sp.simplify(err + rod_model.e * ldot_minus * rod_model.axis(rod_model.theta)) == sp.zeros(2, 1)
     assert sp.simplify(err) != sp.zeros(2, 1)
 
 
 @pytest.mark.parametrize("params", list(random_params(4)))
 def test_closed_form_is_a_fixed_point_of_the_closed_form_map(params):
     """(19)-(21) and (9) plugged into the map written independently from the derivation."""
-    cf = fp.derive()
-    xf = fp.fixed_point(params)
-    T = fp.evaluate(cf.flight_time, params)
+    cf = fixed_point.derive()
+    xf = fixed_point.fixed_point(params)
+    T = fixed_point.evaluate(cf.flight_time, params)
     x_next, height_B = symbolic_step(xf, T, params)
     assert abs(height_B) < 1e-12
     np.testing.assert_allclose(x_next, xf, rtol=1e-11, atol=1e-13)

@@ -24,8 +24,8 @@ import threading
 from contextlib import contextmanager
 from pathlib import Path
 
-from .core import config as cfg
-from .core import units
+from .core import config
+from .core import units as core_units
 from .core.io import write_text
 from .models import REGISTRY, spec
 
@@ -62,8 +62,8 @@ def parse_assignment(text: str, declared: dict[str, str], what: str) -> tuple[st
         raise BadInput(f"{what} {name} = {rhs!r} is not a finite number")
     if m.group(2):
         try:
-            value = units.convert(value, m.group(2), declared[name] or "1")
-        except units.UnitError as exc:
+            value = core_units.convert(value, m.group(2), declared[name] or "1")
+        except core_units.UnitError as exc:
             raise BadInput(f"{what} {name} = {rhs!r}: {exc}") from None
     return name, value
 
@@ -73,7 +73,7 @@ def parameter_overrides(model: str, sets: list[str]) -> dict[str, float]:
     out = dict(parse_assignment(s, {n: d.unit for n, d in decls.items()}, f"{model} parameter") for s in sets)
     for name, value in out.items():
         if not decls[name].contains(value):
-            unit = "" if decls[name].unit in units.DIMENSIONLESS else f" {decls[name].unit}"
+            unit = "" if decls[name].unit in core_units.DIMENSIONLESS else f" {decls[name].unit}"
             raise BadInput(f"{model} parameter {name} = {value!r}{unit} is outside its valid range "
                            f"{decls[name].range_text()}")
     return out
@@ -208,7 +208,7 @@ def _model_of(path: Path, given: str | None) -> str:
 
         keys = list(yaml.safe_load(path.read_text()) or {})
     except (OSError, ValueError) as exc:
-        raise cfg.ConfigError(f"config file {path}: {exc}".splitlines()[0]) from None
+        raise config.ConfigError(f"config file {path}: {exc}".splitlines()[0]) from None
     known = [k for k in keys if k in REGISTRY]
     if len(known) != 1:
         raise BadInput(f"config file {path}: top-level keys {keys} name no single model; known: {', '.join(REGISTRY)} "
@@ -218,7 +218,7 @@ def _model_of(path: Path, given: str | None) -> str:
 
 def cmd_validate(args) -> int:
     name = _model_of(args.config, args.model)
-    section = cfg.load(args.config, args.schema, name)
+    section = config.load(args.config, args.schema, name)
     print(f"{args.config}: valid {name} configuration ({len(section)} sections)")
     return 0
 
@@ -226,7 +226,7 @@ def cmd_validate(args) -> int:
 def cmd_schema(args) -> int:
     stale = []
     for name, s in REGISTRY.items():
-        path, text = s.schema_file(args.root), cfg.schema_text(name)
+        path, text = s.schema_file(args.root), config.schema_text(name)
         if args.write:
             write_text(path, text)
         elif not path.is_file() or path.read_text() != text:
@@ -290,7 +290,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         args = parser().parse_args(argv)
         return args.func(args)
-    except (BadInput, cfg.ConfigError, units.UnitError) as exc:  # bad input; anything else is a bug: traceback
+    except (BadInput, config.ConfigError, core_units.UnitError) as exc:  # bad input; anything else is a bug: traceback
         print(f"gaitlab: error: {one_line(str(exc))}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except BrokenPipeError:  # `gaitlab params hopper | head`

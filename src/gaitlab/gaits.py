@@ -54,7 +54,7 @@ def rod(overrides: dict[str, float]) -> Gait:
 
 def biped(overrides: dict[str, float]) -> Gait:
     """Newton on Problem 1 from (7.2) (the stable-gait selector); multipliers by the variational equations."""
-    from .biped import returnmap
+    from .biped import returnmap as biped_returnmap
     from .biped.analysis import gait_from
     from .biped.fast import PARAM_NAMES, Biped
     from .biped.search import default_search
@@ -65,10 +65,10 @@ def biped(overrides: dict[str, float]) -> Gait:
         raise GaitNotFound(f"biped: no gait found from (a0, b0) = (0.20, -1.0) at {dict(zip(PARAM_NAMES, p))} "
                            f"(residual {res.residual:.3g}: {res.message})")
     gait = gait_from(asdict(res), p)
-    J, info = returnmap.jacobian_variational(Biped(*p), returnmap.read(gait.x_plus))
+    J, info = biped_returnmap.jacobian_variational(Biped(*p), biped_returnmap.read(gait.x_plus))
     names = ("q1", "q2", "dq1", "dq2")
     return Gait("just after a heel strike: the post-impact state [q1, q2, dq1, dq2]",
-                dict(zip(names, map(float, gait.x_plus))), _sorted(returnmap.multipliers(J)),
+                dict(zip(names, map(float, gait.x_plus))), _sorted(biped_returnmap.multipliers(J)),
                 {"step_period": float(info["T"]), "search_residual": float(res.residual)})
 
 

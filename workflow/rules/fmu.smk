@@ -3,7 +3,7 @@
 # the Python reference, both validators, the sanitizer run, the fmi-cross-check artefacts.
 import glob
 
-from gaitlab.fmi.workflow import CROSSCHECK_TAGS, XCHECK_ROOT as FMU_XCHECK, artefact_paths, fmu_pair, models
+from gaitlab.fmi.targets import CROSSCHECK_TAGS, XCHECK_ROOT as FMU_XCHECK, artefact_paths, fmu_pair, models
 
 FMU_NAME_OF = models()  # FMU identifier -> model name
 FMU_IDENT = {m: i for i, m in FMU_NAME_OF.items()}

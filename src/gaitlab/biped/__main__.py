@@ -15,7 +15,7 @@ from pathlib import Path
 
 from ..core.cli import Verb, main
 from ..core.io import read_json, write_json, write_text
-from . import analysis, claims
+from . import analysis as biped_analysis, claims as biped_claims
 
 
 def _saved(args, needs) -> dict:
@@ -26,50 +26,50 @@ def _saved(args, needs) -> dict:
               f"{', '.join(needs) or 'no stage'} (results/biped/<stage>.json), got {', '.join(given) or 'none'}",
               file=sys.stderr)
         raise SystemExit(2)
-    return analysis.merge(read_json(p) for p in args.data)
+    return biped_analysis.merge(read_json(p) for p in args.data)
 
 
 def _stage(args, cfg):
-    saved = _saved(args, analysis.STAGES[args.name])
+    saved = _saved(args, biped_analysis.STAGES[args.name])
     # insertion order kept: the tables list the gaits and searches in the order they were computed
-    write_json(args.json, analysis.COMPUTE[args.name](cfg, saved), sort_keys=False)
+    write_json(args.json, biped_analysis.COMPUTE[args.name](cfg, saved), sort_keys=False)
 
 
 def _analysis(args, cfg):
-    res = _saved(args, list(analysis.STAGES))
+    res = _saved(args, list(biped_analysis.STAGES))
     write_text(args.json, json.dumps(res, indent=1, sort_keys=True, default=float) + "\n")
 
 
 def _table(args, cfg):
-    write_text(args.md, analysis.TABLE_TEXT[args.name](_saved(args, analysis.TABLES[args.name])))
+    write_text(args.md, biped_analysis.TABLE_TEXT[args.name](_saved(args, biped_analysis.TABLES[args.name])))
 
 
 def _figure(args, cfg):
-    from . import figures
-    if args.name not in figures.FIGURES:
-        print(f"python -m gaitlab.biped figure: unknown figure {args.name!r}; known: {', '.join(figures.FIGURES)}",
+    from . import figures as biped_figures
+    if args.name not in biped_figures.FIGURES:
+        print(f"python -m gaitlab.biped figure: unknown figure {args.name!r}; known: {', '.join(biped_figures.FIGURES)}",
               file=sys.stderr)
         raise SystemExit(2)
-    figures.make(args.name, cfg, _saved(args, figures.FIGURES[args.name]), [args.png, args.svg])
+    biped_figures.make(args.name, cfg, _saved(args, biped_figures.FIGURES[args.name]), [args.png, args.svg])
 
 
 def _animation(args, cfg):
-    from . import figures
-    figures.make("animation", cfg, _saved(args, figures.ANIMATION["animation"]), [args.gif])
+    from . import figures as biped_figures
+    biped_figures.make("animation", cfg, _saved(args, biped_figures.ANIMATION["animation"]), [args.gif])
 
 
 def _claims(args, cfg):
-    write_json(args.json, claims.values(_saved(args, ["analysis"])))
+    write_json(args.json, biped_claims.values(_saved(args, ["analysis"])))
 
 
 _DATA = ("--data", dict(nargs="*", default=[], metavar="PATH", help="results/biped/<stage>.json it reads"))
 VERBS = {
     "stage": Verb(_stage, "compute one analysis stage from the stages before it", outputs=("json",),
-                  options=(("name", dict(choices=list(analysis.STAGES))), _DATA)),
+                  options=(("name", dict(choices=list(biped_analysis.STAGES))), _DATA)),
     "analysis": Verb(_analysis, "join the five stages into analysis.json", outputs=("json",), options=(_DATA,),
                      config=False),
     "table": Verb(_table, "one Markdown table of Chapter 7", outputs=("md",),
-                  options=(("name", dict(choices=list(analysis.TABLES))), _DATA), config=False),
+                  options=(("name", dict(choices=list(biped_analysis.TABLES))), _DATA), config=False),
     "figure": Verb(_figure, "one figure of the thesis", outputs=("png", "svg"),
                    options=(("name", dict(help="a figure of biped/figures.py FIGURES")), _DATA)),
     "animation": Verb(_animation, "the walker animation (GIF)", outputs=("gif",), options=(_DATA,)),

@@ -12,8 +12,8 @@ from dataclasses import asdict
 
 import numpy as np
 
-from . import returnmap as rm
-from . import transverse as tv
+from . import returnmap as biped_returnmap
+from . import transverse
 from .fast import Biped
 from .gaitrel import Gait, Relations
 from .search import Problem1, Problem2, nelder_mead, newton
@@ -43,13 +43,13 @@ def _gait(saved: dict, key: str) -> Gait:
 def stability(gait: Gait, p) -> dict:
     """Multipliers by the two methods (a: Xi; b: finite differences and variational+saltation)."""
     B = Biped(*p)
-    y = rm.read(gait.x_plus)
-    J_fd = rm.jacobian_fd(B, y)
-    J_var, info = rm.jacobian_variational(B, y)
-    Xi, xinfo = tv.xi_matrix(gait, p, "text")
-    Xi_maple, _ = tv.xi_matrix(gait, p, "maple")
-    Xi_q317, _ = tv.xi_matrix(gait, p, "text", impact_matrix="printed")
-    lam = {k: rm.multipliers(M) for k, M in (("xi", Xi), ("fd", J_fd), ("variational", J_var), ("xi_maple", Xi_maple),
+    y = biped_returnmap.read(gait.x_plus)
+    J_fd = biped_returnmap.jacobian_fd(B, y)
+    J_var, info = biped_returnmap.jacobian_variational(B, y)
+    Xi, xinfo = transverse.xi_matrix(gait, p, "text")
+    Xi_maple, _ = transverse.xi_matrix(gait, p, "maple")
+    Xi_q317, _ = transverse.xi_matrix(gait, p, "text", impact_matrix="printed")
+    lam = {k: biped_returnmap.multipliers(M) for k, M in (("xi", Xi), ("fd", J_fd), ("variational", J_var), ("xi_maple", Xi_maple),
                                              ("xi_printed_Qminus", Xi_q317))}
     enc = {k: [[float(z.real), float(z.imag)] for z in v] for k, v in lam.items()}
     return {
@@ -142,8 +142,8 @@ def _continue(cfg, selector, start, psis, min_step=0.005) -> list[dict]:
             p = params(cfg, psi_deg)
             gt = Relations(p).gait(*hist[-1][1], Problem1(p, selector).gait(*hist[-1][1]).d)
             B = Biped(*p)
-            J, info = rm.jacobian_variational(B, rm.read(gt.x_plus))
-            lam = rm.multipliers(J)
+            J, info = biped_returnmap.jacobian_variational(B, biped_returnmap.read(gt.x_plus))
+            lam = biped_returnmap.multipliers(J)
             row.update(found=True, a=gt.a, b=gt.b, T=info["T"], max_modulus=float(np.max(np.abs(lam))),
                        multipliers=[[float(v.real), float(v.imag)] for v in lam],
                        clearance=clearance(gt, p))
@@ -248,15 +248,15 @@ def runs(cfg: dict, saved: dict) -> dict:
     out["psi5_period"] = period
     B5 = Biped(*p5)
     if period:
-        y4, res4 = rm.periodic_orbit(B5, rm.read(r5["x_plus"][-1]), n=period)
-        J4 = rm.jacobian_n_step(B5, y4, period)
-        lam4 = rm.multipliers(J4)
+        y4, res4 = biped_returnmap.periodic_orbit(B5, biped_returnmap.read(r5["x_plus"][-1]), n=period)
+        J4 = biped_returnmap.jacobian_n_step(B5, y4, period)
+        lam4 = biped_returnmap.multipliers(J4)
         out["psi5_asymmetric"] = {"period": period, "y": list(map(float, y4)), "residual": res4,
-                                  "T": run(p5, rm.embed(y4, p5[-1]), period)["T"],
+                                  "T": run(p5, biped_returnmap.embed(y4, p5[-1]), period)["T"],
                                   "multipliers": [[float(v.real), float(v.imag)] for v in lam4],
                                   "max_modulus": float(np.max(np.abs(lam4))),
                                   "converged_after_steps": steps_to_converge_periodic(r5["T"], period),
-                                  "clearance_min": min(_clearance_x(B5, rm.embed(y4, p5[-1]), period))}
+                                  "clearance_min": min(_clearance_x(B5, biped_returnmap.embed(y4, p5[-1]), period))}
     return out
 
 

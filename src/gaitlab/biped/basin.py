@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from . import engine as E
+from . import engine as biped_engine
 from .model import stable_gait_start
 from .returnmap import read
 
@@ -33,7 +33,7 @@ def fixed_point(psi_deg: float) -> np.ndarray:
     n = max(1, math.ceil(abs(psi_deg - GAIT_PSI_DEG) / MAX_STEP_DEG - 1e-12))
     y = read(stable_gait_start())
     for psi in np.linspace(GAIT_PSI_DEG, psi_deg, n + 1)[1:] if psi_deg != GAIT_PSI_DEG else [psi_deg]:
-        y, res = E.ReturnMap(E.parameters(math.radians(psi))).orbit(y)
+        y, res = biped_engine.ReturnMap(biped_engine.parameters(math.radians(psi))).orbit(y)
         if res > 1e-9:
             raise RuntimeError(f"no period-1 gait at psi = {psi} deg (residual {res:.2e})")
     return y
@@ -45,8 +45,8 @@ def grid(spec: dict) -> tuple[np.ndarray, np.ndarray]:
 
 
 def classify(p, y_star, y0, max_steps: int, tol: float) -> str:
-    psi = float(p[E.parameter_names().index("psi")])
-    w = E.walk(p, E.embed(y0, psi), max_steps)
+    psi = float(p[biped_engine.parameter_names().index("psi")])
+    w = biped_engine.walk(p, biped_engine.embed(y0, psi), max_steps)
     if w.outcome == "fall":
         return "falls"
     if w.outcome == "stall":
@@ -61,7 +61,7 @@ def point(spec: dict, i: int, j: int, y_star) -> dict:
     y0 = np.array(y_star, float)
     y0[ia] += u[i]
     y0[ib] += v[j]
-    p = E.parameters(math.radians(float(spec["psi_deg"])))
+    p = biped_engine.parameters(math.radians(float(spec["psi_deg"])))
     return {"i": i, "j": j, "cls": classify(p, y_star, y0, int(spec["max_steps"]), float(spec["tol"]))}
 
 

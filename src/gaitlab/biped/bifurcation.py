@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from . import engine as E
+from . import engine as biped_engine
 from .model import stable_gait_start
 from .returnmap import read
 
@@ -37,22 +37,22 @@ H = 3e-4
 KICK = 1e-4
 
 
-def _g(P: E.ReturnMap, y, n: int) -> tuple[float, float, np.ndarray]:
+def _g(P: biped_engine.ReturnMap, y, n: int) -> tuple[float, float, np.ndarray]:
     """(lambda_min + 1, error estimate of lambda_min, multipliers) of the period-n orbit at y."""
     J = P.jacobian(y, n, h=H / n)
     J_plain = P.jacobian(y, n, h=2 * H / n)  # the same extrapolation at twice the step: its error bounds J's
-    lam = E.multipliers(J)
+    lam = biped_engine.multipliers(J)
     real = [v.real for v in lam if abs(v.imag) < 1e-12]
     if not real:
         return math.inf, 0.0, lam
-    lam_plain = E.multipliers(J_plain)
+    lam_plain = biped_engine.multipliers(J_plain)
     real_plain = [v.real for v in lam_plain if abs(v.imag) < 1e-12]
     err = abs(min(real) - min(real_plain)) if real_plain else math.inf
     return min(real) + 1.0, err, lam
 
 
 def _solve(psi_deg: float, y, n: int, overrides: dict, rtol: float = RTOL):
-    P = E.ReturnMap(E.parameters(math.radians(psi_deg), **overrides), rtol=rtol)
+    P = biped_engine.ReturnMap(biped_engine.parameters(math.radians(psi_deg), **overrides), rtol=rtol)
     y, res = P.orbit(y, n)
     if not np.isfinite(res) or res > 1e-9:
         raise RuntimeError(f"period-{n} orbit not found at psi = {psi_deg} deg (residual {res:.2e})")
@@ -60,7 +60,7 @@ def _solve(psi_deg: float, y, n: int, overrides: dict, rtol: float = RTOL):
 
 
 def _row(psi_deg, y, n, g, lam, P):
-    T = E.walk(P.p, E.embed(y, P.psi), n).T
+    T = biped_engine.walk(P.p, biped_engine.embed(y, P.psi), n).T
     return {"psi_deg": float(psi_deg), "period": n, "y": [float(v) for v in y], "T": [float(v) for v in T],
                 "multipliers": [[float(v.real), float(v.imag)] for v in lam],
                 "max_modulus": float(np.max(np.abs(lam))), "stable": bool(np.max(np.abs(lam)) < 1.0), "g": float(g)}
@@ -115,7 +115,7 @@ def locate_flip(n: int, lo: float, hi: float, y_lo, y_hi, tol_deg: float, overri
     J = P.jacobian(y_mid, n, h=H / n)
     lam, vec = np.linalg.eig(J)
     k = int(np.argmin(np.abs(lam + 1)))
-    T = E.walk(P.p, E.embed(y_mid, P.psi), n, rtol=RTOL, atol=RTOL).T
+    T = biped_engine.walk(P.p, biped_engine.embed(y_mid, P.psi), n, rtol=RTOL, atol=RTOL).T
     return {"period": n, "psi_deg": (lo + hi) / 2, "bracket_deg": [lo, hi], "T": [float(v) for v in T], "width_deg": hi - lo, "bisections": it,
                 "g_ends": [g_lo, g_hi], "jacobian_error_ends": [e_lo, e_hi],
                 "verified": bool(g_lo * g_hi < 0 and abs(g_lo) > e_lo and abs(g_hi) > e_hi and hi - lo <= tol_deg),
@@ -181,7 +181,7 @@ def attractor_start(psi_deg: float, overrides: dict | None = None) -> np.ndarray
     """The period-1 orbit at this slope (Newton from the config's 3 deg gait) plus KICK; the 3 deg gait if none."""
     y = read(stable_gait_start())
     try:
-        _, y = _solve(psi_deg, y, 1, overrides or {}, rtol=E.RTOL)  # a start only: the sweep's tolerance
+        _, y = _solve(psi_deg, y, 1, overrides or {}, rtol=biped_engine.RTOL)  # a start only: the sweep's tolerance
     except (RuntimeError, np.linalg.LinAlgError):
         pass
     return y + KICK
@@ -205,9 +205,9 @@ def detect_period(T: np.ndarray, tol: float, max_period: int = 64) -> int:
 
 
 def attractor_point(psi_deg: float, n_transient: int, n_keep: int, tol: float, overrides: dict | None = None) -> dict:
-    p = E.parameters(math.radians(psi_deg), **(overrides or {}))
+    p = biped_engine.parameters(math.radians(psi_deg), **(overrides or {}))
     y = attractor_start(psi_deg, overrides)
-    w = E.walk(p, E.embed(y, math.radians(psi_deg)), n_transient + n_keep)
+    w = biped_engine.walk(p, biped_engine.embed(y, math.radians(psi_deg)), n_transient + n_keep)
     row = {"psi_deg": float(psi_deg), "outcome": w.outcome, "steps": len(w.T)}
     if w.outcome != "walking":
         return {**row, "period": -1, "T": []}
@@ -235,10 +235,10 @@ def chart_point(mass_ratio: float, length_ratio: float, psi_deg: float, n_steps:
     Newton from the run's last state (or from the start if the run falls)."""
     a = leg / (1.0 + length_ratio)
     ov = {"m": m, "mH": mass_ratio * m, "a": a, "b": leg - a}
-    p = E.parameters(math.radians(psi_deg), **ov)
-    P = E.ReturnMap(p)
+    p = biped_engine.parameters(math.radians(psi_deg), **ov)
+    P = biped_engine.ReturnMap(p)
     y0 = read(stable_gait_start())
-    w = E.walk(p, E.embed(y0, P.psi), n_steps)
+    w = biped_engine.walk(p, biped_engine.embed(y0, P.psi), n_steps)
     period = detect_period(w.T[-32:], tol) if w.outcome == "walking" else -1
     row = {"mass_ratio": float(mass_ratio), "length_ratio": float(length_ratio), "outcome": w.outcome,
                "attractor_period": int(period), "period1": False, "max_modulus": None}
@@ -246,7 +246,7 @@ def chart_point(mass_ratio: float, length_ratio: float, psi_deg: float, n_steps:
         try:
             y, res = P.orbit(guess, 1)
             if res < 1e-9:
-                lam = E.multipliers(P.jacobian(y, 1))
+                lam = biped_engine.multipliers(P.jacobian(y, 1))
                 return {**row, "period1": True, "max_modulus": float(np.max(np.abs(lam)))}
         except (RuntimeError, np.linalg.LinAlgError):
             continue

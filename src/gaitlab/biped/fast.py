@@ -16,7 +16,7 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from . import dynamics as dyn
+from . import dynamics as biped_dynamics
 from .model import build_model
 
 PARAM_NAMES = ("m", "mH", "a", "b", "g", "psi")
@@ -26,7 +26,7 @@ PARAM_NAMES = ("m", "mH", "a", "b", "g", "psi")
 def _compiled():
     model = build_model()
     x = sp.Matrix(model.x)
-    p = [getattr(dyn, n) for n in PARAM_NAMES]
+    p = [getattr(biped_dynamics, n) for n in PARAM_NAMES]
     flow = model.flows[0]
     # explicit dx/dt: the mass matrix is diag(I, M(q)); invert the 2x2 block in closed form
     M = flow.mass[2:, 2:]
@@ -36,7 +36,7 @@ def _compiled():
     J = f.jacobian(x)
     strike = model.events[model.event_index("heel_strike")]
     reset = sp.Matrix([strike.reset[s] for s in model.x])
-    s_expr = dyn.q1 + dyn.q2 + 2 * dyn.psi  # the indicator near the strike (swing foot in front)
+    s_expr = biped_dynamics.q1 + biped_dynamics.q2 + 2 * biped_dynamics.psi  # the indicator near the strike (swing foot in front)
     args = (*model.x, *p)
     lam = lambda e: sp.lambdify(args, e, modules="math", cse=True)
     return {
@@ -48,9 +48,9 @@ def _compiled():
         "grad_s": lam(list(sp.Matrix([s_expr]).jacobian(x))),
         "reset": lam(list(reset)),
         "dreset": lam(reset.jacobian(x).tolist()),
-        "energy": lam(dyn.energy()),
-        "clearance": lam(dyn.swing_foot_clearance()),
-        "hip_height": lam(dyn.hip_height()),
+        "energy": lam(biped_dynamics.energy()),
+        "clearance": lam(biped_dynamics.swing_foot_clearance()),
+        "hip_height": lam(biped_dynamics.hip_height()),
     }
 
 

@@ -12,24 +12,24 @@ from functools import cache
 
 import sympy as sp
 
-from . import dynamics as dyn
-from . import reduced as red
+from . import dynamics as biped_dynamics
+from . import reduced
 from .impact import impact_matrix_momentum
 
-PARAMS = (dyn.m, dyn.mH, dyn.a, dyn.b, dyn.g, dyn.psi)
+PARAMS = (biped_dynamics.m, biped_dynamics.mH, biped_dynamics.a, biped_dynamics.b, biped_dynamics.g, biped_dynamics.psi)
 
 
 @cache
 def _compiled():
     Pq = impact_matrix_momentum()
-    f0 = red.f0_expression()
+    f0 = reduced.f0_expression()
     lam = lambda args, e: sp.lambdify((*args, *PARAMS), e, modules="math", cse=True)
     return {
-        "Pq": lam((dyn.q1, dyn.q2), Pq.tolist()),
-        "energy": lam((dyn.q1, dyn.q2, dyn.dq1, dyn.dq2), dyn.energy()),
-        "f0": lam((red.theta, red.phi, red.dphi, red.E0), f0),
-        "df0": lam((red.theta, red.phi, red.dphi, red.E0),
-                   [sp.diff(f0, v) for v in (red.theta, red.phi, red.dphi, red.E0)]),
+        "Pq": lam((biped_dynamics.q1, biped_dynamics.q2), Pq.tolist()),
+        "energy": lam((biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.dq1, biped_dynamics.dq2), biped_dynamics.energy()),
+        "f0": lam((reduced.theta, reduced.phi, reduced.dphi, reduced.E0), f0),
+        "df0": lam((reduced.theta, reduced.phi, reduced.dphi, reduced.E0),
+                   [sp.diff(f0, v) for v in (reduced.theta, reduced.phi, reduced.dphi, reduced.E0)]),
     }
 
 

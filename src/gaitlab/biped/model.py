@@ -30,10 +30,10 @@ from ..core.cache import derived_once
 from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, State, t
 from ..core.params import build as declared_parameters
 from ..core.params import data as model_data
-from . import dynamics as dyn
+from . import dynamics as biped_dynamics
 from .impact import impact_matrix_momentum
 
-q1, q2, dq1, dq2 = dyn.q1, dyn.q2, dyn.dq1, dyn.dq2
+q1, q2, dq1, dq2 = biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.dq1, biped_dynamics.dq2
 n_steps, t_strike, step_period, fallen = sp.symbols("n_steps t_last_strike step_period fallen", real=True)
 
 #: a walker with no heel strike for this long (s) has stopped: the ``stall`` event
@@ -50,21 +50,21 @@ def stable_gait_start() -> list[float]:
 
 
 def heel_strike_indicator() -> sp.Expr:
-    s = q1 + q2 + 2 * dyn.psi
+    s = q1 + q2 + 2 * biped_dynamics.psi
     return sp.Max(s, q1 - q2)
 
 
 def heel_strike_guard() -> sp.Expr:
-    return (q2 - q1) - sp.Abs(q1 + q2 + 2 * dyn.psi)
+    return (q2 - q1) - sp.Abs(q1 + q2 + 2 * biped_dynamics.psi)
 
 
 @derived_once
 def build_model() -> HybridModel:
-    M, C, G = dyn.euler_lagrange()
-    rhs = sp.Matrix([dq1, dq2, *(-C * dyn.dq - G)])
+    M, C, G = biped_dynamics.euler_lagrange()
+    rhs = sp.Matrix([dq1, dq2, *(-C * biped_dynamics.dq - G)])
     mass = sp.diag(1, 1, M)
     Pq = impact_matrix_momentum()
-    dq_plus = Pq * dyn.dq
+    dq_plus = Pq * biped_dynamics.dq
     strike = Event(
         name="heel_strike",
         indicator=heel_strike_indicator(),
@@ -73,12 +73,12 @@ def build_model() -> HybridModel:
                n_steps: n_steps + 1, step_period: t - t_strike, t_strike: t},
         description="swing foot strikes the slope on the non-trivial root of (3.31); impact map (3.18) and relabelling (3.32)",
     )
-    fall = Event(name="fall", indicator=sp.cos(q1 + dyn.psi), reset={fallen: 1}, terminal=True,
+    fall = Event(name="fall", indicator=sp.cos(q1 + biped_dynamics.psi), reset={fallen: 1}, terminal=True,
                  description="the hip reaches the slope: the walker has fallen; the model freezes")
     stall = Event(name="stall", indicator=t_strike + MAX_STEP_TIME - t, reset={fallen: 2}, terminal=True,
                   description=f"no heel strike within {MAX_STEP_TIME} s of the last: the walker has stopped")
     start = stable_gait_start()
-    params = declared_parameters(__package__, {name: getattr(dyn, name) for name in ("m", "mH", "a", "b", "psi", "g")})
+    params = declared_parameters(__package__, {name: getattr(biped_dynamics, name) for name in ("m", "mH", "a", "b", "psi", "g")})
     return HybridModel(
         name="Biped",
         description="Passive compass-gait biped on a slope (Anstensrud 2013, NTNU)",
@@ -99,9 +99,9 @@ def build_model() -> HybridModel:
                      integer=True),
         ],
         outputs=[
-            Output("energy", sp.Symbol("energy"), "J", "total energy (4.7)", dyn.energy()),
-            Output("swing_clearance", sp.Symbol("swing_clearance"), "m", "swing foot height above the slope", dyn.swing_foot_clearance()),
-            Output("hip_height", sp.Symbol("hip_height"), "m", "hip height above the slope", dyn.hip_height()),
+            Output("energy", sp.Symbol("energy"), "J", "total energy (4.7)", biped_dynamics.energy()),
+            Output("swing_clearance", sp.Symbol("swing_clearance"), "m", "swing foot height above the slope", biped_dynamics.swing_foot_clearance()),
+            Output("hip_height", sp.Symbol("hip_height"), "m", "hip height above the slope", biped_dynamics.hip_height()),
         ],
         default_stop_time=20.0,
     )

@@ -22,8 +22,8 @@ from functools import cache
 import numpy as np
 import sympy as sp
 
-from . import dynamics as dyn
-from . import engine as E
+from . import dynamics as biped_dynamics
+from . import engine as biped_engine
 from .basin import fixed_point
 from .returnmap import embed
 
@@ -31,22 +31,22 @@ from .returnmap import embed
 @cache
 def _jump():
     """dq jump per unit horizontal hip impulse: M(q)^-1 J_hip^T e_x, lambdified in (q, params)."""
-    M, _, _ = dyn.euler_lagrange()
-    hip = dyn.points()["hip"]
-    Jh = hip.jacobian(dyn.q)
+    M, _, _ = biped_dynamics.euler_lagrange()
+    hip = biped_dynamics.points()["hip"]
+    Jh = hip.jacobian(biped_dynamics.q)
     expr = M.LUsolve(Jh.T * sp.Matrix([1, 0]))
-    return sp.lambdify((dyn.q1, dyn.q2, dyn.m, dyn.mH, dyn.a, dyn.b), list(expr), modules="math")
+    return sp.lambdify((biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.m, biped_dynamics.mH, biped_dynamics.a, biped_dynamics.b), list(expr), modules="math")
 
 
 def pushed(x, impulse: float, p) -> np.ndarray:
     """The state right after the hip impulse (positions unchanged)."""
-    pv = dict(zip(E.parameter_names(), p))
+    pv = dict(zip(biped_engine.parameter_names(), p))
     d = _jump()(x[0], x[1], pv["m"], pv["mH"], pv["a"], pv["b"])
     return np.array([x[0], x[1], x[2] + impulse * d[0], x[3] + impulse * d[1]])
 
 
 def survives(p, x0, max_steps: int) -> bool:
-    return E.walk(p, x0, max_steps).outcome == "walking"
+    return biped_engine.walk(p, x0, max_steps).outcome == "walking"
 
 
 def largest_interval(test, top: float, scan: float, bisections: int) -> dict:
@@ -73,7 +73,7 @@ def largest_interval(test, top: float, scan: float, bisections: int) -> dict:
 
 def push_point(psi_deg: float, sign: int, spec: dict) -> dict:
     """Largest hip impulse in direction ``sign`` (+1 forward, -1 backward) the gait at psi survives."""
-    p = E.parameters(math.radians(psi_deg))
+    p = biped_engine.parameters(math.radians(psi_deg))
     x = embed(fixed_point(psi_deg), math.radians(psi_deg))
     n = int(spec["max_steps"])
     res = largest_interval(lambda P: survives(p, pushed(x, sign * P, p), n), float(spec["impulse_max"]),
@@ -90,6 +90,6 @@ def slope_step_point(psi_deg: float, sign: int, spec: dict) -> dict:
         new = psi_deg + sign * d
         if new <= 0:
             return False
-        return survives(E.parameters(math.radians(new)), x, n)
+        return survives(biped_engine.parameters(math.radians(new)), x, n)
     res = largest_interval(ok, float(spec["step_max_deg"]), float(spec["step_scan_deg"]), int(spec["bisections"]))
     return dict(psi_deg=float(psi_deg), sign=int(sign), **res)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import dynamics as dyn
+from . import dynamics as biped_dynamics
 from .impact import impact_matrix_momentum
 
 theta, dtheta, ddtheta = sp.symbols("theta dtheta ddtheta", real=True)
@@ -21,19 +21,19 @@ phi, dphi, ddphi = sp.symbols("phi dphi ddphi", real=True)
 E0 = sp.Symbol("E0", real=True)
 ga, gb, gc, gd, ge, gf, gg, gh = sp.symbols("ga gb gc gd ge gf gg gh", real=True)
 
-P = {**dyn.P_EOM}
+P = {**biped_dynamics.P_EOM}
 p1, p2, p3, p4, p5 = (P[k] for k in ("p1", "p2", "p3", "p4", "p5"))
 
 
 def _on_constraint(expr):
-    return expr.subs({dyn.ddq1: ddtheta, dyn.ddq2: ddphi * dtheta**2 + dphi * ddtheta}).subs(
-        {dyn.dq1: dtheta, dyn.dq2: dphi * dtheta}).subs({dyn.q1: theta, dyn.q2: phi})
+    return expr.subs({biped_dynamics.ddq1: ddtheta, biped_dynamics.ddq2: ddphi * dtheta**2 + dphi * ddtheta}).subs(
+        {biped_dynamics.dq1: dtheta, biped_dynamics.dq2: dphi * dtheta}).subs({biped_dynamics.q1: theta, biped_dynamics.q2: phi})
 
 
 def alpha_beta_gamma() -> tuple[tuple[sp.Expr, sp.Expr, sp.Expr], tuple[sp.Expr, sp.Expr, sp.Expr]]:
     """(4.4)-(4.6): coefficients of ddtheta, dtheta^2 and 1 in the two rows of (3.7)."""
-    M, C, G = dyn.euler_lagrange()
-    eom = M * dyn.ddq + C * dyn.dq + G
+    M, C, G = biped_dynamics.euler_lagrange()
+    eom = M * biped_dynamics.ddq + C * biped_dynamics.dq + G
     rows = []
     for k in range(2):
         e = sp.expand(_on_constraint(eom[k]))
@@ -54,12 +54,12 @@ def printed_alpha_beta_gamma():
 
 def kinetic_on_constraint() -> sp.Expr:
     """(4.22): K along the constraint."""
-    return sp.expand(_on_constraint(dyn.kinetic_energy()))
+    return sp.expand(_on_constraint(biped_dynamics.kinetic_energy()))
 
 
 def energy_on_constraint() -> sp.Expr:
     """(5.10): E(theta, dtheta) along the constraint."""
-    return sp.expand(_on_constraint(dyn.energy()))
+    return sp.expand(_on_constraint(biped_dynamics.energy()))
 
 
 def mu_from_kinetic_energy() -> sp.Expr:
@@ -136,8 +136,8 @@ def gait_relations() -> dict[sp.Symbol, sp.Expr]:
 
     (5.7): [b, f] = P_q(c, g) [d, h]; the first row is solved for h, then f.
     """
-    c_ = -ga - 2 * dyn.psi  # (5.5) with g = a (5.6)
-    Pq = impact_matrix_momentum().subs({dyn.q1: c_, dyn.q2: ga})
+    c_ = -ga - 2 * biped_dynamics.psi  # (5.5) with g = a (5.6)
+    Pq = impact_matrix_momentum().subs({biped_dynamics.q1: c_, biped_dynamics.q2: ga})
     # first row of (5.7): b = Pq[0,0] d + Pq[0,1] h, linear in h
     h_ = (gb - Pq[0, 0] * gd) / Pq[0, 1]
     f_ = Pq[1, 0] * gd + Pq[1, 1] * h_
@@ -146,12 +146,12 @@ def gait_relations() -> dict[sp.Symbol, sp.Expr]:
 
 def printed_gait_relations() -> dict[sp.Symbol, sp.Expr]:
     """(5.9) as printed (with p6..p11 of (3.17))."""
-    from .impact import P_IMPACT as Q
-    c2 = sp.cos(2 * ga + 2 * dyn.psi)
+    from .impact import P_IMPACT
+    c2 = sp.cos(2 * ga + 2 * biped_dynamics.psi)
     return {
-        gf: (Q["p7"] * c2 * gb - Q["p9"] * gd) / Q["p8"],
-        gh: ((Q["p7"]**2 * c2**2 - Q["p6"] * Q["p8"]) * gb + (Q["p8"] * Q["p10"] - Q["p7"] * Q["p9"]) * c2 * gd)
-        / (Q["p8"] * Q["p11"]),
+        gf: (P_IMPACT["p7"] * c2 * gb - P_IMPACT["p9"] * gd) / P_IMPACT["p8"],
+        gh: ((P_IMPACT["p7"]**2 * c2**2 - P_IMPACT["p6"] * P_IMPACT["p8"]) * gb + (P_IMPACT["p8"] * P_IMPACT["p10"] - P_IMPACT["p7"] * P_IMPACT["p9"]) * c2 * gd)
+        / (P_IMPACT["p8"] * P_IMPACT["p11"]),
     }
 
 
@@ -171,31 +171,31 @@ def quadratic_in_d() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
 
 def printed_quadratic() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """A2, B2, C2 of Appendix C.3 (solving_E0_for_d.m)."""
-    from .impact import P_IMPACT as Q
-    p6, p7, p8, p9, p10, p11 = (Q[k] for k in ("p6", "p7", "p8", "p9", "p10", "p11"))
-    c2 = sp.cos(2 * ga + 2 * dyn.psi)
+    from .impact import P_IMPACT
+    p6, p7, p8, p9, p10, p11 = (P_IMPACT[k] for k in ("p6", "p7", "p8", "p9", "p10", "p11"))
+    c2 = sp.cos(2 * ga + 2 * biped_dynamics.psi)
     k = p7**2 / p8 / p11 * c2**2 - p6 / p11
     A = (p8 * p10 - p9 * p7)**2 / p8**2 / p11**2 * c2**2 * p3 / 2 - p9**2 / p8**2 * p3 / 2 + p1 / 2 \
         - (p8 * p10 - p9 * p7) / p8 / p11 * c2**2 * p2
     B = (-p9 / p8 * c2 * p2 * gb - k * gb * c2 * p2 + k * gb * (p8 * p10 - p9 * p7) / p8 / p11 * c2 * p3
          + gb * p7 * c2 * p9 / p8**2 * p3)
     C = (-p1 * gb**2 / 2 - sp.cos(ga) * p4 + k**2 * gb**2 * p3 / 2 - sp.cos(ga) * p5 + gb**2 * p7 * c2**2 / p8 * p2
-         + sp.cos(ga + 2 * dyn.psi) * p4 + sp.cos(ga + 2 * dyn.psi) * p5 - gb**2 * p7**2 * c2**2 / p8**2 * p3 / 2)
+         + sp.cos(ga + 2 * biped_dynamics.psi) * p4 + sp.cos(ga + 2 * biped_dynamics.psi) * p5 - gb**2 * p7**2 * c2**2 / p8**2 * p3 / 2)
     return A, B, C
 
 
 def velocity_map_at_impact() -> tuple[sp.Expr, sp.Expr]:
     """(5.7): b and f from d, h through P_q(c, g) with c = -a - 2 psi, g = a."""
-    c_ = -ga - 2 * dyn.psi
-    rows = impact_matrix_momentum().subs({dyn.q1: c_, dyn.q2: ga}) * sp.Matrix([gd, gh])
+    c_ = -ga - 2 * biped_dynamics.psi
+    rows = impact_matrix_momentum().subs({biped_dynamics.q1: c_, biped_dynamics.q2: ga}) * sp.Matrix([gd, gh])
     return rows[0], rows[1]
 
 
 def printed_velocity_map() -> tuple[sp.Expr, sp.Expr]:
     """(5.8) as printed."""
-    from .impact import P_IMPACT as Q
-    p6, p7, p8, p9, p10, p11 = (Q[k] for k in ("p6", "p7", "p8", "p9", "p10", "p11"))
-    c2 = sp.cos(2 * ga + 2 * dyn.psi)
+    from .impact import P_IMPACT
+    p6, p7, p8, p9, p10, p11 = (P_IMPACT[k] for k in ("p6", "p7", "p8", "p9", "p10", "p11"))
+    c2 = sp.cos(2 * ga + 2 * biped_dynamics.psi)
     den = p6 * p8 - p7**2 * c2**2
     return (((p8 * p10 - p7 * p9) * c2 * gd - p8 * p11 * gh) / den,
             ((p7 * p10 * c2**2 - p6 * p9) * gd - p7 * p11 * c2 * gh) / den)

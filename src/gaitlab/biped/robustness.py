@@ -23,7 +23,7 @@ import numpy as np
 from ..core.config import ConfigError, load
 from ..core.io import read_json, write_json
 from ..core.sweep import merge_files, run_shard
-from . import basin, bifurcation, push
+from . import basin as biped_basin, bifurcation, push
 
 
 def _axis(spec: dict) -> np.ndarray:
@@ -34,7 +34,7 @@ def _axis(spec: dict) -> np.ndarray:
 
 @cache
 def _basin_fixed_point(psi_deg: float) -> tuple[float, ...]:
-    return tuple(basin.fixed_point(psi_deg))
+    return tuple(biped_basin.fixed_point(psi_deg))
 
 
 def _attractor(c):
@@ -54,7 +54,7 @@ def _basin(c):
     s = c["basin"]
     n = int(s["n"])
     pts = [(i, j) for i in range(n) for j in range(n)]
-    return pts, lambda ij: basin.point(s, ij[0], ij[1], _basin_fixed_point(float(s["psi_deg"])))
+    return pts, lambda ij: biped_basin.point(s, ij[0], ij[1], _basin_fixed_point(float(s["psi_deg"])))
 
 
 def _push(c):
@@ -112,7 +112,7 @@ def summary(cfg: dict, d: Path) -> dict:
     att = read_json(d / "attractor.json")
     flips = [{"period": f["period"], "psi_deg": f["psi_deg"], "width_deg": f["width_deg"], "verified": f["verified"]}
              for f in casc["flips"]]
-    b = basin.summary(cfg["basin"], read_json(d / "basin.json"))
+    b = biped_basin.summary(cfg["basin"], read_json(d / "basin.json"))
     pushes = read_json(d / "push.json")
     steps = read_json(d / "slope_step.json")
     chart = read_json(d / "chart.json")

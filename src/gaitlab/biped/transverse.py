@@ -22,22 +22,22 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from . import dynamics as dyn
-from . import reduced as red
+from . import dynamics as biped_dynamics
+from . import reduced
 from .gaitrel import Gait
 from .impact import P as PERM
 from .impact import impact_matrix_momentum
 
-theta, dtheta, ddtheta = red.theta, red.dtheta, red.ddtheta
-phi, dphi, ddphi, E0 = red.phi, red.dphi, red.ddphi, red.E0
+theta, dtheta, ddtheta = reduced.theta, reduced.dtheta, reduced.ddtheta
+phi, dphi, ddphi, E0 = reduced.phi, reduced.dphi, reduced.ddphi, reduced.E0
 y, dy = sp.symbols("y dy", real=True)
-PARAMS = (dyn.m, dyn.mH, dyn.a, dyn.b, dyn.g, dyn.psi)
-p1, p2, p3, p4, p5 = red.p1, red.p2, red.p3, red.p4, red.p5
+PARAMS = (biped_dynamics.m, biped_dynamics.mH, biped_dynamics.a, biped_dynamics.b, biped_dynamics.g, biped_dynamics.psi)
+p1, p2, p3, p4, p5 = reduced.p1, reduced.p2, reduced.p3, reduced.p4, reduced.p5
 
 
 def weighted_abg() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """alpha0, beta0, gamma0 of (6.11) from the weights (6.9)."""
-    (a1, b1, g1), (a2, b2, g2) = red.alpha_beta_gamma()
+    (a1, b1, g1), (a2, b2, g2) = reduced.alpha_beta_gamma()
     mu1, mu2 = p3, p2 * sp.cos(theta - phi)
     return tuple(sp.simplify(mu1 * u + mu2 * v) for u, v in ((a1, a2), (b1, b2), (g1, g2)))
 
@@ -50,9 +50,9 @@ def printed_weighted_abg() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
 
 def error_dynamics() -> tuple[sp.Expr, sp.Expr]:
     """ghat and h of (6.6)-(6.8) as functions of (theta, dtheta, y, dy, phi, dphi, ddphi)."""
-    M, C, G = dyn.euler_lagrange()
-    sub = {dyn.q1: theta, dyn.q2: y + phi, dyn.dq1: dtheta, dyn.dq2: dy + dphi * dtheta}
-    Ms, rhs = M.subs(sub), (-(C * dyn.dq + G)).subs(sub)
+    M, C, G = biped_dynamics.euler_lagrange()
+    sub = {biped_dynamics.q1: theta, biped_dynamics.q2: y + phi, biped_dynamics.dq1: dtheta, biped_dynamics.dq2: dy + dphi * dtheta}
+    Ms, rhs = M.subs(sub), (-(C * biped_dynamics.dq + G)).subs(sub)
     det = Ms[0, 0] * Ms[1, 1] - Ms[0, 1] * Ms[1, 0]
     dd1 = (Ms[1, 1] * rhs[0] - Ms[0, 1] * rhs[1]) / det
     dd2 = (-Ms[1, 0] * rhs[0] + Ms[0, 0] * rhs[1]) / det
@@ -89,9 +89,9 @@ def _dF_printed():
     """dF (6.23) built from the printed (3.17)/(3.34) Q- (the erratum), for the comparison only."""
     from .impact import printed_momentum_matrices
     Qp, Qm = printed_momentum_matrices("text")
-    qn = sp.Matrix([dyn.q1, dyn.q2]); dqn = sp.Matrix([dyn.dq1, dyn.dq2])
+    qn = sp.Matrix([biped_dynamics.q1, biped_dynamics.q2]); dqn = sp.Matrix([biped_dynamics.dq1, biped_dynamics.dq2])
     F = sp.Matrix([*(PERM * qn), *(PERM * Qp.inv() * Qm * dqn)])
-    xv = sp.Matrix([dyn.q1, dyn.q2, dyn.dq1, dyn.dq2])
+    xv = sp.Matrix([biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.dq1, biped_dynamics.dq2])
     return sp.lambdify((*xv, *PARAMS), F.jacobian(xv).tolist(), modules="math", cse=True)
 
 
@@ -103,9 +103,9 @@ def _compiled():
     names = ["alpha0", "beta0", "gamma0", "g_y", "g_dy", "h_I", "h_y", "h_dy"]
     coeffs = sp.lambdify(args, [co[k] for k in names], modules="math", cse=True)
     # update law (6.22)-(6.23)
-    qn = sp.Matrix([dyn.q1, dyn.q2]); dqn = sp.Matrix([dyn.dq1, dyn.dq2])
+    qn = sp.Matrix([biped_dynamics.q1, biped_dynamics.q2]); dqn = sp.Matrix([biped_dynamics.dq1, biped_dynamics.dq2])
     F = sp.Matrix([*(PERM * qn), *(impact_matrix_momentum() * dqn)])
-    xv = sp.Matrix([dyn.q1, dyn.q2, dyn.dq1, dyn.dq2])
+    xv = sp.Matrix([biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.dq1, biped_dynamics.dq2])
     dF = sp.lambdify((*xv, *PARAMS), F.jacobian(xv).tolist(), modules="math", cse=True)
     return names, coeffs, dF
 

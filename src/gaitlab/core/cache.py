@@ -35,7 +35,7 @@ from pathlib import Path
 from typing import TypeVar
 from collections.abc import Callable, Iterator
 
-import sympy
+import sympy as sp
 
 T = TypeVar("T")
 
@@ -75,7 +75,7 @@ def source_key(qualname: str, module_name: str, extra: str = "") -> str:
     """The cache key of a derivation named ``qualname`` defined in ``module_name``."""
     h = hashlib.sha256()
     roots = sorted({_GAITLAB_DIR, _package_dir(module_name)})
-    for part in (str(FORMAT), sys.version, sympy.__version__, qualname, extra, *map(_tree_digest, roots)):
+    for part in (str(FORMAT), sys.version, sp.__version__, qualname, extra, *map(_tree_digest, roots)):
         h.update(part.encode() + b"\0")
     return h.hexdigest()[:24]
 

@@ -38,7 +38,7 @@ from collections.abc import Iterator
 import jsonschema
 import yaml
 
-from . import units
+from . import units as core_units
 
 # gaitlab.core.params (hence sympy) is imported only to expand a source schema: the Snakefile and
 # every pipeline job validate against the generated file, and should not pay sympy's import for it.
@@ -91,7 +91,7 @@ def _expand(node: Any, package: str) -> Any:
             gen = {"type": "number", "description": f"{decl.description} ({unit}); valid range {decl.range_text()} {decl.unit}",
                    **params.bounds_schema(decl, unit), "x-parameter": name, "x-unit": unit, "x-bare": True}
         else:
-            gen = {**params.schema_entry(decl, unit), "default": {"value": units.convert(decl.default, decl.unit, unit), "unit": unit,
+            gen = {**params.schema_entry(decl, unit), "default": {"value": core_units.convert(decl.default, decl.unit, unit), "unit": unit,
                                                          "source": decl.source}}
         out = {**gen, **{k: v for k, v in out.items() if k == "description"}}
     if "x-data" in out:
@@ -226,9 +226,9 @@ def _convert_units(inst: dict, sch: dict, name: str) -> list[str]:
         if not isinstance(given, str) or not isinstance(node.get("value"), (int, float)) or isinstance(node.get("value"), bool):
             continue  # the schema reports the wrong type
         try:
-            node["value"] = units.convert(node["value"], given, want)
+            node["value"] = core_units.convert(node["value"], given, want)
             node["unit"] = want
-        except units.UnitError as exc:
+        except core_units.UnitError as exc:
             what = sub.get("x-parameter", _key(name, path))
             problems.append(f"config {_key(name, (*path, 'unit'))} = {given!r} is not a unit of {what} "
                             f"(declared unit {want!r}): {exc}")

@@ -21,7 +21,7 @@ import sympy as sp
 import yaml
 
 from ..models import PARAMETERS_FILE as FILE
-from . import units
+from . import units as core_units
 from .hybrid import Parameter
 
 _REQUIRED = ("name", "description", "unit", "default", "source")
@@ -57,7 +57,7 @@ def _declaration(entry: dict, where: str) -> Declaration:
     if missing or unknown:
         raise DeclarationError(f"{where} {entry.get('name', '?')}: missing {missing}, unknown {unknown}; "
                                f"fields: {list(_REQUIRED + _OPTIONAL)}")
-    units.parse(entry["unit"])  # raises UnitError naming the unit
+    core_units.parse(entry["unit"])  # raises UnitError naming the unit
     num = {k: (None if entry.get(k) is None else float(entry[k])) for k in ("default", "min", "max")}
     if not all(v is None or math.isfinite(v) for v in num.values()):
         raise DeclarationError(f"{where} {entry['name']}: default and bounds must be finite numbers")
@@ -140,7 +140,7 @@ def bounds_schema(decl: Declaration, unit: str) -> dict:
     for bound, is_open, closed_kw, open_kw in ((decl.min, decl.min_open, "minimum", "exclusiveMinimum"),
                                               (decl.max, decl.max_open, "maximum", "exclusiveMaximum")):
         if bound is not None:
-            out[open_kw if is_open else closed_kw] = units.convert(bound, decl.unit, unit)
+            out[open_kw if is_open else closed_kw] = core_units.convert(bound, decl.unit, unit)
     return out
 
 
@@ -151,7 +151,7 @@ def schema_entry(decl: Declaration, unit: str | None = None) -> dict:
     slope given in degrees for a parameter declared in radians.
     """
     unit = unit or decl.unit
-    if not units.compatible(unit, decl.unit):
+    if not core_units.compatible(unit, decl.unit):
         raise DeclarationError(f"unit {unit!r} of a config key is not compatible with {decl.name}'s unit {decl.unit!r}")
     return {
         "type": "object",

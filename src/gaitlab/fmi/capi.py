@@ -16,7 +16,7 @@ The shared library is built once per model definition into ``build/fmi/lib``
 """
 from __future__ import annotations
 
-import ctypes as C
+import ctypes
 import hashlib
 from pathlib import Path
 from collections.abc import Mapping, Sequence
@@ -54,12 +54,12 @@ class CModel:
         path = Path(lib) if lib is not None else library_path(model)
         if not path.exists():
             build_library(model, path)
-        self.lib = C.CDLL(str(path.resolve()))
+        self.lib = ctypes.CDLL(str(path.resolve()))
         f = self.lib.gl_simulate
-        f.restype = C.c_long
-        f.argtypes = [_dbl, _dbl, C.c_void_p, C.c_int, C.c_double, C.c_double, C.c_long, C.c_double, C.c_double,
-                      _dbl, _int, _dbl, _dbl, _dbl, _dbl, _dbl, C.POINTER(C.c_int), C.POINTER(C.c_double),
-                      np.ctypeslib.ndpointer(dtype=np.int64), C.POINTER(C.c_int), C.c_char_p, C.c_size_t]
+        f.restype = ctypes.c_long
+        f.argtypes = [_dbl, _dbl, ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_double, ctypes.c_long, ctypes.c_double, ctypes.c_double,
+                      _dbl, _int, _dbl, _dbl, _dbl, _dbl, _dbl, ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_double),
+                      np.ctypeslib.ndpointer(dtype=np.int64), ctypes.POINTER(ctypes.c_int), ctypes.c_char_p, ctypes.c_size_t]
         self.nx, self.nd = len(model.states), len(model.discretes)
 
     def _call(self, p, x0, d0, mode0, t0, t_end, n, rtol, atol):
@@ -69,13 +69,13 @@ class CModel:
         ev_t, ev_i = np.zeros(m), np.zeros(m, dtype=np.int32)
         xm, xp, dp = np.zeros(m * nx), np.zeros(m * nx), np.zeros(m * nd)
         xf, df = np.zeros(nx), np.zeros(nd)
-        mode_f, t_f, code = C.c_int(), C.c_double(), C.c_int()
+        mode_f, t_f, code = ctypes.c_int(), ctypes.c_double(), ctypes.c_int()
         stats = np.zeros(3, dtype=np.int64)
-        msg = C.create_string_buffer(512)
+        msg = ctypes.create_string_buffer(512)
         d0a = None if d0 is None else np.ascontiguousarray(d0, dtype=float)
         k = self.lib.gl_simulate(p, x0, None if d0a is None else d0a.ctypes.data, -1 if mode0 is None else int(mode0),
-                                 t0, t_end, n, rtol, atol, ev_t, ev_i, xm, xp, dp, xf, df, C.byref(mode_f),
-                                 C.byref(t_f), stats, C.byref(code), msg, len(msg))
+                                 t0, t_end, n, rtol, atol, ev_t, ev_i, xm, xp, dp, xf, df, ctypes.byref(mode_f),
+                                 ctypes.byref(t_f), stats, ctypes.byref(code), msg, len(msg))
         if k == -2:
             raise ValueError(msg.value.decode())
         if k < 0:

@@ -8,7 +8,7 @@ gaitlab and a fixed generation date (reproducible bytes).
 """
 from __future__ import annotations
 
-import xml.etree.ElementTree as ET
+import xml.etree.ElementTree as ElementTree
 from importlib.metadata import PackageNotFoundError, version
 
 from ..core.hybrid import HybridModel
@@ -58,18 +58,18 @@ def _header(model: HybridModel) -> dict:
             "license": LICENSE, "generationTool": "gaitlab.fmi", "generationDateAndTime": GENERATION_DATE}
 
 
-def _units(variables: list[FmuVariable]) -> tuple[ET.Element, list[str]]:
+def _units(variables: list[FmuVariable]) -> tuple[ElementTree.Element, list[str]]:
     units = sorted({v.unit for v in variables if v.unit and v.type == "Real"})
-    unit_defs = ET.Element("UnitDefinitions")
+    unit_defs = ElementTree.Element("UnitDefinitions")
     for u in units:
         spec = fmi_unit(u)
-        el = ET.SubElement(unit_defs, "Unit", name=spec.name)
+        el = ElementTree.SubElement(unit_defs, "Unit", name=spec.name)
         base = {k: str(e) for k, e in spec.base.items()}
         if spec.factor != 1.0:
             base["factor"] = _fmt(spec.factor)
-        ET.SubElement(el, "BaseUnit", base)
+        ElementTree.SubElement(el, "BaseUnit", base)
         for name, factor in spec.display:
-            ET.SubElement(el, "DisplayUnit", name=name, factor=_fmt(factor))
+            ElementTree.SubElement(el, "DisplayUnit", name=name, factor=_fmt(factor))
     return unit_defs, units
 
 
@@ -115,57 +115,57 @@ def _type_attrs(v: FmuVariable, state_vrs: set[int]) -> dict:
     return a
 
 
-def _tostring(root: ET.Element) -> str:
-    ET.indent(root)
-    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
+def _tostring(root: ElementTree.Element) -> str:
+    ElementTree.indent(root)
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ElementTree.tostring(root, encoding="unicode") + "\n"
 
 
 def _categories_experiment_variables(root, model: HybridModel, stop_time: float | None):
     """LogCategories and DefaultExperiment (the same in FMI 2 and 3); returns the empty ModelVariables."""
-    cats = ET.SubElement(root, "LogCategories")
+    cats = ElementTree.SubElement(root, "LogCategories")
     for name, text in LOG_CATEGORIES.items():
-        ET.SubElement(cats, "Category", name=name, description=text)
-    ET.SubElement(root, "DefaultExperiment", _experiment(model, stop_time))
-    return ET.SubElement(root, "ModelVariables")
+        ElementTree.SubElement(cats, "Category", name=name, description=text)
+    ElementTree.SubElement(root, "DefaultExperiment", _experiment(model, stop_time))
+    return ElementTree.SubElement(root, "ModelVariables")
 
 
 def fmi2_xml(model: HybridModel, stop_time: float | None = None) -> str:
     variables = fmu_variables(model)
     ident = model_identifier(model)
     state_vrs = {v.derivative for v in variables if v.derivative is not None}
-    root = ET.Element("fmiModelDescription", {
+    root = ElementTree.Element("fmiModelDescription", {
         "fmiVersion": "2.0", "modelName": model.name, "guid": model_guid(model), **_header(model),
         "variableNamingConvention": "flat", "numberOfEventIndicators": str(len(model.events))})
     common = {"modelIdentifier": ident, "canGetAndSetFMUstate": "true", "canSerializeFMUstate": "true",
               "canNotUseMemoryManagementFunctions": "true"}
     for tag, extra in (("ModelExchange", {"completedIntegratorStepNotNeeded": "false"}),
                        ("CoSimulation", {"canHandleVariableCommunicationStepSize": "true"})):
-        el = ET.SubElement(root, tag, {**common, **extra})
-        files = ET.SubElement(el, "SourceFiles")
+        el = ElementTree.SubElement(root, tag, {**common, **extra})
+        files = ElementTree.SubElement(el, "SourceFiles")
         for f in (*SOURCES, "fmi2.c"):
-            ET.SubElement(files, "File", name=f)
+            ElementTree.SubElement(files, "File", name=f)
     unit_defs, units = _units(variables)
     if units:
         root.append(unit_defs)
-    types = ET.SubElement(root, "TypeDefinitions") if units else None
+    types = ElementTree.SubElement(root, "TypeDefinitions") if units else None
     for u in units:
-        st = ET.SubElement(types, "SimpleType", name=type_name(u))
-        ET.SubElement(st, "Real", _type_definition(u))
+        st = ElementTree.SubElement(types, "SimpleType", name=type_name(u))
+        ElementTree.SubElement(st, "Real", _type_definition(u))
     mv = _categories_experiment_variables(root, model, stop_time)
     for v in variables:
-        sv = ET.SubElement(mv, "ScalarVariable", _attrs(v))
+        sv = ElementTree.SubElement(mv, "ScalarVariable", _attrs(v))
         ta = _type_attrs(v, state_vrs)
         if v.derivative is not None:
             ta["derivative"] = str(v.derivative + 1)  # FMI 2.0: 1-based index of the state
-        ET.SubElement(sv, v.type, ta)
-    ms = ET.SubElement(root, "ModelStructure")
+        ElementTree.SubElement(sv, v.type, ta)
+    ms = ElementTree.SubElement(root, "ModelStructure")
     outputs = [v for v in variables if v.causality == "output"]
     ders = [v for v in variables if v.kind == "DER"]
     initial = [v for v in variables if v.causality == "output" and v.initial == "calculated"] + ders
     for tag, items in (("Outputs", outputs), ("Derivatives", ders), ("InitialUnknowns", initial)):
-        el = ET.SubElement(ms, tag)
+        el = ElementTree.SubElement(ms, tag)
         for v in sorted(items, key=lambda q: q.vr):
-            ET.SubElement(el, "Unknown", index=str(v.vr + 1))
+            ElementTree.SubElement(el, "Unknown", index=str(v.vr + 1))
     return _tostring(root)
 
 
@@ -173,26 +173,26 @@ def fmi3_xml(model: HybridModel, stop_time: float | None = None) -> str:
     variables = fmu_variables(model)
     ident = model_identifier(model)
     state_vrs = {v.derivative for v in variables if v.derivative is not None}
-    root = ET.Element("fmiModelDescription", {
+    root = ElementTree.Element("fmiModelDescription", {
         "fmiVersion": "3.0", "modelName": model.name, "instantiationToken": model_guid(model), **_header(model),
         "variableNamingConvention": "flat"})
     common = {"modelIdentifier": ident, "canGetAndSetFMUState": "true", "canSerializeFMUState": "true"}
-    ET.SubElement(root, "ModelExchange", {**common, "needsCompletedIntegratorStep": "true"})
-    ET.SubElement(root, "CoSimulation", {**common, "canHandleVariableCommunicationStepSize": "true",
+    ElementTree.SubElement(root, "ModelExchange", {**common, "needsCompletedIntegratorStep": "true"})
+    ElementTree.SubElement(root, "CoSimulation", {**common, "canHandleVariableCommunicationStepSize": "true",
                                          "hasEventMode": "false", "providesIntermediateUpdate": "false"})
     unit_defs, units = _units(variables)
     if units:
         root.append(unit_defs)
-    types = ET.SubElement(root, "TypeDefinitions") if units else None
+    types = ElementTree.SubElement(root, "TypeDefinitions") if units else None
     for u in units:
-        ET.SubElement(types, "Float64Type", {"name": type_name(u), **_type_definition(u)})
+        ElementTree.SubElement(types, "Float64Type", {"name": type_name(u), **_type_definition(u)})
     mv = _categories_experiment_variables(root, model, stop_time)
     for v in variables:
         a = {**_attrs(v), **_type_attrs(v, state_vrs)}
         if v.kind == "TIME":
             a.pop("declaredType", None)
-        ET.SubElement(mv, "Float64" if v.type == "Real" else "Int32", a)
-    ms = ET.SubElement(root, "ModelStructure")
+        ElementTree.SubElement(mv, "Float64" if v.type == "Real" else "Int32", a)
+    ms = ElementTree.SubElement(root, "ModelStructure")
     outputs = [v for v in variables if v.causality == "output"]
     ders = [v for v in variables if v.kind == "DER"]
     initial = [v for v in variables if v.causality == "output" and v.initial == "calculated"] + ders
@@ -200,16 +200,16 @@ def fmi3_xml(model: HybridModel, stop_time: float | None = None) -> str:
     for tag, items in (("Output", outputs), ("ContinuousStateDerivative", ders), ("InitialUnknown", initial),
                        ("EventIndicator", indicators)):
         for v in sorted(items, key=lambda q: q.vr):
-            ET.SubElement(ms, tag, valueReference=str(v.vr))
+            ElementTree.SubElement(ms, tag, valueReference=str(v.vr))
     return _tostring(root)
 
 
 def build_description_xml(model: HybridModel) -> str:
     """sources/buildDescription.xml of the FMI 3.0 FMU."""
-    root = ET.Element("fmiBuildDescription", fmiVersion="3.0")
-    cfg = ET.SubElement(root, "BuildConfiguration", modelIdentifier=model_identifier(model))
-    files = ET.SubElement(cfg, "SourceFileSet", language="C99")
+    root = ElementTree.Element("fmiBuildDescription", fmiVersion="3.0")
+    cfg = ElementTree.SubElement(root, "BuildConfiguration", modelIdentifier=model_identifier(model))
+    files = ElementTree.SubElement(cfg, "SourceFileSet", language="C99")
     for f in (*SOURCES, "fmi3.c"):
-        ET.SubElement(files, "SourceFile", name=f)
-    ET.SubElement(cfg, "Library", name="m")
+        ElementTree.SubElement(files, "SourceFile", name=f)
+    ElementTree.SubElement(cfg, "Library", name="m")
     return _tostring(root)

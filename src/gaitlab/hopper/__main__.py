@@ -13,38 +13,38 @@ from pathlib import Path
 
 from ..core.cli import Verb, main
 from ..core.io import read_json, write_json, write_text
-from . import analysis
+from . import analysis as hopper_analysis
 from . import claims as hopper_claims
-from . import gaits as G
+from . import gaits as hopper_gaits
 
 
 def _gait_runs(args) -> dict:
     """gait -> its saved run, from the --gaits files (named <fig>_<gait>.json); all four or refused."""
     runs = {Path(p).stem.split("_", 1)[-1]: p for p in args.gaits}
-    if sorted(runs) != sorted(G.GAITS):
+    if sorted(runs) != sorted(hopper_gaits.GAITS):
         print(f"python -m gaitlab.hopper {args.verb}: --gaits must name one <fig>_<gait>.json for each of "
-              f"{', '.join(G.GAITS)}, got {', '.join(args.gaits)}", file=sys.stderr)
+              f"{', '.join(hopper_gaits.GAITS)}, got {', '.join(args.gaits)}", file=sys.stderr)
         raise SystemExit(2)
-    return {g: read_json(runs[g]) for g in G.GAITS}
+    return {g: read_json(runs[g]) for g in hopper_gaits.GAITS}
 
 
 def _table2(args, cfg):
-    res = analysis.table2(cfg, args.claims)
+    res = hopper_analysis.table2(cfg, args.claims)
     write_json(args.json, res)
-    text, csv = analysis.table2_markdown(res)
+    text, csv = hopper_analysis.table2_markdown(res)
     write_text(args.md, text)
     write_text(args.csv, "\n".join(",".join(str(v) for v in row) for row in csv) + "\n")
 
 
 def _matrices(args, cfg):
-    res = analysis.matrices_report(cfg)
+    res = hopper_analysis.matrices_report(cfg)
     write_json(args.json, res)
-    write_text(args.md, analysis.matrices_markdown(res))
+    write_text(args.md, hopper_analysis.matrices_markdown(res))
 
 
 def _gait(args, cfg):
     from .figures import gait_figure
-    res, run = analysis.gait_run(cfg, args.name, read_json(args.table2))
+    res, run = hopper_analysis.gait_run(cfg, args.name, read_json(args.table2))
     write_json(args.json, res)
     gait_figure(args.name, run, [args.png, args.svg])  # drawn from the live run: its trajectory is not saved
 
@@ -52,7 +52,7 @@ def _gait(args, cfg):
 def _basin(args, cfg):
     from .figures import basin_figure
     runs = _gait_runs(args)
-    res = analysis.basin_report(cfg, read_json(args.table2), runs)
+    res = hopper_analysis.basin_report(cfg, read_json(args.table2), runs)
     write_json(args.json, res)
     basin_figure(res, [args.png, args.svg])
 
@@ -70,7 +70,7 @@ VERBS = {
                    inputs=("claims",), outputs=("json", "md", "csv")),
     "matrices": Verb(_matrices, "the mapping matrices (9)-(13) against the full model", outputs=("json", "md")),
     "gait": Verb(_gait, "one gait of the full closed-loop model and its figure", inputs=("table2",),
-                 outputs=("json", "png", "svg"), options=(("name", dict(choices=list(G.GAITS))),)),
+                 outputs=("json", "png", "svg"), options=(("name", dict(choices=list(hopper_gaits.GAITS))),)),
     "basin": Verb(_basin, "the range of convergence of every gait and its figure", inputs=("table2",),
                   outputs=("json", "png", "svg"), options=(_GAITS,)),
     "claims": Verb(_claims, "our value for every claim of claims/hopper.yaml and the verdicts",

@@ -14,7 +14,7 @@ from scipy.optimize import least_squares
 
 from ..core.config import value
 from ..core.io import markdown_table
-from . import gaits as G
+from . import gaits as hopper_gaits
 from .maps import Plant
 from .poincare import FullHopper
 
@@ -24,7 +24,7 @@ def plant(cfg) -> Plant:
 
 
 def published_gait(cfg, gait):
-    G.check_gait(gait)
+    hopper_gaits.check_gait(gait)
     gi = cfg["published_inputs"]["gaits"][gait]
     return (np.array(gi["K_s"], float), np.array(gi["K_f"], float),
             np.array(cfg["published_inputs"]["c_f"]["value"], float), np.array(cfg["published_inputs"]["c_s"]["value"], float))
@@ -40,7 +40,7 @@ def _fixed_point_any(pl, Ks, Kf, cf, cs, vert, sigma_s, guesses):
     last = None
     for g0 in guesses:
         try:
-            return G.fixed_point(pl, Ks, Kf, cf, cs, vert, guess=g0, sigma_s=sigma_s)
+            return hopper_gaits.fixed_point(pl, Ks, Kf, cf, cs, vert, guess=g0, sigma_s=sigma_s)
         except (RuntimeError, ValueError) as exc:
             last = exc
     raise RuntimeError(f"no fixed point of the linear hop map: {last}")
@@ -53,11 +53,11 @@ def linear_analysis(pl, Ks, Kf, cf, cs, vert, sigma_s=1.0, guess=None):
     """Fixed point (18), A-bar_fix eigenvalues and Jacobian eigenvalues of the hop map."""
     guesses = ([guess] if guess is not None else []) + list(GUESSES)
     x = _fixed_point_any(pl, Ks, Kf, cf, cs, vert, sigma_s, guesses)
-    P, hop = G.operating_matrices(pl, x, Ks, Kf, cf, cs, vert, sigma_s)
+    P, hop = hopper_gaits.operating_matrices(pl, x, Ks, Kf, cf, cs, vert, sigma_s)
     Acl, Bf_cl, Bs_cl = P.closed_loop(Ks, Kf)
     h = 1e-6
-    J = np.column_stack([(G.hop_map(pl, x + e, Ks, Kf, cf, cs, vert, sigma_s)
-                          - G.hop_map(pl, x - e, Ks, Kf, cf, cs, vert, sigma_s)) / (2 * h) for e in np.eye(4) * h])
+    J = np.column_stack([(hopper_gaits.hop_map(pl, x + e, Ks, Kf, cf, cs, vert, sigma_s)
+                          - hopper_gaits.hop_map(pl, x - e, Ks, Kf, cf, cs, vert, sigma_s)) / (2 * h) for e in np.eye(4) * h])
     return dict(x=x, dy=hop["xf"][4], hop=hop, P=P, Abar_fix=Acl,
                 eig_Abar=np.linalg.eigvals(Acl[:4, :4]), eig_jac=np.linalg.eigvals(J), jac=J)
 
@@ -74,8 +74,8 @@ def gain_by_rule(pl, Ks, cf_or_u0, cs, vert, rule: str, sigma_s=1.0, K0=None, it
         cf = cf_for_offset(K, cf_or_u0) if fixed_offset else cf_or_u0
         lin = linear_analysis(pl, Ks, K, cf, cs, vert, sigma_s, guess=x)
         x = lin["x"]
-        F, Gm = G.reduced_system(lin["P"], Ks)
-        K_new = G.place_gain(F, Gm, [0, 0, 0, 0]) if rule == "deadbeat" else G.lqr_gain(F, Gm)
+        F, Gm = hopper_gaits.reduced_system(lin["P"], Ks)
+        K_new = hopper_gaits.place_gain(F, Gm, [0, 0, 0, 0]) if rule == "deadbeat" else hopper_gaits.lqr_gain(F, Gm)
         if np.max(np.abs(K_new - K)) < 1e-10:
             K = K_new
             break
@@ -99,10 +99,10 @@ def inverse_problem(pl, Ks, Kf, cs, x_table, sigma_s=1.0):
     point is a fixed point of the maps with the published gains: least squares on the
     hop-map residual at the published state."""
     x_table = np.asarray(x_table, float)
-    vert = G.Vertical(dy=x_table[4])
+    vert = hopper_gaits.Vertical(dy=x_table[4])
 
     def res(u):
-        return G.hop_map(pl, x_table[:4], Ks, Kf, cf_for_offset(Kf, u[0]), cs, vert, sigma_s) - x_table[:4]
+        return hopper_gaits.hop_map(pl, x_table[:4], Ks, Kf, cf_for_offset(Kf, u[0]), cs, vert, sigma_s) - x_table[:4]
 
     fit = least_squares(res, [-0.1], xtol=1e-14, ftol=1e-14)
     u0 = float(fit.x[0])
@@ -185,7 +185,7 @@ XF = ["th1_lo", "dth1_lo", "th2_lo", "dx_lo", "dy_lo"]
 def published_fixed_points(claims_path) -> dict:
     """Table 2's fixed points from the claims file: the targets of the inverse problem only."""
     values = {c["id"]: c["value"] for c in yaml.safe_load(Path(claims_path).read_text())["claims"]}
-    return {g: [values[f"hopper.table2.{g}.{k}"] for k in XF] for g in G.GAITS}
+    return {g: [values[f"hopper.table2.{g}.{k}"] for k in XF] for g in hopper_gaits.GAITS}
 
 
 def table2(cfg, claims_path) -> dict:
@@ -193,13 +193,13 @@ def table2(cfg, claims_path) -> dict:
     dd0 = float(cfg["plant"]["dd0"]["value"])
     published_x = published_fixed_points(claims_path)
     out = {}
-    for gait in G.GAITS:
+    for gait in hopper_gaits.GAITS:
         Ks, Kf, cf, cs = published_gait(cfg, gait)
-        vert = G.Vertical(dd0=dd0)
+        vert = hopper_gaits.Vertical(dd0=dd0)
         pub = linear_analysis(pl, Ks, Kf, cf, cs, vert)
         K_db, lin_db = gain_by_rule(pl, Ks, cf, cs, vert, "deadbeat")
         inv = inverse_problem(pl, Ks, Kf, cs, published_x[gait])
-        vfit = G.Vertical(dy=inv["dy"])
+        vfit = hopper_gaits.Vertical(dy=inv["dy"])
         K_db_fit, lin_db_fit = gain_by_rule(pl, Ks, inv["u0"], cs, vfit, "deadbeat", fixed_offset=True)
         K_lqr_fit, _ = gain_by_rule(pl, Ks, inv["u0"], cs, vfit, "lqr", fixed_offset=True)
         lin_fit = inv["lin"]
@@ -313,8 +313,8 @@ def basin_report(cfg, t2: dict, runs: dict) -> dict:
 
     ``t2``: table2.json; ``runs``: gait -> its saved gait run (fig<N>_<gait>.json).
     """
-    from . import basin as B
-    per = {g: B.measure_gait(cfg, g, t2[g], runs[g]) for g in G.GAITS}
-    summ = B.summarize(per, float(cfg["basin"]["narrow"]), {g: t2[g]["inverse"]["rho_Abar"] for g in G.GAITS})
-    return dict(scale_coords=dict(linear=B.LINEAR_COORDS, full=B.FULL_COORDS), settings=cfg["basin"],
+    from . import basin as hopper_basin
+    per = {g: hopper_basin.measure_gait(cfg, g, t2[g], runs[g]) for g in hopper_gaits.GAITS}
+    summ = hopper_basin.summarize(per, float(cfg["basin"]["narrow"]), {g: t2[g]["inverse"]["rho_Abar"] for g in hopper_gaits.GAITS})
+    return dict(scale_coords=dict(linear=hopper_basin.LINEAR_COORDS, full=hopper_basin.FULL_COORDS), settings=cfg["basin"],
                 gaits=per, summary=summ)

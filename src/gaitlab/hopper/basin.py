@@ -32,8 +32,8 @@ from scipy.linalg import solve_discrete_lyapunov
 
 from ..core import fd
 from ..core.status import DESCRIPTION, Status
-from . import gaits as G
-from . import model as H
+from . import gaits as hopper_gaits
+from . import model as hopper_model
 from .maps import Plant
 from .model import FALL_ANGLE
 
@@ -178,7 +178,7 @@ def linear_map(pl, Ks, Kf, cf, cs, vertical, sigma_s=1.0) -> PointMap:
     """One hop of the paper's recursive map, with the same fall rule as the full model."""
     def step(x):
         try:
-            nxt = G.hop_map(pl, x, Ks, Kf, cf, cs, vertical, sigma_s)
+            nxt = hopper_gaits.hop_map(pl, x, Ks, Kf, cf, cs, vertical, sigma_s)
         except ValueError:
             return Status.STANCE_INVALID, x
         if not np.all(np.isfinite(nxt)):
@@ -205,7 +205,7 @@ class FullReturnMap:
             x0, d0 = self.fh.start_at_liftoff(z)
         except (ValueError, RuntimeError, FloatingPointError) as exc:
             return (Status.INVALID_START, str(exc))
-        return (x0, d0, H.FLIGHT_UP, 0.0, np.asarray(z, float))
+        return (x0, d0, hopper_model.FLIGHT_UP, 0.0, np.asarray(z, float))
 
     def step(self, s):
         if isinstance(s[0], str):  # start() failed
@@ -270,14 +270,14 @@ def ray_name(ray: dict) -> str:
 def measure_gait(cfg, gait: str, t2_gait: dict, run: dict, engine: str = "python") -> dict:
     """Both sweeps for one gait: t2_gait is its entry of table2.json, run its gait json;
     ``engine`` ("python" or "c") runs the full model's hops."""
-    from . import analysis as an
+    from . import analysis as hopper_analysis
     from .poincare import FullHopper
     opts = cfg["basin"]
-    pl = an.plant(cfg)
+    pl = hopper_analysis.plant(cfg)
     scale = section_scales(pl, float(cfg["plant"]["dd0"]["value"]))
-    Ks, Kf, _, cs = an.published_gait(cfg, gait)
+    Ks, Kf, _, cs = hopper_analysis.published_gait(cfg, gait)
     inv = t2_gait["inverse"]
-    lin = linear_map(pl, Ks, Kf, np.array(inv["c_f"]), cs, G.Vertical(dy=inv["dy"]))
+    lin = linear_map(pl, Ks, Kf, np.array(inv["c_f"]), cs, hopper_gaits.Vertical(dy=inv["dy"]))
     x_star = np.array(inv["x"])
     lin_res = sweep(lin, x_star, jacobian(lin, x_star), scale, LINEAR_COORDS, opts)
     fh = FullHopper(run["params"], engine=engine)

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.io import markdown_table
-from . import basin as B
+from . import basin as hopper_basin
 from .analysis import XF
 
 
@@ -12,7 +12,7 @@ def _narrow_claim(basin) -> dict:
     s = basin["summary"]
     per = "; ".join(
         f"{g} {v['full_radius']:.3f}" + (f" along {v['full_narrowest']} (at {v['full_r_out']:.3f}: "
-                                         f"{B.describe(v['full_bound_status'])})" if v["full_narrowest"] else f" ({v['full_note']})")
+                                         f"{hopper_basin.describe(v['full_bound_status'])})" if v["full_narrowest"] else f" ({v['full_note']})")
         for g, v in s["gaits"].items())
     lin = ", ".join(f"{g} {v['linear_radius']:.3f}" for g, v in s["gaits"].items())
     return dict(value=s["narrow_all"],

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import dynamics as D
+from . import dynamics as hopper_dynamics
 
 # discrete variables of the controller
 t_ph, th2_D, th2_amp, T_ph = sp.symbols("t_phase th2_start th2_delta T_phase", real=True)
@@ -48,34 +48,34 @@ def th2_reference(t):
 def joint_acceleration(t):
     """Commanded th2dd: feed-forward of (7) plus PD on the tracking error."""
     ref, dref, ddref = th2_reference(t)
-    return ddref + kd * (dref - D.dth2) + kp * (ref - D.th2)
+    return ddref + kd * (dref - hopper_dynamics.dth2) + kp * (ref - hopper_dynamics.th2)
 
 
 def stance_duration(dd_td):
     """t_s of the approximate radial motion (9): d = -A sin(w t - phi) + B with
     B = l0 - M g / K, d(0) = l0, d'(0) = dd_td; t_s = (pi + 2 phi) / w."""
-    w = sp.sqrt(D.K / D.M)
-    phi = sp.atan2(D.M * D.g / D.K, -dd_td / w)
+    w = sp.sqrt(hopper_dynamics.K / hopper_dynamics.M)
+    phi = sp.atan2(hopper_dynamics.M * hopper_dynamics.g / hopper_dynamics.K, -dd_td / w)
     return (sp.pi + 2 * phi) / w
 
 
 def design_energy():
     """E_ref: the energy (8) of a vertical hop touching down with radial speed dd0."""
-    return D.M * D.g * D.r_c0 + D.M * dd0**2 / 2
+    return hopper_dynamics.M * hopper_dynamics.g * hopper_dynamics.r_c0 + hopper_dynamics.M * dd0**2 / 2
 
 
 def stance_energy():
-    return D.stance().energy
+    return hopper_dynamics.stance().energy
 
 
 def flight_energy():
-    return D.flight().energy
+    return hopper_dynamics.flight().energy
 
 
 def bottom_thrust():
     """The thrust at maximum compression: the constant force over the remaining stroke that restores
     E_ref at lift-off (E includes the spring, so the spring's remaining work is in it)."""
-    return (design_energy() - stance_energy()) / (D.l0 - D.d)
+    return (design_energy() - stance_energy()) / (hopper_dynamics.l0 - hopper_dynamics.d)
 
 
 #: m: the remaining stroke l0 - d is floored here in the thrust rate (a guard, not physics): it keeps
@@ -106,7 +106,7 @@ def correction_rate(joint_power):
     the stroke closes; and it is a state of its own, zero at the bottom, so that
     it carries only its own integration error (f_b, like any (E_ref - E)/(l0 - d),
     magnifies the error of E by 1/(l0 - d))."""
-    u = D.l0 - D.d
+    u = hopper_dynamics.l0 - hopper_dynamics.d
     # u itself, or STROKE_FLOOR within STROKE_FLOOR of lift-off; written as u + correction so that the
     # branches hold no division (numpy evaluates every branch of a Piecewise)
     stroke = u + sp.Piecewise((0, sp.Abs(u) >= STROKE_FLOOR), (STROKE_FLOOR - u, True))

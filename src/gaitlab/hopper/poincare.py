@@ -15,7 +15,7 @@ from ..core import solve
 from ..core.engine import engine as get_engine
 from ..core.section import ReturnMap, Section
 from ..core.simulate import Simulator
-from . import model as H
+from . import model as hopper_model
 
 SECTION_Z = ["th1", "dth1", "th2", "dd"]
 
@@ -24,7 +24,7 @@ class FullHopper:
     """The closed-loop model at one parameter set, with its lift-off return map."""
 
     def __init__(self, params: dict | None = None, engine: str = "python"):
-        self.model = H.build_model()
+        self.model = hopper_model.build_model()
         self.sim = _simulator()  # the Python reference: its lambdified resets embed the section
         self.params = dict(params or {})
         self.p = np.array(self.model.parameter_vector(self.params))
@@ -37,7 +37,7 @@ class FullHopper:
         """Lift-off: z embedded by the model's own lift-off reset, read from the next lift-off's x_minus."""
         def embed(z, _p):
             x0, d0 = self.start_at_liftoff(z)
-            return x0, d0, H.FLIGHT_UP
+            return x0, d0, hopper_model.FLIGHT_UP
 
         def read(ev, _p):
             return np.array([ev.x_minus[self.names.index(k)] for k in SECTION_Z])
@@ -51,7 +51,7 @@ class FullHopper:
     def stance_state(self, z) -> np.ndarray:
         th1, dth1, th2, dd = z
         x = np.zeros(len(self.names))
-        vals = dict(th1=th1, dth1=dth1, th2=th2, dd=dd, d=self.p[self.model.p.index(H.D.l0)])
+        vals = dict(th1=th1, dth1=dth1, th2=th2, dd=dd, d=self.p[self.model.p.index(hopper_model.D.l0)])
         for k, v in vals.items():
             x[self.names.index(k)] = v
         return x
@@ -76,7 +76,7 @@ class FullHopper:
         xf[self.names.index("dy")] = np.cos(th1) * dd
         _, d = num.reset(self.model.event_index("touchdown"), 0.0, xf, d, p)
         d[self.dnames.index("th2_delta")] = delta_s
-        tr = self.sim.simulate(xs, p, d0=d, mode0=H.COMPRESSION, max_events=2, max_interval=2.0)
+        tr = self.sim.simulate(xs, p, d0=d, mode0=hopper_model.COMPRESSION, max_events=2, max_interval=2.0)
         lo = [e for e in tr.events if e.name == "liftoff"]
         if not lo:
             raise RuntimeError(f"no lift-off from x_s^- = {list(xs_minus)}: {tr.status} {tr.message}")
@@ -87,16 +87,16 @@ class FullHopper:
         """Full flight from just after lift-off, x_f^- = [th1, th1d, th2, xd, yd] (toe on
         the ground), with the swing Delta_theta_2f imposed, to x_f^+ before touch-down."""
         th1, dth1, th2, dx, dy = xf_minus
-        rc = float(H.D.r_c0.subs(dict(zip(self.model.p, self.p))))
+        rc = float(hopper_model.D.r_c0.subs(dict(zip(self.model.p, self.p))))
         x = np.zeros(len(self.names))
         for k, v in dict(y=rc * np.cos(th1), th1=th1, th2=th2, dth1=dth1, dx=dx, dy=dy,
-                         d=self.p[self.model.p.index(H.D.l0)]).items():
+                         d=self.p[self.model.p.index(hopper_model.D.l0)]).items():
             x[self.names.index(k)] = v
         d = np.array([v.start for v in self.model.discretes])
         i = self.dnames.index
         d[i("th2_start")], d[i("th2_delta")] = th2, delta_f
-        d[i("T_phase")] = self.p[self.model.p.index(H.C.sigma_f)] * 2 * dy / self.p[self.model.p.index(H.D.g)]
-        tr = self.sim.simulate(x, self.p, d0=d, mode0=H.FLIGHT_UP, max_events=2, max_interval=2.0)
+        d[i("T_phase")] = self.p[self.model.p.index(hopper_model.C.sigma_f)] * 2 * dy / self.p[self.model.p.index(hopper_model.D.g)]
+        tr = self.sim.simulate(x, self.p, d0=d, mode0=hopper_model.FLIGHT_UP, max_events=2, max_interval=2.0)
         td = [e for e in tr.events if e.name == "touchdown"]
         if not td:
             raise RuntimeError(f"no touch-down from x_f^- = {list(xf_minus)}: {tr.status} {tr.message}")
@@ -109,7 +109,7 @@ class FullHopper:
         x0, d0 = self.start_at_liftoff(z)
         kw = dict(tol) if dt_out is None else dict(tol, dt_out=dt_out)
         eng = self.engine if dt_out is None else self.sim
-        return eng.simulate(x0, self.p, d0=d0, mode0=H.FLIGHT_UP, max_events=4 * hops, max_interval=2.0, **kw)
+        return eng.simulate(x0, self.p, d0=d0, mode0=hopper_model.FLIGHT_UP, max_events=4 * hops, max_interval=2.0, **kw)
 
     def section_points(self, traj) -> np.ndarray:
         """z at every lift-off of a trajectory."""
@@ -141,5 +141,5 @@ _SIM = None
 def _simulator() -> Simulator:
     global _SIM
     if _SIM is None:
-        _SIM = Simulator(H.build_model())
+        _SIM = Simulator(hopper_model.build_model())
     return _SIM

@@ -13,12 +13,12 @@ from pathlib import Path
 from ..core import claims as core_claims
 from ..core.cli import Verb, main
 from ..core.io import read_json, write_json, write_text
-from . import analysis
+from . import analysis as rod_analysis
 from . import claims as rod_claims
 
 #: saved result -> the analysis that computes it (extra outputs: the --md table, the --run trajectory)
-DATA = {"fig2": analysis.fig2_data, "fig4": analysis.fig4_data, "fig6": analysis.fig6_data,
-        "fig7": analysis.fig7_data, "fig8": analysis.fig8_data, "fig9": analysis.fig9_data}
+DATA = {"fig2": rod_analysis.fig2_data, "fig4": rod_analysis.fig4_data, "fig6": rod_analysis.fig6_data,
+        "fig7": rod_analysis.fig7_data, "fig8": rod_analysis.fig8_data, "fig9": rod_analysis.fig9_data}
 #: the second output of an analysis that has one: fig4's table, fig6's trajectory
 EXTRA_OUTPUT = {"fig4": "md", "fig6": "run"}
 #: the results the claims are judged from
@@ -26,7 +26,7 @@ CLAIM_RESULTS = ("fixed_point", "fig4", "fig6", "fig7", "fig8", "fig9")
 
 
 def _fixed_point(args, cfg):
-    res, text = analysis.fixed_point_report(cfg)
+    res, text = rod_analysis.fixed_point_report(cfg)
     write_json(args.json, res)
     write_text(args.md, text)
 
@@ -50,12 +50,12 @@ def _known(args, names):
 
 
 def _figure(args, cfg):
-    from . import figures
-    _known(args, figures.FIGURES)
+    from . import figures as rod_figures
+    _known(args, rod_figures.FIGURES)
     data = {Path(p).stem: read_json(p) for p in args.data}
     overlay = (core_claims.claim(core_claims.load(args.claims), "rod.experiment_point")
                if args.claims and args.name == "fig7" else None)
-    figures.draw(args.name, cfg, data, [args.png, args.svg], overlay)
+    rod_figures.draw(args.name, cfg, data, [args.png, args.svg], overlay)
 
 
 def _claims(args, cfg):
@@ -64,7 +64,7 @@ def _claims(args, cfg):
         print(f"python -m gaitlab.rod claims: --data must be results/rod/<name>.json for each of "
               f"{', '.join(CLAIM_RESULTS)}, got {', '.join(args.data)}", file=sys.stderr)
         raise SystemExit(2)
-    write_json(args.json, rod_claims.claims_values(core_claims.load(args.claims), analysis.bar_params(cfg, "running_bar"),
+    write_json(args.json, rod_claims.claims_values(core_claims.load(args.claims), rod_analysis.bar_params(cfg, "running_bar"),
                                                    *(read_json(saved[k]) for k in CLAIM_RESULTS)))
 
 

@@ -10,8 +10,8 @@ import numpy as np
 from ..core.config import value
 from ..core.io import markdown_table
 from ..core.simulate import Simulator
-from . import fixed_point as fp
-from . import model as rm
+from . import fixed_point
+from . import model as rod_model
 from .returnmap import SimulatedMap, symbolic_jacobian
 from .simplified import partials_at_fixed_point
 
@@ -26,7 +26,7 @@ def bar_params(cfg: dict, bar: str, gamma_deg: float | None = None) -> dict[str,
 
 @lru_cache(maxsize=4)
 def _simulator(only: str | None = None) -> Simulator:
-    model = rm.build_model(start=[0.0] * 6)
+    model = rod_model.build_model(start=[0.0] * 6)
     if only is not None:
         model = dataclasses.replace(model, events=[ev for ev in model.events if ev.name == only])
     return Simulator(model)
@@ -94,22 +94,22 @@ def hmax_argmax(params, thetas, vx, vy, w) -> float:
 
 def fixed_point_analysis(params) -> dict:
     """Closed form vs Newton on the simulated map; J_f by finite differences and symbolically."""
-    cf = fp.derive()
-    xf = np.array(fp.fixed_point(params))
+    cf = fixed_point.derive()
+    xf = np.array(fixed_point.fixed_point(params))
     smap = SimulatedMap(params)
     step = smap.step(xf)
     x_newton, iters = smap.newton(xf)
     J_fd = smap.jacobian_fd(x_newton)
     J_sym = symbolic_jacobian(x_newton, smap.step(x_newton).flight_time, params)
     lam = np.linalg.eigvals(J_fd)
-    a_f = fp.evaluate(partials_at_fixed_point()["a_f"], params)  # d(38)/d(theta_{k+1}) at the fixed point
+    a_f = fixed_point.evaluate(partials_at_fixed_point()["a_f"], params)  # d(38)/d(theta_{k+1}) at the fixed point
     A, B = J_fd[0, 0], J_fd[0, 1]
     J2 = np.array([[A, B], [a_f * A, a_f * B + 1]])  # (29)
     return {
         "closed_form": xf, "newton": x_newton, "newton_iterations": iters,
         "closed_form_residual": step.x_next - xf, "flight_time": step.flight_time,
-        "flight_time_closed_form": fp.evaluate(cf.flight_time, params),
-        "mean_speed": fp.evaluate(cf.mean_speed, params),
+        "flight_time_closed_form": fixed_point.evaluate(cf.flight_time, params),
+        "mean_speed": fixed_point.evaluate(cf.mean_speed, params),
         "mean_speed_simulated": simulated_mean_speed(params, xf),
         "J_fd": J_fd, "J_sym": J_sym, "eigenvalues": lam, "max_abs_eig": float(np.max(np.abs(lam))),
         "a_f": a_f, "J2": J2, "eigenvalues_2x2": np.linalg.eigvals(J2),
@@ -121,7 +121,7 @@ def simulated_mean_speed(params, xf) -> float:
     """Along-slope distance between successive contact points over the flight time."""
     sim = _simulator()
     p = sim.model.parameter_vector(params)
-    ev = sim.simulate(fp.full_state(*xf, params), p, max_events=1, max_interval=10.0).events[0]
+    ev = sim.simulate(fixed_point.full_state(*xf, params), p, max_events=1, max_interval=10.0).events[0]
     half, phi = params["L"] / 2, ev.x_minus[2] + params["gamma"]
     end_x = ev.x_minus[0] + (half if ev.name == "impact_B" else -half) * math.sin(phi)
     return end_x / math.cos(params["gamma"]) / ev.t
@@ -137,7 +137,7 @@ def eigen_sweep(params, gammas_deg) -> dict:
     out = {"gamma_deg": np.asarray(gammas_deg), "max_abs_eig": [], "min_abs_eig": [], "max_abs_eig_sym": []}
     for gd in gammas_deg:
         par = dict(params, gamma=math.radians(gd))
-        xf = np.array(fp.fixed_point(par))
+        xf = np.array(fixed_point.fixed_point(par))
         smap = SimulatedMap(par)
         J = smap.jacobian_fd(xf)
         lam = np.abs(np.linalg.eigvals(J))
@@ -150,8 +150,8 @@ def eigen_sweep(params, gammas_deg) -> dict:
 
 def speed_curve(params, gammas_deg) -> np.ndarray:
     """Fig. 7: mean speed (22) of the fixed point, m/s, along the slope angle."""
-    cf = fp.derive()
-    return np.array([fp.evaluate(cf.mean_speed, dict(params, gamma=math.radians(gd))) for gd in gammas_deg])
+    cf = fixed_point.derive()
+    return np.array([fixed_point.evaluate(cf.mean_speed, dict(params, gamma=math.radians(gd))) for gd in gammas_deg])
 
 
 def passive_run(params, perturbation, max_steps, upright_limit_deg, dt=0.002):
@@ -160,11 +160,11 @@ def passive_run(params, perturbation, max_steps, upright_limit_deg, dt=0.002):
     Returns the trajectory and the number of steps whose posture at collision
     stays within ``upright_limit_deg`` of vertical.
     """
-    xf = np.array(fp.fixed_point(params))
+    xf = np.array(fixed_point.fixed_point(params))
     xf[0] += perturbation
     sim = _simulator()
     p = sim.model.parameter_vector(params)
-    tr = sim.simulate(fp.full_state(*xf, params), p, max_events=max_steps, max_interval=5.0, dt_out=dt)
+    tr = sim.simulate(fixed_point.full_state(*xf, params), p, max_events=max_steps, max_interval=5.0, dt_out=dt)
     postures = []
     for ev in tr.events:
         if ev.name == "fall":

@@ -5,20 +5,20 @@ import numpy as np
 import sympy as sp
 
 from ..core.claims import formulas_equal, printed_formula
-from . import fixed_point as fp
-from . import model as rm
+from . import fixed_point
+from . import model as rod_model
 from .simplified import partials_at_fixed_point
 
-SYMBOLS = {"M": rm.M, "I": rm.I, "l": rm.l, "L": rm.L, "e": rm.e, "gamma": rm.gamma, "g": rm.g, "pi": sp.pi}
+SYMBOLS = {"M": rod_model.M, "I": rod_model.I, "l": rod_model.l, "L": rod_model.L, "e": rod_model.e, "gamma": rod_model.gamma, "g": rod_model.g, "pi": sp.pi}
 
 
 #: where the printed formulas are compared with the derivation (physical ranges)
-SAMPLE_RANGES = {rm.M: (0.1, 5.0), rm.I: (0.001, 1.0), rm.L: (0.1, 3.0), rm.e: (0.01, 0.99),
-                 rm.gamma: (0.05, 1.4), rm.g: (1.0, 20.0)}
+SAMPLE_RANGES = {rod_model.M: (0.1, 5.0), rod_model.I: (0.001, 1.0), rod_model.L: (0.1, 3.0), rod_model.e: (0.01, 0.99),
+                 rod_model.gamma: (0.05, 1.4), rod_model.g: (1.0, 20.0)}
 
 
 def _derived(claim_id: str) -> sp.Expr:
-    cf = fp.derive()
+    cf = fixed_point.derive()
     a_f = partials_at_fixed_point()["a_f"]  # d(38)/d(theta_{k+1}) at the fixed point
     return {"rod.eq19_theta_f": cf.theta, "rod.eq20_dtheta_f": cf.dtheta, "rod.eq21_Ldot_f": cf.Ldot,
             "rod.eq22_mean_speed": cf.mean_speed, "rod.a_f": a_f}[claim_id]
@@ -27,7 +27,7 @@ def _derived(claim_id: str) -> sp.Expr:
 def _formula(c, params, ours, how):
     printed = printed_formula(c["printed"], SYMBOLS)
     match = formulas_equal(printed, _derived(c["id"]), SAMPLE_RANGES)
-    paper_value = fp.evaluate(printed, params)
+    paper_value = fixed_point.evaluate(printed, params)
     return {"value": float(ours), "paper_value": paper_value, "symbolic_match": bool(match),
             "how": f"{how}; printed formula {'equals' if match else 'DIFFERS FROM'} the sympy derivation"}
 

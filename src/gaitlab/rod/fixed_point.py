@@ -10,7 +10,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from . import model as rm
+from . import model as rod_model
 from .model import e, g, gamma, l
 
 # the state just after collision k, in the contact frame of the paper
@@ -35,7 +35,7 @@ class ClosedForm:
 
 def post_collision_velocity(theta_c, dtheta_c, Ldot_c) -> sp.Matrix:
     """Centre-of-mass velocity after a collision, from the paper's state [theta, dtheta, Ldot]."""
-    return Ldot_c * rm.axis(theta_c) + l * dtheta_c * rm.across(theta_c)
+    return Ldot_c * rod_model.axis(theta_c) + l * dtheta_c * rod_model.across(theta_c)
 
 
 @lru_cache(maxsize=1)
@@ -44,9 +44,9 @@ def derive() -> ClosedForm:
     phi = sp.Symbol("phi", real=True)  # theta + gamma at the collision
     vx_m, vy_m, w_m = sp.symbols("vx_m vy_m w_m", real=True)
     # (13): horizontal and angular velocity unchanged by the collision of end A
-    imp = rm.impact_map(-1)
-    sub = {rm.theta: phi - gamma, rm.dx: vx_m, rm.dy: vy_m, rm.dtheta: w_m}
-    dx_plus, dtheta_plus = imp[rm.dx].subs(sub), imp[rm.dtheta].subs(sub)
+    imp = rod_model.impact_map(-1)
+    sub = {rod_model.theta: phi - gamma, rod_model.dx: vx_m, rod_model.dy: vy_m, rod_model.dtheta: w_m}
+    dx_plus, dtheta_plus = imp[rod_model.dx].subs(sub), imp[rod_model.dtheta].subs(sub)
     cond_w = sp.solve(sp.Eq(dtheta_plus, w_m), vx_m)  # gives vx- in terms of vy-, phi
     steps["(13) dtheta+ = dtheta-  =>  dx-"] = cond_w
     cond_x = sp.simplify((dx_plus - vx_m).subs(vx_m, cond_w[0]))
@@ -84,8 +84,8 @@ def derive() -> ClosedForm:
 
 def evaluate(expr: sp.Expr, params: dict[str, float]) -> float:
     """Evaluate a closed-form expression at numeric parameters (names of the model)."""
-    subs = {rm.M: params["M"], rm.I: params["I"], rm.L: params["L"], rm.e: params["e"],
-            rm.gamma: params["gamma"], rm.g: params["g"]}
+    subs = {rod_model.M: params["M"], rod_model.I: params["I"], rod_model.L: params["L"], rod_model.e: params["e"],
+            rod_model.gamma: params["gamma"], rod_model.g: params["g"]}
     return float(sp.N(expr.subs(subs), 17))
 
 
@@ -105,7 +105,7 @@ def full_state(theta_c: float, dtheta_c: float, Ldot_c: float, params: dict[str,
 
     gam, half = params["gamma"], params["L"] / 2
     phi = theta_c + gam
-    clearance = float(rm.CONTACT_CLEARANCE)
+    clearance = float(rod_model.CONTACT_CLEARANCE)
     cx = half * math.sin(phi) + clearance * math.sin(gam)
     cy = half * math.cos(phi) + clearance * math.cos(gam)
     vx = Ldot_c * math.sin(phi) + half * dtheta_c * math.cos(phi)

@@ -19,7 +19,7 @@ import sympy as sp
 from ..core import solve
 from ..core.engine import engine
 from ..core.section import ReturnMap, Section
-from . import model as rm
+from . import model as rod_model
 from .fixed_point import Ldot_p, dtheta_p, full_state, post_collision_velocity, tau, theta_p
 from .model import gamma, l
 
@@ -33,7 +33,7 @@ class StepResult:
 
 
 #: one model for every map (its lambdified functions are the expensive part)
-_model = lru_cache(maxsize=1)(rm.build_model)
+_model = lru_cache(maxsize=1)(rod_model.build_model)
 
 
 def section(params: dict[str, float]) -> Section:
@@ -97,16 +97,16 @@ def symbolic_map():
     zero defines T.
     """
     v = post_collision_velocity(theta_p, dtheta_p, Ldot_p)
-    centre0 = l * rm.axis(theta_p)  # contact end at the origin
+    centre0 = l * rod_model.axis(theta_p)  # contact end at the origin
     x_t = centre0[0] + v[0] * tau
-    y_t = centre0[1] + v[1] * tau - rm.g * tau**2 / 2
+    y_t = centre0[1] + v[1] * tau - rod_model.g * tau**2 / 2
     th_t = theta_p + dtheta_p * tau
-    pre = {rm.x: x_t, rm.y: y_t, rm.theta: th_t, rm.dx: v[0], rm.dy: v[1] - rm.g * tau, rm.dtheta: dtheta_p}
-    h = rm.height(rm.end_position(+1)).subs(pre)
-    post = rm.impact_map(+1)
-    vx_n, vy_n, w_n = (post[s].subs(pre) for s in (rm.dx, rm.dy, rm.dtheta))
+    pre = {rod_model.x: x_t, rod_model.y: y_t, rod_model.theta: th_t, rod_model.dx: v[0], rod_model.dy: v[1] - rod_model.g * tau, rod_model.dtheta: dtheta_p}
+    h = rod_model.height(rod_model.end_position(+1)).subs(pre)
+    post = rod_model.impact_map(+1)
+    vx_n, vy_n, w_n = (post[s].subs(pre) for s in (rod_model.dx, rod_model.dy, rod_model.dtheta))
     theta_next = th_t - sp.pi  # paper's angle: axis from end B to the centre
-    Ldot_next = rm.axial_velocity(theta_next, vx_n, vy_n)
+    Ldot_next = rod_model.axial_velocity(theta_next, vx_n, vy_n)
     F = sp.Matrix([theta_next, w_n, Ldot_next])
     return F, h
 
@@ -117,7 +117,7 @@ def _jacobian_functions():
     X = sp.Matrix([theta_p, dtheta_p, Ldot_p])
     # dF/dx = F_x + F_T dT/dx,   dT/dx = -h_x / h_T   (implicit function theorem)
     J = F.jacobian(X) - F.diff(tau) * (h.diff(tau) ** -1) * sp.Matrix([h]).jacobian(X)
-    args = (theta_p, dtheta_p, Ldot_p, tau, rm.M, rm.I, rm.L, rm.e, gamma, rm.g)
+    args = (theta_p, dtheta_p, Ldot_p, tau, rod_model.M, rod_model.I, rod_model.L, rod_model.e, gamma, rod_model.g)
     return (sp.lambdify(args, J, "numpy", cse=True), sp.lambdify(args, h, "numpy", cse=True),
             sp.lambdify(args, F, "numpy", cse=True))
 

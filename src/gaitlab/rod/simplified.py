@@ -6,7 +6,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from . import model as rm
+from . import model as rod_model
 from .fixed_point import derive
 from .model import I, M, g, gamma, l
 
@@ -52,8 +52,8 @@ def stability_region_conditions():
 
 def printed_velocity_error() -> sp.Matrix:
     """Exact post-collision velocity (impact map) minus (34)-(35), at an end-A collision."""
-    imp = rm.impact_map(-1)
-    exact = sp.Matrix([imp[rm.dx], imp[rm.dy]])
-    w_plus = imp[rm.dtheta]
-    printed = sp.Matrix([l * w_plus * sp.cos(rm.theta + gamma), -l * w_plus * sp.sin(rm.theta + gamma)])
+    imp = rod_model.impact_map(-1)
+    exact = sp.Matrix([imp[rod_model.dx], imp[rod_model.dy]])
+    w_plus = imp[rod_model.dtheta]
+    printed = sp.Matrix([l * w_plus * sp.cos(rod_model.theta + gamma), -l * w_plus * sp.sin(rod_model.theta + gamma)])
     return sp.simplify(exact - printed)

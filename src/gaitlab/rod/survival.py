@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core.config import load
-from . import fixed_point as fp
+from . import fixed_point
 from .model import build_model
 
 
@@ -35,11 +35,11 @@ def running_bar(rod_config: str | Path) -> dict[str, float]:
 def survived(params: dict, offset, n_collisions: int, upright_limit_deg: float) -> int:
     """Collisions survived from the fixed point plus ``offset`` = (d theta+, d dtheta+)."""
     cm, m = _engine()
-    xf = np.array(fp.fixed_point(params), float)
+    xf = np.array(fixed_point.fixed_point(params), float)
     xf[0] += offset[0]
     xf[1] += offset[1]
     p = m.parameter_vector(params)
-    r = cm.simulate(fp.full_state(*xf, params), p, t_end=5.0 * n_collisions, max_events=n_collisions + 1,
+    r = cm.simulate(fixed_point.full_state(*xf, params), p, t_end=5.0 * n_collisions, max_events=n_collisions + 1,
                     rtol=1e-10, atol=1e-10)
     names = [e.name for e in r.events]
     ce = m.discretes[[d.name for d in m.discretes].index("contact_end")]

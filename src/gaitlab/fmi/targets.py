@@ -1,4 +1,4 @@
-"""Helpers of workflow/rules/fmu.smk (kept out of the Snakefile, as snakemake's linter asks)."""
+"""The FMU file and cross-check artefact paths the rules of workflow/rules/fmu.smk build (kept out of the Snakefile, as snakemake's linter asks)."""
 from __future__ import annotations
 
 from .artefacts import gaitlab_version
