@@ -15,6 +15,8 @@ from ..core import solve
 from ..core.engine import engine as get_engine
 from ..core.section import ReturnMap, Section
 from ..core.simulate import Simulator
+from . import controller
+from . import dynamics as hopper_dynamics
 from . import model as hopper_model
 
 SECTION_Z = ["th1", "dth1", "th2", "dd"]
@@ -51,7 +53,7 @@ class FullHopper:
     def stance_state(self, z) -> np.ndarray:
         th1, dth1, th2, dd = z
         x = np.zeros(len(self.names))
-        vals = dict(th1=th1, dth1=dth1, th2=th2, dd=dd, d=self.p[self.model.p.index(hopper_model.D.l0)])
+        vals = dict(th1=th1, dth1=dth1, th2=th2, dd=dd, d=self.p[self.model.p.index(hopper_dynamics.l0)])
         for k, v in vals.items():
             x[self.names.index(k)] = v
         return x
@@ -87,15 +89,15 @@ class FullHopper:
         """Full flight from just after lift-off, x_f^- = [th1, th1d, th2, xd, yd] (toe on
         the ground), with the swing Delta_theta_2f imposed, to x_f^+ before touch-down."""
         th1, dth1, th2, dx, dy = xf_minus
-        rc = float(hopper_model.D.r_c0.subs(dict(zip(self.model.p, self.p))))
+        rc = float(hopper_dynamics.r_c0.subs(dict(zip(self.model.p, self.p))))
         x = np.zeros(len(self.names))
         for k, v in dict(y=rc * np.cos(th1), th1=th1, th2=th2, dth1=dth1, dx=dx, dy=dy,
-                         d=self.p[self.model.p.index(hopper_model.D.l0)]).items():
+                         d=self.p[self.model.p.index(hopper_dynamics.l0)]).items():
             x[self.names.index(k)] = v
         d = np.array([v.start for v in self.model.discretes])
         i = self.dnames.index
         d[i("th2_start")], d[i("th2_delta")] = th2, delta_f
-        d[i("T_phase")] = self.p[self.model.p.index(hopper_model.C.sigma_f)] * 2 * dy / self.p[self.model.p.index(hopper_model.D.g)]
+        d[i("T_phase")] = self.p[self.model.p.index(controller.sigma_f)] * 2 * dy / self.p[self.model.p.index(hopper_dynamics.g)]
         tr = self.sim.simulate(x, self.p, d0=d, mode0=hopper_model.FLIGHT_UP, max_events=2, max_interval=2.0)
         td = [e for e in tr.events if e.name == "touchdown"]
         if not td:
