@@ -17,6 +17,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 SRC = ROOT / "src"
+#: the package trees: src/ and the extra model's tests/data/extra_model/src, copied beside it by its test
+SRC_ROOTS = [SRC] + sorted(p for p in (ROOT / "tests").rglob("src") if (p / "gaitlab").is_dir())
 TREES = ("src", "tests", "notebooks", "benchmarks", "scripts")
 SHORT_ALLOWED = {"np", "sp", "plt"}
 
@@ -25,17 +27,21 @@ def python_files() -> list[Path]:
     return sorted(f for tree in TREES for f in (ROOT / tree).rglob("*.py"))
 
 
+def source_root(path: Path) -> Path | None:
+    return next((root for root in SRC_ROOTS if path.is_relative_to(root)), None)
+
+
 def package_of(path: Path) -> list[str]:
-    """The dotted package a src/ file's relative imports start from (a package's __init__ is in itself)."""
-    return list(path.relative_to(SRC).with_suffix("").parts[:-1])
+    """The dotted package a package file's relative imports start from (a package's __init__ is in itself)."""
+    return list(path.relative_to(source_root(path)).with_suffix("").parts[:-1])
 
 
 def is_module(dotted: str) -> bool:
     """Whether `dotted` names a module or package (not a function or constant of one)."""
     parts = dotted.split(".")
     if parts[0] == "gaitlab":
-        path = SRC.joinpath(*parts)
-        return path.with_suffix(".py").exists() or (path / "__init__.py").exists()
+        return any(root.joinpath(*parts).with_suffix(".py").exists() or (root.joinpath(*parts) / "__init__.py").exists()
+                   for root in SRC_ROOTS)
     try:
         return importlib.util.find_spec(dotted) is not None
     except (ImportError, ValueError):  # the parent is not a package, or an optional tool is absent
@@ -52,7 +58,7 @@ def imports(path: Path):
                 yield node.lineno, a.name, a.asname, a.asname or a.name
         elif isinstance(node, ast.ImportFrom):
             if node.level:
-                assert path.is_relative_to(SRC), f"{path}:{node.lineno}: a relative import outside src/"
+                assert source_root(path), f"{path}:{node.lineno}: a relative import outside a package tree"
                 package = package_of(path)
                 base = package[:len(package) - (node.level - 1)] + ([node.module] if node.module else [])
                 module = ".".join(base)
@@ -104,11 +110,11 @@ def test_each_alias_names_one_module():
 
 
 def test_gaitlab_module_names_say_which_module():
-    stems = Counter(p.stem for p in SRC.rglob("*.py") if p.stem not in ("__init__", "__main__"))
+    stems = Counter(p.stem for root in SRC_ROOTS for p in root.rglob("*.py") if p.stem not in ("__init__", "__main__"))
     wrong = []
     for module, names in module_bindings().items():
         parts = module.split(".")
-        if parts[0] != "gaitlab" or (SRC.joinpath(*parts) / "__init__.py").exists():
+        if parts[0] != "gaitlab" or any((root.joinpath(*parts) / "__init__.py").exists() for root in SRC_ROOTS):
             continue  # packages (gaitlab.rod) keep their own name
         expected = f"{parts[-2]}_{parts[-1]}" if stems[parts[-1]] > 1 else parts[-1]
         wrong += [f"{module} as {name} (expected {expected}): {where[0]}" for name, where in names.items()
