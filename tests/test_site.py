@@ -120,7 +120,7 @@ def test_every_claim_figure_notebook_erratum_has_a_page(site):
         errata_html = (site / key / "errata.html").read_text()
         for e in data.get("errata", []):
             assert f"<code class=\"docutils literal notranslate\"><span class=\"pre\">{e['id']}</span></code>" in errata_html, e["id"]
-        captions = yaml.safe_load((ROOT / "claims" / "captions.yaml").read_text())[key]
+        captions = yaml.safe_load((ROOT / "claims" / "captions" / f"{key}.yaml").read_text())
         for stem in captions:
             assert (site / key / "figures" / f"{stem}.html").is_file(), stem
         for nb in sorted(NOTEBOOK_HTML.glob(f"{key}*.ipynb")):
@@ -185,9 +185,9 @@ def test_build_is_byte_reproducible_and_atomic(site, tmp_path):
     for d in ("config", "results", "figures", "fmu", "workflow", "src"):
         (broken / d).symlink_to(ROOT / d)
     (broken / "environment.lock").symlink_to(ROOT / "environment.lock")
-    text = (broken / "claims" / "captions.yaml").read_text().replace("inputs: [running_bar, fig9]",
-                                                                     "inputs: [running_bar, fig99]")
-    (broken / "claims" / "captions.yaml").write_text(text)
+    text = (broken / "claims" / "captions" / "rod.yaml").read_text().replace("inputs: [running_bar, fig9]",
+                                                                             "inputs: [running_bar, fig99]")
+    (broken / "claims" / "captions" / "rod.yaml").write_text(text)
     with pytest.raises(KeyError, match="fig99"):
         build(broken, PAPERS, again)
     assert sorted(p.relative_to(again) for p in again.rglob("*") if p.is_file()) == files

@@ -18,7 +18,7 @@ SITE_BROWSER = bool(shutil.which("chromium") or os.path.exists("/usr/bin/chromiu
 rule site:
     input:
         claims=expand("claims/{m}.yaml", m=SITE_PAPERS),
-        captions="claims/captions.yaml",
+        captions=expand("claims/captions/{m}.yaml", m=SITE_PAPERS),
         values=expand("results/{m}/claims_values.json", m=SITE_PAPERS),
         configs=expand("config/{m}.yaml", m=SITE_PAPERS),
         schemas=expand("workflow/schemas/{m}.schema.yaml", m=SITE_PAPERS),
@@ -56,7 +56,7 @@ rule site_screenshot:
 # text, since the report's RST is rendered without MathJax.
 import yaml as _yaml
 
-SITE_CAPTIONS = _yaml.safe_load(open("claims/captions.yaml"))
+SITE_CAPTIONS = {m: _yaml.safe_load(open(f"claims/captions/{m}.yaml")) or {} for m in SITE_PAPERS}
 SITE_TITLES = {m: _yaml.safe_load(open(f"claims/{m}.yaml"))["paper"]["title"] for m in SITE_PAPERS}
 
 

@@ -2,7 +2,9 @@
 
 Every model of :data:`gaitlab.models.REGISTRY` gets an FMU (its ``model.py``
 defines ``fmu_scenario()``); ``"ball"`` is the FMU machinery's own test model
-(:mod:`gaitlab.fmi.examples`), not a paper's.
+(:mod:`gaitlab.fmi.examples`), not a paper's, unless a registered model has that
+name (CONTRIBUTING.md's example, and tests/test_extra_model.py's): a registered
+model wins, so adding one never finds the example's code in its place.
 """
 from __future__ import annotations
 
@@ -20,7 +22,7 @@ def available_models() -> list[str]:
 
 
 def _module(name: str):
-    if name in EXAMPLES:
+    if name in EXAMPLES and name not in REGISTRY:
         return import_module(EXAMPLES[name])
     if name not in REGISTRY:
         raise KeyError(f"unknown model {name!r}; known models: {', '.join([*EXAMPLES, *REGISTRY])}")

@@ -50,13 +50,15 @@ def figures_of(root: Path, key: str, captions: dict) -> list[tuple[str, Path, di
     missing_caption = sorted(set(files) - set(caps))
     missing_file = sorted(set(caps) - set(files))
     if missing_caption or missing_file:
-        raise ValueError(f"claims/captions.yaml [{key}] and {folder} disagree: figures without a caption "
+        raise ValueError(f"claims/captions/{key}.yaml and {folder} disagree: figures without a caption "
                          f"{missing_caption}, captions without a figure {missing_file}")
     return [(stem, files[stem], caps[stem]) for stem in caps]  # the caption file's order: the paper's
 
 
 def gather(root: Path, keys: list[str]) -> list[Inputs]:
-    captions = yaml.safe_load(_need(root / "claims" / "captions.yaml").read_text()) or {}
+    # one captions file per paper (claims/captions/<model>.yaml), so that adding a model edits no shared file
+    captions = {key: yaml.safe_load(_need(root / "claims" / "captions" / f"{key}.yaml").read_text()) or {}
+                for key in keys}
     out = []
     for key in keys:
         paper = load_paper(_need(root / "claims" / f"{key}.yaml"), _need(root / "results" / key / "claims_values.json"),
