@@ -163,3 +163,19 @@ def test_site_accepts_it(repo):
     """The site's inputs for the ball (its claims, values, config, captions, figure, notebook) are complete."""
     run(repo, "-c", "from pathlib import Path; from gaitlab.site.build import gather; "
                     "[i] = gather(Path('.'), ['ball']); assert [s for s, _, _ in i.figures] == ['bounces']")
+
+
+def test_report_and_site_rules_take_it_from_the_registry(repo):
+    """The whole DAG's report and site jobs list the ball (a dry run: not the other models' work)."""
+    shell = snakemake(repo, "-n", "-p", "results/report/report.md", "results/site").stdout
+    assert "--paper ball claims/ball.yaml results/ball/claims_values.json results/ball/config.yaml" in shell
+    assert "--paper ball --out results/site" in shell
+
+
+def test_report_judges_its_claims(repo, tmp_path):
+    md = tmp_path / "report.md"
+    run(repo, "-m", "gaitlab.core.report", "--paper", "ball", "claims/ball.yaml", "results/ball/claims_values.json",
+        "results/ball/config.yaml", "--fmu", "results/fmu/ball_fmpy.json", "results/fmu/ball_libcosim.json",
+        "--md", str(md), "--html", str(tmp_path / "report.html"))
+    rows = [line for line in md.read_text().splitlines() if line.startswith("| ball.")]
+    assert len(rows) == 2 and all(REPRODUCED in row for row in rows), rows
