@@ -14,6 +14,7 @@ from gaitlab.workflow import load_model_configs, notebook_outputs, report_papers
 MODELS = workflow_models()  # the registered models (gaitlab.models.REGISTRY) with a rules file
 TARGETS = {}  # model -> every file its rules make (each model's rules file fills its entry)
 NOTEBOOKS = {}  # notebook name -> the files it reads (filled by the model's rules file)
+REPORT_SECTIONS = {}  # model -> its own summary tables, appended to its section of the report (optional)
 #: top-level config keys that are not models: options of workflow/rules/robustness.smk
 WORKFLOW_OPTIONS = ("robustness_config", "robustness_schema", "robustness_out", "robustness_shards")
 

@@ -105,6 +105,7 @@ NOTEBOOKS["hopper"] = dict(
     code=HOPPER_CODE,
 )
 
+REPORT_SECTIONS["hopper"] = [rules.hopper_claims_values.output.verdicts]
 TARGETS["hopper"] = [
     "results/hopper/config.yaml",
     *rules.hopper_table2.output,

@@ -1,9 +1,4 @@
 # The reproduction report: joins each paper's claims with the values its pipeline computed.
-# a model's own summary tables, appended to its section of the report
-REPORT_SECTIONS = {
-    "biped": expand("results/biped/{t}.md", t=BIPED_TABLES),
-    "hopper": [rules.hopper_claims_values.output.verdicts],
-}
 # (name, claims, computed values, config with the choices): each model with a claims file, and the
 # robustness sweeps beyond the papers (workflow/rules/robustness.smk)
 REPORT_PAPERS = [(m, f"claims/{m}.yaml", f"results/{m}/claims_values.json", model_config(m)["config"])
