@@ -7,6 +7,8 @@ import os
 
 import yaml as _rob_yaml
 
+from gaitlab.workflow import gaitlab_sources as _rob_sources
+
 # (GAITLAB_ROBUSTNESS_CONFIG: the tests' whole-DAG run uses config/robustness_small.yaml)
 ROB_CONFIG = config.get("robustness_config", os.environ.get("GAITLAB_ROBUSTNESS_CONFIG", "config/robustness.yaml"))
 ROB_SCHEMA = config.get("robustness_schema", "workflow/schemas/robustness.schema.yaml")
@@ -16,7 +18,10 @@ with open(ROB_CONFIG) as _fh:
 ROB_TASKS = ["attractor", "chart", "basin", "push", "slope_step", "rod_survival"]
 ROB_CLI = "python -m gaitlab.biped.robustness"
 # the sweeps walk the compiled model (gaitlab.fmi.capi builds the generated C with the shared layer)
-ROB_CODE = gaitlab_sources("core", "biped", "rod", "fmi") + sorted(glob.glob("src/gaitlab/fmi/c/*"))
+# (the package's own source lister: this file is also included alone, from a working directory
+# outside the repository -- tests/test_slurm.py does -- where the code is the installed package's)
+ROB_CODE = (_rob_sources("core", "models", "biped", "rod", "fmi") + sorted(glob.glob("src/gaitlab/fmi/c/*"))
+            + ["config/biped.yaml", "config/rod.yaml"]) if os.path.isdir("src/gaitlab") else []
 
 
 rule robust_shard:
@@ -107,6 +112,9 @@ rule robustness_all:
         rules.robust_figures.output,
 
 
-# the robustness notebook computes its own small examples with the compiled engine
-NOTEBOOKS["biped_4_robustness"] = dict(notebook="notebooks/biped_4_robustness.py", code=ROB_CODE)
-ROBUSTNESS_TARGETS = [*rules.robustness_all.input, *notebook_outputs("biped_4_robustness")]
+# the robustness notebook computes its own small examples with the compiled engine; it joins the
+# one notebook rule of the main workflow (absent when this file is included alone, as on a cluster test)
+ROBUSTNESS_TARGETS = list(rules.robustness_all.input)
+if "NOTEBOOKS" in globals():
+    NOTEBOOKS["biped_4_robustness"] = dict(notebook="notebooks/biped_4_robustness.py", code=ROB_CODE)
+    ROBUSTNESS_TARGETS += notebook_outputs("biped_4_robustness")

@@ -42,7 +42,7 @@ rule site:
 rule site_screenshot:
     input:
         site="results/site",
-        code=gaitlab_sources("site"),
+        code=gaitlab_sources("site", "models"),  # the command line checks papers against the registry
     output:
         "results/report/site_landing.png",
     log:
