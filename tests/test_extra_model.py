@@ -19,7 +19,7 @@ import os
 import shutil
 import subprocess
 import sys
-import xml.etree.ElementTree as ET
+import xml.etree.ElementTree as ElementTree
 import zipfile
 from pathlib import Path
 
@@ -135,7 +135,7 @@ def test_figure_and_notebook(repo):
 @pytest.mark.parametrize("path, version", [("fmu/Ball.fmu", "2.0"), ("fmu/fmi3/Ball.fmu", "3.0")])
 def test_fmus_are_the_ball(repo, path, version):
     with zipfile.ZipFile(repo / path) as fmu:
-        md = ET.fromstring(fmu.read("modelDescription.xml"))
+        md = ElementTree.fromstring(fmu.read("modelDescription.xml"))
     assert md.get("fmiVersion") == version and md.get("modelName") == "ball"
     names = {v.get("name") for v in md.iter() if v.get("causality") or v.get("variability")}
     assert {"y", "v", "e", "g"} <= names, sorted(names)  # this model's variables, not the FMI example's ball

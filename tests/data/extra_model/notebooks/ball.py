@@ -19,12 +19,12 @@
 # %%
 import sympy as sp
 
-from gaitlab.ball import model as bm
+from gaitlab.ball import model as ball_model
 from gaitlab.core.config import load
 
-model = bm.build_model()
+model = ball_model.build_model()
 cfg = load("results/ball/config.yaml", "workflow/schemas/ball.schema.yaml", "ball")
 flow = model.flows[0].rhs
 energy = model.outputs[0].expr
-assert sp.simplify(sp.diff(energy, bm.y) * flow[0] + sp.diff(energy, bm.v) * flow[1]) == 0
+assert sp.simplify(sp.diff(energy, ball_model.y) * flow[0] + sp.diff(energy, ball_model.v) * flow[1]) == 0
 [(s.name, s.unit) for s in model.states], cfg["bounces"]

@@ -11,17 +11,17 @@ from pathlib import Path
 
 from ..core.cli import Verb, main
 from ..core.io import read_json, write_json
-from . import analysis
+from . import analysis as ball_analysis
 from . import claims as ball_claims
 
 
 def _bounces(args, cfg):
-    write_json(args.json, analysis.bounces(cfg))
+    write_json(args.json, ball_analysis.bounces(cfg))
 
 
 def _figure(args, cfg):
-    from . import figures
-    figures.draw(args.name, {Path(p).stem: read_json(p) for p in args.data}, [args.png, args.svg])
+    from . import figures as ball_figures
+    ball_figures.draw(args.name, {Path(p).stem: read_json(p) for p in args.data}, [args.png, args.svg])
 
 
 def _claims(args, cfg):
