@@ -136,7 +136,7 @@ def test_fmus_agree_with_the_python_reference(built):
     """Each importer's event times and post-event states within the stated tolerances of the
     Python reference (fmi-sim, an optional importer, only where it ran)."""
     for m in MODELS:
-        for kind in ("crosscheck", "fmisim"):
+        for kind in ("fmpy", "libcosim", "fmisim"):
             data = _json(built, f"results/fmu/{m}_{kind}.json")
             if kind == "fmisim" and not data.get("comparisons"):
                 continue
