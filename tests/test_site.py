@@ -102,7 +102,8 @@ def _snakefile() -> str:
 def site():
     """results/site and the landing page's screenshot, brought up to date by the pipeline (a no-op when they are)."""
     targets = ["results/site"] + (["results/report/site_landing.png"] if browser.available() else [])
-    snakemake(ROOT, "-s", _snakefile(), "--cores", "2", *targets)
+    # --nolock: another test may run a dry run in the same checkout at the same time (xdist)
+    snakemake(ROOT, "-s", _snakefile(), "--cores", "2", "--nolock", *targets)
     return SITE
 
 
