@@ -63,6 +63,16 @@ def test_legend_over_markers_and_scatter_and_bars_is_caught():
         plt.close(fig)
 
 
+def test_legend_over_an_annotation_is_caught():
+    fig, ax = plt.subplots(figsize=(4, 3))
+    ax.plot([0, 0.1], [0, 0.1], label="short")
+    ax.text(0.5, 0.5, "a note", ha="center", va="center")
+    ax.set_xlim(0, 1); ax.set_ylim(0, 1)
+    ax.legend(loc="center")
+    assert any("a note" in p for p in layout_problems(fig))
+    plt.close(fig)
+
+
 def test_data_outside_the_view_does_not_count():
     # the line's vertices under the legend's box lie outside the axes (clipped away): not covered
     fig, ax = plt.subplots(figsize=(4, 3))

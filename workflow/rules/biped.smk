@@ -3,6 +3,7 @@
 BIPED_STAGES = package_constant("biped", "analysis", "STAGES")  # stage -> the stages it reads
 BIPED_TABLES = package_constant("biped", "analysis", "TABLES")  # table -> the stages it reads
 BIPED_FIGURES = package_constant("biped", "figures", "FIGURES")  # figure -> the stages it draws
+BIPED_PRINTED = package_constant("biped", "figures", "PRINTED_EIGENVALUES")  # figures overlaying claims
 BIPED_CODE = gaitlab_sources("core", "biped", drop=("figures.py", "figures.yaml", "plotting.py"))
 BIPED_PLOT_CODE = gaitlab_sources("core", "biped")
 
@@ -63,10 +64,13 @@ rule biped_figure:
     input:
         **model_config("biped"),
         data=lambda w: biped_stages(BIPED_FIGURES[w.fig]),
+        claims=lambda w: ["claims/biped.yaml"] if w.fig in BIPED_PRINTED else [],  # the thesis' values, overlaid
         code=BIPED_PLOT_CODE,
     output:
         png="figures/biped/{fig}.png",
         svg="figures/biped/{fig}.svg",
+    params:
+        claims=lambda w, input: f"--claims {input.claims}" if input.claims else "",
     wildcard_constraints:
         fig="|".join(BIPED_FIGURES),
     log:
@@ -75,7 +79,7 @@ rule biped_figure:
         "results/benchmarks/biped/biped_{fig}.tsv"
     shell:
         "python -m gaitlab.biped figure {wildcards.fig} --config {input.config} --schema {input.schema}"
-        " --data {input.data} --png {output.png} --svg {output.svg} > {log} 2>&1"
+        " --data {input.data} {params.claims} --png {output.png} --svg {output.svg} > {log} 2>&1"
 
 
 rule biped_animation:

@@ -13,6 +13,7 @@ import json
 import sys
 from pathlib import Path
 
+from ..core import claims as core_claims
 from ..core.cli import Verb, main
 from ..core.io import read_json, write_json, write_text
 from . import analysis as biped_analysis, claims as biped_claims
@@ -50,7 +51,12 @@ def _figure(args, cfg):
         print(f"python -m gaitlab.biped figure: unknown figure {args.name!r}; known: {', '.join(biped_figures.FIGURES)}",
               file=sys.stderr)
         raise SystemExit(2)
-    biped_figures.make(args.name, cfg, _saved(args, biped_figures.FIGURES[args.name]), [args.png, args.svg])
+    if args.claims and args.name not in biped_figures.PRINTED_EIGENVALUES:
+        print(f"python -m gaitlab.biped figure {args.name}: --claims is for the figures that overlay the thesis' "
+              f"printed values ({', '.join(biped_figures.PRINTED_EIGENVALUES)})", file=sys.stderr)
+        raise SystemExit(2)
+    claims = core_claims.load(args.claims) if args.claims else None
+    biped_figures.make(args.name, cfg, _saved(args, biped_figures.FIGURES[args.name]), [args.png, args.svg], claims)
 
 
 def _animation(args, cfg):
@@ -71,7 +77,9 @@ VERBS = {
     "table": Verb(_table, "one Markdown table of Chapter 7", outputs=("md",),
                   options=(("name", dict(choices=list(biped_analysis.TABLES))), _DATA), config=False),
     "figure": Verb(_figure, "one figure of the thesis", outputs=("png", "svg"),
-                   options=(("name", dict(help="a figure of biped/figures.py FIGURES")), _DATA)),
+                   options=(("name", dict(help="a figure of biped/figures.py FIGURES")), _DATA,
+                            ("--claims", dict(default=None, metavar="PATH",
+                                              help="claims/biped.yaml: the printed eigenvalues the figure overlays")))),
     "animation": Verb(_animation, "the walker animation (GIF)", outputs=("gif",), options=(_DATA,)),
     "claims": Verb(_claims, "our value for every claim of claims/biped.yaml", outputs=("json",), options=(_DATA,),
                    config=False),

@@ -124,7 +124,7 @@ def _segments_through(p, box) -> int:
 
 
 def _data_under(ax, box) -> list[str]:
-    """The data artists of ``ax`` drawn inside ``box`` (display coordinates, already clipped to the axes)."""
+    """The data artists and annotations of ``ax`` drawn inside ``box`` (display coordinates, clipped to the axes)."""
     hits = []
     for ln in ax.get_lines():
         if not ln.get_visible():
@@ -141,6 +141,9 @@ def _data_under(ax, box) -> list[str]:
         if isinstance(c, PathCollection) and c.get_visible() and len(c.get_offsets()):
             if _points_in(c.get_offset_transform().transform(np.asarray(c.get_offsets(), float)), box):
                 hits.append(f"points {c.get_label()!r}")
+    for t in ax.texts:  # annotations are data too: a legend must not hide them
+        if t.get_visible() and t.get_text().strip() and _clip(t.get_window_extent(), box) is not None:
+            hits.append(f"text {_name(t)}")
     for r in ax.patches:
         if isinstance(r, Rectangle) and r.get_visible():
             e = r.get_window_extent()
@@ -150,7 +153,7 @@ def _data_under(ax, box) -> list[str]:
 
 
 def legend_over_data(fig, renderer) -> list[str]:
-    """Legends (of an axes or of the figure) drawn over a line, a marker, a scatter point or a bar."""
+    """Legends (of an axes or of the figure) drawn over a line, a marker, a scatter point, a bar or an annotation."""
     out = []
     legends = [(ax.get_legend(), [ax]) for ax in fig.axes if ax.get_legend() is not None]
     legends += [(lg, fig.axes) for lg in fig.legends]
