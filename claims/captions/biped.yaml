@@ -16,6 +16,7 @@ fig4_1:
 fig7_1:
   title: "Figure 7.1"
   caption: "Eigenvalues of the transition matrix $\\Xi(x_{\\star}^{-}, x_{\\star}^{+})$ for the stable periodic gait with $\\psi = 3.00$ degrees."
+  ours: "The red diamonds are the eigenvalues printed in the thesis (from claims/biped.yaml), drawn for comparison only; the other markers are ours (see the legend)."
   inputs: [parameters, slopes_deg, search]
 fig7_2:
   title: "Figure 7.2"
@@ -28,6 +29,7 @@ fig7_3:
 fig7_4:
   title: "Figure 7.4"
   caption: "Time between consecutive steps for the unperturbed stable gait at $\\psi = 3.00$."
+  ours: "Our periods are drawn in absolute seconds (no offset axis) over at least 0.1 % of $T^*$, and their deviation $|T_k - T^*|$ on a log axis beside the integration tolerance $r_{tol} T^* + a_{tol}$: on the stable gait the deviation is about 1e-11 s, integration noise, not a transient."
   inputs: [parameters, simulation]
 fig7_5:
   title: "Figure 7.5"
@@ -44,6 +46,7 @@ fig7_7:
 fig7_8:
   title: "Figure 7.8"
   caption: "Eigenvalues of the transition matrix $\\Xi(x_{\\star}^-, x_{\\star}^+)$ for the unstable periodic gait with $\\psi = 3.00$ degrees."
+  ours: "The red diamonds are the eigenvalues printed in the thesis (from claims/biped.yaml), drawn for comparison only; the other markers are ours (see the legend)."
   inputs: [parameters, slopes_deg, search]
 fig7_9:
   title: "Figure 7.9"
@@ -72,6 +75,7 @@ fig7_14:
 fig7_15:
   title: "Figure 7.15"
   caption: "Eigenvalues of the transition matrix $\\Xi(x_{\\star}^{-}, x_{\\star}^{+})$ for asymmetric gait at $\\psi = 5.00$."
+  ours: "The red diamonds are the eigenvalues printed in the thesis (from claims/biped.yaml), drawn for comparison only; the other markers are ours (see the legend)."
   inputs: [parameters, slopes_deg]
 walker:
   title: "Animation"

@@ -12,12 +12,11 @@ import argparse
 import sys
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import ListedColormap
 
 from ..core.io import read_json
-from ..core.plotting import save
+from ..core.plotting import legend, plt, save
 from .basin import CLASSES, grid
 
 #: colours of the basin classes converges, other, falls, stalls
@@ -46,9 +45,9 @@ def bifurcation(d: Path, ax) -> None:
     for f in casc["flips"]:
         ax.plot([f["psi_deg"]] * len(f["T"]), f["T"], "o", mfc="none", color=colors[f["period"]], ms=5,
                 label=f"flip of period {f['period']}: {f['psi_deg']:.6f} deg")
-    ax.set_xlabel("slope psi (deg)")
-    ax.set_ylabel("step period T (s)")
-    ax.legend(fontsize=7, loc="upper left")
+    ax.set_xlabel(r"slope $\psi$ (deg)")
+    ax.set_ylabel("step period $T$ (s)")
+    legend(ax, fontsize=7)
 
 
 def chart(d: Path, ax) -> None:
@@ -62,9 +61,17 @@ def chart(d: Path, ax) -> None:
     ax.pcolormesh(mu, be, code, shading="nearest", cmap=plt.get_cmap("viridis", 3), vmin=-0.5, vmax=2.5)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("mH / m")
-    ax.set_ylabel("b / a")
+    ax.set_xlabel("mass ratio $m_H/m$ (1)")
+    ax.set_ylabel("length ratio $b/a$ (1)")
     ax.set_title("period-1 gait: none (dark) / unstable / stable (light)", fontsize=8)
+
+
+#: the biped's state coordinates (x = (q1, q2, dq1, dq2)) in mathtext, with units
+_COORDINATES = {"q1": "$q_1$ (rad)", "q2": "$q_2$ (rad)", "dq1": r"$\dot q_1$ (rad/s)", "dq2": r"$\dot q_2$ (rad/s)"}
+
+
+def _coordinate(name: str) -> str:
+    return _COORDINATES.get(name, name)
 
 
 def basin_fig(d: Path, spec: dict, ax) -> None:
@@ -75,8 +82,8 @@ def basin_fig(d: Path, spec: dict, ax) -> None:
         code[r["i"], r["j"]] = CLASSES.index(r["cls"])
     ax.pcolormesh(u, v, code.T, shading="nearest", cmap=ListedColormap(BASIN_COLORS), vmin=-0.5, vmax=3.5)
     ax.contour(u, v, (code.T == 0).astype(float), levels=[0.5], colors="k", linewidths=0.8)
-    ax.set_xlabel(f"offset of {spec['plane'][0]} from the fixed point")
-    ax.set_ylabel(f"offset of {spec['plane'][1]} from the fixed point")
+    ax.set_xlabel(f"offset of {_coordinate(spec['plane'][0])} from the fixed point")
+    ax.set_ylabel(f"offset of {_coordinate(spec['plane'][1])} from the fixed point")
     ax.set_title(", ".join(f"{c} ({col})" for c, col in zip(CLASSES, BASIN_COLORS)) + "; black: the basin's boundary",
                  fontsize=8)
 
@@ -90,9 +97,9 @@ def push_fig(d: Path, ax) -> None:
                    ("slope_step", 1): "slope step steeper", ("slope_step", -1): "slope step shallower"}[(name, sgn)]
             ax.plot([r["psi_deg"] for r in rr], [np.nan if r[key] is None else r[key] for r in rr], ls, marker="o", ms=3,
                     label=f"{lab} ({unit})", color="C0" if name == "push" else "C1")
-    ax.set_xlabel("slope psi (deg)")
-    ax.set_ylabel("largest surviving magnitude")
-    ax.legend(fontsize=7)
+    ax.set_xlabel(r"slope $\psi$ (deg)")
+    ax.set_ylabel("largest surviving magnitude (N s or deg)")
+    legend(ax, fontsize=7)
 
 
 def rod_fig(d: Path, spec: dict, ax) -> None:
@@ -104,9 +111,9 @@ def rod_fig(d: Path, spec: dict, ax) -> None:
     for r in rows:
         S[r["i"], r["j"]] = r["survived"]
     m = ax.pcolormesh(u, v, S.T, shading="nearest", cmap="magma", vmin=0, vmax=int(spec["n_collisions"]))
-    plt.colorbar(m, ax=ax, label="collisions survived")
-    ax.set_xlabel("d theta+ from the fixed point (rad)")
-    ax.set_ylabel("d dtheta+ from the fixed point (rad/s)")
+    plt.colorbar(m, ax=ax, label="collisions survived (count)")
+    ax.set_xlabel(r"$\delta\theta^+$ from the fixed point (rad)")
+    ax.set_ylabel(r"$\delta\dot\theta^+$ from the fixed point (rad/s)")
 
 
 def main(argv=None) -> int:

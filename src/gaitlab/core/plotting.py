@@ -172,27 +172,59 @@ def legend_over_data(fig, renderer) -> list[str]:
     return out
 
 
+def _headings(fig):
+    """The titles and axis labels of ``fig`` (the texts a reader must read whole)."""
+    out = [getattr(fig, k, None) for k in ("_suptitle", "_supxlabel", "_supylabel")]
+    for ax in fig.axes:
+        if ax.get_visible():
+            out += [ax.title, ax._left_title, ax._right_title, ax.xaxis.label, ax.yaxis.label]
+    return [t for t in out if t is not None and t.get_visible() and t.get_text().strip()]
+
+
+def overlapping_headings(fig, renderer) -> list[str]:
+    """Titles and axis labels drawn over another text (a neighbour's title, label or tick labels)."""
+    texts = _texts(fig)
+    boxes = {id(t): t.get_window_extent(renderer) for t in texts}
+    out = []
+    for h in _headings(fig):
+        hb = boxes.get(id(h)) or h.get_window_extent(renderer)
+        for t in texts:
+            if t is h:
+                continue
+            c = _clip(hb, boxes[id(t)])
+            if c is not None and c.width > _SLACK_PX and c.height > _SLACK_PX:
+                out.append(f"text {_name(h)} overlaps text {_name(t)}")
+    return out
+
+
 def layout_problems(fig) -> list[str]:
     """Everything wrong with the layout of ``fig``, as sentences (empty: the figure is fine)."""
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
-    return text_outside_canvas(fig, renderer) + legend_over_data(fig, renderer)
+    return text_outside_canvas(fig, renderer) + overlapping_headings(fig, renderer) + legend_over_data(fig, renderer)
+
+
+#: the places inside the axes a legend is tried at, in order, before it goes outside
+_INSIDE = ("best", "upper right", "upper left", "lower right", "lower left", "center right", "center left",
+           "upper center", "lower center")
 
 
 def legend(ax, *, outside_loc: str = "upper left", **kw):
-    """A legend of ``ax`` at matplotlib's "best" place if that covers no data, else outside, right of the axes.
+    """A legend of ``ax`` at the first place inside the axes where it covers no data, else outside, right of them.
 
-    The choice is made by :func:`legend_over_data` on the drawn figure, so the
-    legend never hides a curve whatever the data turn out to be.
+    Each place is checked by the same test as :func:`legend_over_data`, on the
+    drawn figure, so the legend never hides a curve whatever the data turn out to be.
     """
-    lg = ax.legend(loc="best", **kw)
     fig = ax.figure
-    fig.canvas.draw()
-    box = _clip(lg.get_window_extent(fig.canvas.get_renderer()), ax.get_window_extent(fig.canvas.get_renderer()))
-    if box is not None and _data_under(ax, box):
+    for loc in _INSIDE:
+        lg = ax.legend(loc=loc, **kw)
+        fig.canvas.draw()
+        renderer = fig.canvas.get_renderer()
+        box = _clip(lg.get_window_extent(renderer), ax.get_window_extent(renderer))
+        if box is None or not _data_under(ax, box):
+            return lg
         lg.remove()
-        lg = ax.legend(loc=outside_loc, bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, **kw)
-    return lg
+    return ax.legend(loc=outside_loc, bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, **kw)
 
 
 def save(fig, stem: str | Path, formats=("png", "svg")) -> list[Path]:

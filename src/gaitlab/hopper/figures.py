@@ -1,10 +1,9 @@
 """Figures 4-7 equivalents: one gait of the full closed-loop model per figure."""
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 
-from ..core.plotting import save_as
+from ..core.plotting import legend, plt, save_as
 
 FIG_OF_GAIT = {"hold": "fig4", "mirror": "fig5", "double": "fig6", "upright": "fig7"}
 TITLE = {"hold": "hold position", "mirror": "mirror image motion", "double": "double angle motion",
@@ -51,8 +50,8 @@ def _stick(ax, run, t_from, t_to, n=9):
         ax.plot(*np.array([hip, head]).T, color=c, lw=3)
     ax.axhline(0, color="k", lw=0.8)
     ax.set_aspect("equal")
-    ax.set_xlabel("x [m]"); ax.set_ylabel("y [m]")
-    ax.set_title("stick figures over the last cycle (each shifted 0.3 m)")
+    ax.set_xlabel("$x$ (m)"); ax.set_ylabel("$y$ (m)")
+    ax.set_title("stick figures, last cycle\n(each shifted 0.3 m)")
 
 
 def gait_figure(gait: str, run: dict, paths):
@@ -63,32 +62,37 @@ def gait_figure(gait: str, run: dict, paths):
     ax = axs[0, 0]
     ax.plot(t, tr.x[:, N.index("th1")], label=r"$\theta_1$ leg")
     ax.plot(t, tr.x[:, N.index("th2")], label=r"$\theta_2$ joint")
-    ax.set_xlabel("t [s]"); ax.set_ylabel("rad"); ax.legend(); ax.set_title("angles")
+    ax.set_xlabel("$t$ (s)"); ax.set_ylabel(r"$\theta_1$, $\theta_2$ (rad)"); legend(ax, fontsize=8); ax.set_title("angles")
     ax = axs[0, 1]
     ax.plot(t, tr.x[:, N.index("th1")] + tr.x[:, N.index("th2")], color="C2")
-    ax.set_xlabel("t [s]"); ax.set_ylabel("rad"); ax.set_title(r"torso angle $\theta_1+\theta_2$")
+    ax.set_xlabel("$t$ (s)"); ax.set_ylabel(r"$\theta_1+\theta_2$ (rad)"); ax.set_title(r"torso angle $\theta_1+\theta_2$")
     cx, cy = _com(run)
     ax = axs[0, 2]
     ax.plot(cx, cy, color="C3")
-    ax.set_xlabel("x [m]"); ax.set_ylabel("y [m]"); ax.set_title("COM trajectory")
+    ax.set_xlabel("$x_c$ (m)"); ax.set_ylabel("$y_c$ (m)"); ax.set_title("COM trajectory")
     lo = tr.event_times("liftoff")
     ax = axs[1, 0]
     if len(lo) >= 2:
         _stick(ax, run, lo[-2], lo[-1])
     ax = axs[1, 1]
     sec = run["section"]
-    labels = [r"$\theta_1$", r"$\dot\theta_1$", r"$\theta_2$", r"$\dot d$"]
+    labels = [r"$\theta_1$ (rad)", r"$\dot\theta_1$ (rad/s)", r"$\theta_2$ (rad)", r"$\dot d$ (m/s)"]
     for j in range(4):
         ax.plot(np.arange(len(sec)), sec[:, j], "o-", ms=3, label=labels[j] + " (lift-off)")
-    ax.set_xlabel("hop k"); ax.set_title("Poincare section, hop by hop"); ax.legend(fontsize=8)
+    ax.set_xlabel("hop $k$"); ax.set_ylabel("section coordinate (rad, rad/s, m/s)")
+    ax.set_title("Poincare section, hop by hop"); legend(ax, fontsize=8)
     ax = axs[1, 2]
     ax.semilogy(np.arange(len(run["err"])), np.maximum(run["err"], 1e-16), "o-", ms=3)
-    ax.set_xlabel("hop k"); ax.set_ylabel(r"$|z_k - z^*|$")
+    ax.set_xlabel("hop $k$"); ax.set_ylabel(r"$|z_k - z^*|$ (mixed units)")
     ax.set_title(rf"distance to the fixed point; $\rho(J)$ = {run['rho']:.3f}")
     fig.suptitle(f"{FIG_OF_GAIT[gait].replace('fig', 'Fig. ')} equivalent: {TITLE[gait]} "
-                 f"(full nonlinear closed-loop model, published K_f, inputs of the inverse problem)")
-    fig.tight_layout()
+                 f"(full nonlinear closed-loop model, published $K_f$, inputs of the inverse problem)")
     return save_as(fig, paths)
+
+
+#: the lift-off section coordinates of the basin's rays, in mathtext (the 4th is x-dot in the
+#: paper's map and d-dot in the full model)
+RAY_SYMBOL = {"th1": r"\theta_1", "dth1": r"\dot\theta_1", "th2": r"\theta_2", "dx": r"\dot x|\dot d"}
 
 
 def basin_figure(res: dict, paths):
@@ -99,8 +103,7 @@ def basin_figure(res: dict, paths):
     thr = res["summary"]["threshold"]
     for ax, g in zip(axs, gaits):
         r = res["gaits"][g]
-        labels = [f"{'+' if x['sign'] > 0 else '-'}{'xd|dd' if x['coord'] == 'dx' else x['coord']}"
-                  for x in r["linear"]["rays"]]
+        labels = [f"${'+' if x['sign'] > 0 else '-'}{RAY_SYMBOL[x['coord']]}$" for x in r["linear"]["rays"]]
         pos = np.arange(len(labels))
         for k, (key, off, col) in enumerate((("linear", -0.2, "C0"), ("full", 0.2, "C3"))):
             rays = r[key]["rays"]
@@ -119,9 +122,10 @@ def basin_figure(res: dict, paths):
         ax.set_xticks(pos, labels, rotation=45, fontsize=8)
         ax.set_title(f"{TITLE[g]}: full {r['full']['radius']:.3f}, map {r['linear']['radius']:.3f}", fontsize=9)
     for ax in axs[::2]:
-        ax.set_ylabel("largest converging perturbation / scale")
-    axs[-1].legend(fontsize=7, loc="lower right")
+        ax.set_ylabel("largest converging perturbation / scale (1)")
+    handles, labels = axs[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=2, fontsize=8)
     fig.suptitle("Range of convergence along the lift-off section coordinates\n"
-                 "(scales: 60 deg, dd0/r_c, 60 deg, dd0; 4th coordinate xd in the paper's map, dd in the full model)")
-    fig.tight_layout()
+                 r"(scales: 60 deg, $\dot d_0/r_c$, 60 deg, $\dot d_0$; 4th coordinate $\dot x$ in the paper's map, "
+                 r"$\dot d$ in the full model)")
     return save_as(fig, paths)

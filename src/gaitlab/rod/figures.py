@@ -47,8 +47,10 @@ def same_edge_limit_deg(vx: float, vy: float, gamma: float) -> float:
     no spin before the collision Ldot- = v.u = vx sin(phi) + vy cos(phi), phi = theta + gamma
     from the vertical; for tan(phi) > -vy/vx the centre already moves away from the contact
     (Ldot- > 0), so Ldot+ < 0 points end A into the ground: the next impact of end A is at
-    once, at the same point, and its jump length is exactly 0.  (A spin adds nothing to
-    Ldot-: the rotation moves the centre across the axis only.)
+    once, at the same point, and its jump length is exactly 0.  Spin does not enter Ldot-
+    (it moves the centre across the axis only); a fast spin can still lift end A just above
+    the limit, through the model's contact clearance (1e-10 m), which is why the figure
+    hides only the points where the simulated S is also 0.
     """
     return math.degrees(math.atan2(-vy, vx) - gamma)
 
@@ -61,7 +63,9 @@ def fig4(cfg, data, paths, overlay=None):
     deg = np.degrees(np.asarray(d["theta_minus"]))
     theta_c = same_edge_limit_deg(value(c["horizontal_speed"]), d.get("vertical_speed", c["vertical_speed"]),
                                   params["gamma"])
-    same = np.where(deg < theta_c, d["S_same"], np.nan)  # beyond theta_c end A never leaves the ground
+    s_same = np.asarray(d["S_same"], float)
+    rests = (deg > theta_c) & (np.abs(s_same) < 1e-6)  # end A never leaves the ground: no jump to draw
+    same = np.where(rests, np.nan, s_same)
     ax.plot(deg, d["S_opposite"], "-", label="$S$, opposite edge")
     ax.plot(deg, same, "--", label="$S$, same edge")
     ax.plot(deg, d["H_max"], "-.", label="$H_{max}$")
