@@ -228,6 +228,7 @@ def fig_4_1(p, x0, paths, n_frames=9):
     ax.plot([], [], color=STANCE, lw=2, label="stance leg"); ax.plot([], [], color=SWING, lw=2, label="swing leg")
     ax.plot([], [], "ko", ms=5, label="hip"); ax.plot([], [], "k-", lw=1, label=rf"slope, $\psi$ = {math.degrees(psi):g} deg")
     ax.set_aspect("equal")
+    ax.set_ylim(top=l + 0.25)  # room above the hips for their angle labels, inside the axes
     ax.set_title("One step of the stable gait at 3 deg, frames shifted 0.35 m along the slope\n"
                  "(labels: $q_1/q_2$ in deg)")
     ax.set_xlabel("$x$ (m)"); ax.set_ylabel("$y$ (m)")
