@@ -120,6 +120,15 @@ def test_legend_helper_moves_off_the_data(tmp_path):
     assert written[0].stat().st_size > 0
 
 
+def test_legend_helper_is_placed_again_on_the_finished_figure(tmp_path):
+    fig, ax = plt.subplots(figsize=(4, 3))
+    ax.plot([0, 1], [0, 0], label="bottom")
+    legend(ax)  # the upper right is free now ...
+    ax.plot([0, 1], [1, 1], label="top")  # ... and covered later
+    ax.set_ylim(-0.1, 1.1)
+    save_as(fig, [tmp_path / "later.png"])  # placed again at save time: no LayoutError
+
+
 def test_save_refuses_a_bad_figure_and_writes_nothing(tmp_path):
     fig, ax = _line_fig()
     ax.plot([0, 1], [0.5, 0.5], label="across")

@@ -214,7 +214,10 @@ def legend(ax, *, outside_loc: str = "upper left", **kw):
 
     Each place is checked by the same test as :func:`legend_over_data`, on the
     drawn figure, so the legend never hides a curve whatever the data turn out to be.
+    Panels added later change the layout, so :func:`save_as` places it again on the
+    finished figure (the keywords are kept on the axes for that).
     """
+    ax._gaitlab_legend = dict(kw, outside_loc=outside_loc)
     fig = ax.figure
     for loc in _INSIDE:
         lg = ax.legend(loc=loc, **kw)
@@ -237,6 +240,11 @@ def save_as(fig, paths) -> list[Path]:
 
     Refused (:class:`LayoutError`, nothing written) if :func:`layout_problems` finds any.
     """
+    for ax in fig.axes:  # legends placed by legend(): again, now that the figure is complete
+        kw = getattr(ax, "_gaitlab_legend", None)
+        if kw is not None and ax.get_legend() is not None:
+            ax.get_legend().remove()
+            legend(ax, **kw)
     problems = layout_problems(fig)
     if problems:
         plt.close(fig)
