@@ -78,13 +78,13 @@ def gait_figure(gait: str, run: dict, paths):
     sec = run["section"]
     labels = [r"$\theta_1$ (rad)", r"$\dot\theta_1$ (rad/s)", r"$\theta_2$ (rad)", r"$\dot d$ (m/s)"]
     for j in range(4):
-        ax.plot(np.arange(len(sec)), sec[:, j], "o-", ms=3, label=labels[j] + " (lift-off)")
+        ax.plot(np.arange(len(sec)), sec[:, j], "o-", ms=3, label=labels[j])
     ax.set_xlabel("hop $k$"); ax.set_ylabel("section coordinate (rad, rad/s, m/s)")
-    ax.set_title("Poincare section, hop by hop"); legend(ax, fontsize=8)
+    ax.set_title("Poincare section at lift-off, hop by hop"); legend(ax, fontsize=8)
     ax = axs[1, 2]
     ax.semilogy(np.arange(len(run["err"])), np.maximum(run["err"], 1e-16), "o-", ms=3)
     ax.set_xlabel("hop $k$"); ax.set_ylabel(r"$|z_k - z^*|$ (mixed units)")
-    ax.set_title(rf"distance to the fixed point; $\rho(J)$ = {run['rho']:.3f}")
+    ax.set_title(rf"distance to $z^*$; $\rho(J)$ = {run['rho']:.3f}")
     fig.suptitle(f"{FIG_OF_GAIT[gait].replace('fig', 'Fig. ')} equivalent: {TITLE[gait]} "
                  f"(full nonlinear closed-loop model, published $K_f$, inputs of the inverse problem)")
     return save_as(fig, paths)
