@@ -25,6 +25,7 @@ from IPython.display import display
 
 from gaitlab.core.config import load
 from gaitlab.core.io import read_json
+from gaitlab.core.notebook import at_repository_root
 from gaitlab.hopper import controller
 from gaitlab.hopper import dynamics as hopper_dynamics
 from gaitlab.hopper import gaits as hopper_gaits
@@ -32,6 +33,7 @@ from gaitlab.hopper.figures import FIG_OF_GAIT
 from gaitlab.hopper import model as hopper_model
 from gaitlab.hopper.maps import Plant
 
+at_repository_root()  # the files read below are relative to the checkout's root, wherever the kernel started
 np.set_printoptions(precision=4, suppress=True)
 cfg = load("results/hopper/config.yaml", "workflow/schemas/hopper.schema.yaml", "hopper")  # as the pipeline ran
 for c in cfg["choices"]:
@@ -308,10 +310,10 @@ print("rho(J):", {g: round(v, 3) for g, v in rho.items()}, " slowest:", max(rho,
 assert max(rho, key=rho.get) == "mirror" and all(v < 1 for v in rho.values())  # the verdicts below
 
 # %% [markdown]
-# ![Fig. 4](../../figures/hopper/fig4_hold.png)
-# ![Fig. 5](../../figures/hopper/fig5_mirror.png)
-# ![Fig. 6](../../figures/hopper/fig6_double.png)
-# ![Fig. 7](../../figures/hopper/fig7_upright.png)
+# ![Fig. 4](../figures/hopper/fig4_hold.png)
+# ![Fig. 5](../figures/hopper/fig5_mirror.png)
+# ![Fig. 6](../figures/hopper/fig6_double.png)
+# ![Fig. 7](../figures/hopper/fig7_upright.png)
 #
 # **Verdicts.**  Hold hops in place with the torso inclined at the fixed $\theta_2$ and converges fast;
 # double and upright hop forward, non-symmetrically (torso), and converge; upright converges faster
@@ -365,7 +367,7 @@ for gait, v in BA["gaits"].items():
 print("narrow for every gait:", BA["narrow_all"])
 
 # %% [markdown]
-# ![basin](../../figures/hopper/basin.png)
+# ![basin](../figures/hopper/basin.png)
 #
 # How much the paper's recursive map overstates the full model's range of convergence, gait by gait
 # (computed from the measurement above; a radius of 0 means the gait's fixed point is unstable in the

@@ -29,8 +29,10 @@
 import numpy as np
 import sympy as sp
 
+from gaitlab.core.notebook import at_repository_root
 from gaitlab.rod import analysis as rod_analysis, fixed_point, model as rod_model, simplified
 
+at_repository_root()  # the files read below are relative to the checkout's root, wherever the kernel started
 sp.init_printing()
 model = rod_model.build_model()
 [(s.name, s.unit, s.description) for s in model.states]

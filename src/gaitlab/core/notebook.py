@@ -2,10 +2,17 @@
 
     python -m gaitlab.core.notebook notebooks/rod.py results/notebooks/rod.ipynb results/notebooks/rod.html
 
-The notebook runs in a fresh kernel with the repository root as working
-directory; a failing cell (e.g. an ``assert`` on an identity) fails the
-command.  Volatile metadata (execution timestamps, kernel versions) is removed
-so that the same inputs give the same bytes.
+The notebook runs in a fresh kernel with the current directory as its working
+directory (the pipeline runs it from the repository root); a failing cell (e.g.
+an ``assert`` on an identity) fails the command.  Volatile metadata (execution
+timestamps, kernel versions) is removed so that the same inputs give the same
+bytes.  The HTML is self-contained and renders offline (:mod:`.notebook_html`).
+
+A notebook itself calls :func:`at_repository_root` first, so that it reads the
+same relative paths whether the pipeline, a reader in ``notebooks/`` or
+JupyterLab runs it.  (The executing machinery -- jupytext, nbclient, nbconvert --
+is imported only by :func:`execute`: a notebook importing this module does not
+pay for it.)
 """
 from __future__ import annotations
 
@@ -13,12 +20,33 @@ import os
 import sys
 from pathlib import Path
 
-import jupytext
-import nbformat
-from nbclient import NotebookClient
-from nbconvert import HTMLExporter
-
 from .io import write_text
+
+#: what marks a gaitlab checkout's root: the pipeline, the notebooks and the package source
+ROOT_MARKERS = ("Snakefile", "notebooks", "src/gaitlab")
+
+
+def repository_root(start: str | Path | None = None) -> Path:
+    """The gaitlab checkout holding ``start`` (default: the working directory): it or its first parent
+    with every one of :data:`ROOT_MARKERS`."""
+    here = Path.cwd() if start is None else Path(start)
+    here = here.resolve()
+    for folder in (here, *here.parents):
+        if all((folder / m).exists() for m in ROOT_MARKERS):
+            return folder
+    raise FileNotFoundError(f"{here} is not inside a gaitlab checkout (no folder from it up holds "
+                            f"{', '.join(ROOT_MARKERS)}): run the notebooks from the repository or its notebooks/")
+
+
+def at_repository_root() -> Path:
+    """Make the checkout's root the working directory, and return it.
+
+    Notebooks read the pipeline's files by paths relative to the root (``results/rod/config.yaml``);
+    the pipeline runs them there, a reader opens them from ``notebooks/`` (JupyterLab's kernel starts
+    in the notebook's folder).  One call in the first cell makes both read the same files."""
+    root = repository_root()
+    os.chdir(root)
+    return root
 
 
 def _text(text) -> str:
@@ -68,17 +96,30 @@ def _scrub(nb) -> None:
                     out["execution_count"] = None
 
 
-def execute(source: str | Path, ipynb: str | Path, html: str | Path, timeout: int = 1800) -> None:
+def execute(source: str | Path, ipynb: str | Path, html: str | Path, timeout: int = 1800,
+            cwd: str | Path | None = None) -> None:
+    """Run ``source`` in a fresh kernel started in ``cwd`` (default: the working directory); write
+    the executed notebook and its self-contained HTML (atomically, both only if every cell ran)."""
+    import jupytext
+    import nbformat
+    from nbclient import NotebookClient
+
+    from .notebook_html import to_html
+
+    source = Path(source)
+    cwd = Path.cwd() if cwd is None else Path(cwd)
+    if not cwd.is_dir():
+        raise NotADirectoryError(f"working directory {cwd} of notebook {source} is not a folder")
     os.environ["PYTHONHASHSEED"] = "0"  # the kernel inherits it: set and dict orders are reproducible
     nb = jupytext.read(source)
     nb.metadata.pop("jupytext", None)
     client = NotebookClient(nb, timeout=timeout, kernel_name="python3",
-                            resources={"metadata": {"path": str(Path.cwd())}})
+                            resources={"metadata": {"path": str(cwd.resolve())}})
     client.execute()
     _scrub(nb)
+    page = to_html(nb, source.parent, source.stem)  # before any write: a missing image leaves neither file
     write_text(ipynb, nbformat.writes(nb))
-    body, _ = HTMLExporter(template_name="lab").from_notebook_node(nb)
-    write_text(html, body)
+    write_text(html, page)
 
 
 def main(argv=None) -> int:
