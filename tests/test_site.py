@@ -232,12 +232,17 @@ def test_every_site_page_in_an_offline_browser(site, chromium):
     assert _check_in_browser(pages) == {}
 
 
-@pytest.mark.xfail(strict=True, reason="results/notebooks/*.html load MathJax 2.7.7 and require.js from cdnjs "
-                   "(core/notebook.py renders with nbconvert's lab template): offline every equation stays raw LaTeX. "
-                   "Issue 11 item 1 fixes the exporter; strict, so the fix turns this into a failure until the mark goes.")
 def test_every_notebook_html_in_an_offline_browser(site, chromium):
+    """Each notebook's HTML is one self-contained file (MathJax and images inlined: core/notebook_html.py),
+    so it reads the same wherever it is moved: no script, style or image it shows comes from a file or a URL."""
+    import re
+
     pages = sorted(NOTEBOOK_HTML.glob("*.html"))
     assert len(pages) == len(list(NOTEBOOK_HTML.glob("*.ipynb"))) > 0
+    for page in pages:
+        fetched = re.findall(r"""<(?:img|script|link|iframe|source)\b[^>]*?\b(?:src|href)=["'](?!data:)([^"']*)""",
+                             page.read_text())
+        assert fetched == [], (page.name, fetched)
     assert _check_in_browser(pages) == {}
 
 
