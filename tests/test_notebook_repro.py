@@ -72,7 +72,7 @@ PNG = bytes.fromhex("89504e470d0a1a0a0000000d49484452000000010000000108060000001
                     "c0f01f0005000201e0a1e8d80000000049454e44ae426082")  # a 1x1 PNG
 SVG = b'<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4"><rect width="4" height="4"/></svg>'
 MATH_NOTEBOOK = '''# %% [markdown]
-# # Inline $\\dot\\theta_1$ and display $$\\frac{a}{b}$$
+# # Inline $\\dot\\theta_1$ and display $$\\frac{a}{b}$$, (2)–(3)
 # ![a png](../figs/dot.png) ![an svg](../figs/box.svg "title") <img src="../figs/dot.png" alt="raw">
 
 # %%
@@ -110,16 +110,37 @@ def test_html_is_self_contained(tmp_path):
     assert [(m, base64.b64decode(b)) for m, b in images] == [("image/png", PNG), ("image/svg+xml", SVG),
                                                             ("image/png", PNG)]
     assert mathjax_file().read_text() in page
-    # the executed notebook keeps the links as written: JupyterLab resolves them beside the notebook
-    assert "](../figs/dot.png)" in (tmp_path / "out" / "math.ipynb").read_text()
+    # the executed notebook's links are rewritten to hold where it is written (out/ is a sibling of nb/ and
+    # figs/, so they read the same here), both markdown and raw HTML; the title survives
+    cells = nbformat.reads((tmp_path / "out" / "math.ipynb").read_text(), as_version=4).cells
+    assert cells[0].source.splitlines()[1] == ('![a png](../figs/dot.png) ![an svg](../figs/box.svg "title") '
+                                               '<img src="../figs/dot.png" alt="raw">')
+
+
+def test_executed_notebook_links_hold_where_it_is_written(tmp_path):
+    from gaitlab.core.notebook_html import relinked
+
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell(
+        '![a](../figs/x.png "t") <img src="y.svg"> ![w](https://h/z.png)')])
+    out = relinked(nb, tmp_path / "notebooks", tmp_path / "results" / "notebooks")
+    assert out.cells[0].source == '![a](../../figs/x.png "t") <img src="../../notebooks/y.svg"> ![w](https://h/z.png)'
+    assert nb.cells[0].source.startswith("![a](../figs/x.png")  # the input is left as it was
 
 
 def test_missing_image_stops_the_export_before_any_write(tmp_path):
     src = _math_notebook(tmp_path)
     (tmp_path / "figs" / "box.svg").unlink()
-    with pytest.raises(FileNotFoundError, match=r"math, markdown cell 0: image '\.\./figs/box\.svg' not found"):
+    with pytest.raises(FileNotFoundError, match=r"notebook math: image '\.\./figs/box\.svg' not found"):
         execute(src, tmp_path / "out" / "math.ipynb", tmp_path / "out" / "math.html")
     assert not (tmp_path / "out").exists() or list((tmp_path / "out").iterdir()) == []
+
+
+def test_heading_anchor_and_its_link_name_the_same_text():
+    from gaitlab.core.notebook_html import _decoded_anchors
+
+    page = '<h2 id="a-(2)%E2%80%93(3)-%5Cdot">t<a class="anchor-link" href="#a-(2)%E2%80%93(3)-%5Cdot">¶</a></h2>'
+    assert _decoded_anchors(page) == '<h2 id="a-(2)–(3)-\\dot">t<a class="anchor-link" href="#a-(2)–(3)-\\dot">¶</a></h2>'
+    assert _decoded_anchors('<img src="data:x%41">') == '<img src="data:x%41">'  # only ids and # links
 
 
 def test_image_paths_are_the_local_ones():
@@ -147,3 +168,4 @@ def test_html_renders_its_math_offline_after_a_move(tmp_path):
     assert rep.failed_requests == [] and rep.console_errors == []
     assert rep.raw_math == [] and typeset == 3
     assert rep.broken_images == [] and shown == 3
+    assert len(rep.links) == 1 and browser.broken_links(rep.links) == []  # the heading's anchor, non-ASCII and all

@@ -8,6 +8,7 @@ folder it was started from.
 """
 from __future__ import annotations
 
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -33,12 +34,14 @@ def pipeline_notebooks():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", NOTEBOOKS)
-def test_notebook_runs_from_notebooks_folder_as_from_root(name, pipeline_notebooks, tmp_path):
-    execute(ROOT / "notebooks" / f"{name}.py", tmp_path / f"{name}.ipynb", tmp_path / f"{name}.html",
-            cwd=ROOT / "notebooks")
-    for ext in ("ipynb", "html"):
-        ours, pipeline = (tmp_path / f"{name}.{ext}").read_bytes(), (pipeline_notebooks / f"{name}.{ext}").read_bytes()
-        assert ours == pipeline, f"{name}.{ext}: run from notebooks/ differs from the pipeline's run from the root"
+def test_notebook_runs_from_notebooks_folder_as_from_root(name, pipeline_notebooks):
+    # written beside results/notebooks/ (same depth): the executed notebook's image links are relative to it
+    with tempfile.TemporaryDirectory(dir=PIPELINE.parent, prefix=".notebooks-run-") as out:
+        out = Path(out)
+        execute(ROOT / "notebooks" / f"{name}.py", out / f"{name}.ipynb", out / f"{name}.html", cwd=ROOT / "notebooks")
+        for ext in ("ipynb", "html"):
+            ours, pipeline = (out / f"{name}.{ext}").read_bytes(), (pipeline_notebooks / f"{name}.{ext}").read_bytes()
+            assert ours == pipeline, f"{name}.{ext}: run from notebooks/ differs from the pipeline's run from the root"
 
 
 def test_repository_root_from_any_folder_below_it_and_a_clear_error_outside(tmp_path):

@@ -104,7 +104,7 @@ def execute(source: str | Path, ipynb: str | Path, html: str | Path, timeout: in
     import nbformat
     from nbclient import NotebookClient
 
-    from .notebook_html import to_html
+    from .notebook_html import relinked, to_html
 
     source = Path(source)
     cwd = Path.cwd() if cwd is None else Path(cwd)
@@ -117,7 +117,8 @@ def execute(source: str | Path, ipynb: str | Path, html: str | Path, timeout: in
                             resources={"metadata": {"path": str(cwd.resolve())}})
     client.execute()
     _scrub(nb)
-    page = to_html(nb, source.parent, source.stem)  # before any write: a missing image leaves neither file
+    nb = relinked(nb, source.parent, Path(ipynb).parent)
+    page = to_html(nb, Path(ipynb).parent, source.stem)  # before any write: a missing image leaves neither file
     write_text(ipynb, nbformat.writes(nb))
     write_text(html, page)
 

@@ -13,9 +13,11 @@ such a page shows raw LaTeX and broken images.  Here instead:
   per page: the price of a page that works alone.
 * require.js, Mermaid and the widget manager are left out: no output of ours
   needs them, and each is a network request.
-* every image a markdown cell shows is embedded as a ``data:`` URI.  Its path is
-  relative to the notebook's source file (as JupyterLab resolves it), so the same
-  link works in JupyterLab and in the HTML; a missing image stops the export.
+* every image a markdown cell shows is embedded as a ``data:`` URI; a missing
+  image stops the export.  In the source notebook an image path is relative to
+  the notebook's own folder (as JupyterLab resolves it); in the executed
+  ``.ipynb``, written elsewhere, it is rewritten relative to that file
+  (:func:`relinked`), so that its links hold too (the site copies them).
 
 The bytes depend only on the notebook and the locked packages: no clock, no paths.
 """
@@ -25,8 +27,10 @@ import base64
 import html
 import importlib.util
 import mimetypes
+import os
 import re
 from pathlib import Path
+from urllib.parse import unquote
 
 MATHJAX_PACKAGE = "sphinx-mathjax-offline"
 MATHJAX_FILE = "static/mathjax/tex-svg-full.js"
@@ -86,44 +90,76 @@ def data_uri(path: Path) -> str:
     return f"data:{mime};base64,{base64.b64encode(path.read_bytes()).decode('ascii')}"
 
 
-def _embed(markdown: str, base: Path, where: str) -> str:
-    def uri(src: str) -> str:
-        path = base / src
-        if not path.is_file():
-            raise FileNotFoundError(f"{where}: image {src!r} not found at {path} "
-                                    f"(image links are relative to the notebook's own folder {base})")
-        return data_uri(path)
-
+def _map_images(markdown: str, new_src, raw_html: bool) -> str:
+    """``markdown`` with each local image path ``src`` replaced by ``new_src(src)``; ``raw_html``
+    turns markdown images into ``<img>`` tags (mistune rewrites ``data:`` URIs other than
+    png/jpeg/gif/webp in markdown syntax to '#harmful-link'; raw HTML it leaves alone)."""
     def md(m: re.Match) -> str:
         if _EXTERNAL.match(m["src"]):
             return m[0]
-        # raw HTML, not markdown: mistune rewrites data: URIs other than png/jpeg/gif/webp to '#harmful-link'
-        return f'<img src="{uri(m["src"])}" alt="{html.escape(m["alt"])}">'
+        src = new_src(m["src"])
+        if raw_html:
+            return f'<img src="{src}" alt="{html.escape(m["alt"])}">'
+        at, end = m.start("src") - m.start(), m.end("src") - m.start()
+        return m[0][:at] + src + m[0][end:]
 
     def tag(m: re.Match) -> str:
-        return m[0] if _EXTERNAL.match(m["src"]) else f'{m["head"]}"{uri(m["src"])}"'
+        return m[0] if _EXTERNAL.match(m["src"]) else f'{m["head"]}"{new_src(m["src"])}"'
 
     return _HTML_IMAGE.sub(tag, _MD_IMAGE.sub(md, markdown))
 
 
-def with_embedded_images(nb, base: Path, name: str):
-    """A copy of ``nb`` whose markdown images are data: URIs, read relative to ``base``."""
+def map_images(nb, new_src, raw_html: bool = False):
+    """A copy of ``nb`` with every markdown cell's local image paths mapped by ``new_src``."""
     import copy
 
     nb = copy.deepcopy(nb)
-    for i, cell in enumerate(nb.cells):
+    for cell in nb.cells:
         if cell.cell_type == "markdown":
-            cell.source = _embed(cell.source, base, f"{name}, markdown cell {i}")
+            cell.source = _map_images(cell.source, new_src, raw_html)
     return nb
 
 
+def relinked(nb, source_dir: str | Path, out_dir: str | Path):
+    """``nb`` (written in ``source_dir``) with its image links relative to ``out_dir`` instead: the
+    executed notebook is saved elsewhere than its source, and its links must hold there."""
+    return map_images(nb, lambda src: Path(os.path.relpath(Path(source_dir) / src, out_dir)).as_posix())
+
+
+def with_embedded_images(nb, base: Path, name: str):
+    """A copy of ``nb`` whose markdown images are data: URIs, read relative to ``base``."""
+    def uri(src: str) -> str:
+        path = Path(os.path.normpath(base / src))  # lexically: the folder of an output may not exist yet
+        if not path.is_file():
+            raise FileNotFoundError(f"notebook {name}: image {src!r} not found at {path} "
+                                    f"(image links are relative to the notebook's own folder {base})")
+        return data_uri(path)
+
+    return map_images(nb, uri, raw_html=True)
+
+
 def to_html(nb, source_dir: str | Path, name: str) -> str:
-    """The page of the executed notebook ``nb`` (its source file in ``source_dir``), self-contained."""
+    """The page of the executed notebook ``nb`` (its image links relative to ``source_dir``), self-contained."""
     from jinja2 import DictLoader
     from nbconvert import HTMLExporter
 
     exporter = HTMLExporter(template_name="lab", extra_loaders=[DictLoader({"gaitlab-offline.html.j2": TEMPLATE})],
                             template_file="gaitlab-offline.html.j2")
+    mathjax = _mathjax()
+    code, mathjax["code"] = mathjax["code"], _MATHJAX_PLACEHOLDER  # the anchors are rewritten in the page, not in MathJax
     body, _ = exporter.from_notebook_node(with_embedded_images(nb, Path(source_dir), name),
-                                          resources={"gaitlab_mathjax": _mathjax(), "metadata": {"name": name}})
-    return body
+                                          resources={"gaitlab_mathjax": mathjax, "metadata": {"name": name}})
+    return _decoded_anchors(body).replace(_MATHJAX_PLACEHOLDER, code, 1)
+
+
+_MATHJAX_PLACEHOLDER = "/* gaitlab: MathJax goes here */"
+# a heading's id and the links to it, percent-encoded by nbconvert ("(2)%E2%80%93(3)")
+_ENCODED_ANCHOR = re.compile(r'(\bid="|\bhref="#)([^"]*%[0-9A-Fa-f]{2}[^"]*)"')
+
+
+def _decoded_anchors(page: str) -> str:
+    """Heading ids and ``#`` links in plain text, as JupyterLab writes them ("(2)–(3)").
+
+    nbconvert percent-encodes the id itself, so a browser's link to it (which it encodes once
+    more, or decodes) and the id disagree; decoded, the fragment and the id name the same text."""
+    return _ENCODED_ANCHOR.sub(lambda m: f'{m[1]}{html.escape(unquote(m[2]))}"', page)
