@@ -1,4 +1,5 @@
-"""The rod's period-one fixed point in closed form, Eqs. (13)-(22), derived by sympy.
+"""The rod's period-one fixed point in closed form, Eqs. (13)-(22), composed from the steps of
+:mod:`gaitlab.rod.derivation` (the notebook shows the same steps one at a time).
 
 Nothing here is typed in from the paper: each step solves the conditions of
 Sec. IV with the impact map of :mod:`gaitlab.rod.model`.
@@ -10,12 +11,10 @@ from functools import lru_cache
 
 import sympy as sp
 
+from . import derivation as rod_derivation
 from . import model as rod_model
-from .model import e, g, gamma, l
-
-# the state just after collision k, in the contact frame of the paper
-theta_p, dtheta_p, Ldot_p = sp.symbols("theta_p dtheta_p Ldot_p", real=True)
-tau = sp.Symbol("tau", positive=True)  # time since the collision
+from .derivation import dtheta_k, xdot_k, ydot_k
+from .model import l
 
 
 @dataclass(frozen=True)
@@ -30,7 +29,6 @@ class ClosedForm:
     flight_time: sp.Expr  # (9)
     step_x: sp.Expr  # (8)
     mean_speed: sp.Expr  # (22)
-    steps: dict  # intermediate results, for the notebook
 
 
 def post_collision_velocity(theta_c, dtheta_c, Ldot_c) -> sp.Matrix:
@@ -40,45 +38,28 @@ def post_collision_velocity(theta_c, dtheta_c, Ldot_c) -> sp.Matrix:
 
 @lru_cache(maxsize=1)
 def derive() -> ClosedForm:
-    steps = {}
-    phi = sp.Symbol("phi", real=True)  # theta + gamma at the collision
-    vx_m, vy_m, w_m = sp.symbols("vx_m vy_m w_m", real=True)
-    # (13): horizontal and angular velocity unchanged by the collision of end A
+    """(13) -> (14) -> (5)-(9) -> (11) -> (15)-(17) -> (18) -> (19)-(22)."""
     imp = rod_model.impact_map(-1)
-    sub = {rod_model.theta: phi - gamma, rod_model.dx: vx_m, rod_model.dy: vy_m, rod_model.dtheta: w_m}
-    dx_plus, dtheta_plus = imp[rod_model.dx].subs(sub), imp[rod_model.dtheta].subs(sub)
-    cond_w = sp.solve(sp.Eq(dtheta_plus, w_m), vx_m)  # gives vx- in terms of vy-, phi
-    steps["(13) dtheta+ = dtheta-  =>  dx-"] = cond_w
-    cond_x = sp.simplify((dx_plus - vx_m).subs(vx_m, cond_w[0]))
-    steps["(13) dx+ = dx-  =>  0"] = sp.factor(cond_x)
-    # cond_x vanishes only if sin(phi) = 0 (e > 0, vy- != 0): the posture is vertical, (14)
-    phi_f = 0
-    assert sp.simplify(cond_x.subs(phi, phi_f)) == 0
-    theta_f = phi_f - gamma
-    steps["(14) theta_f"] = theta_f
-    steps["(14) dx- at phi=0"] = sp.simplify(cond_w[0].subs(phi, 0))  # = l*w
-    # flight from the slope line back to it, (5)-(9); at phi = 0, dx+ = l dtheta, dy+ = Ldot (16)
-    w, vy = sp.symbols("w v_y", positive=True)
-    vx = l * w
-    xt, yt = vx * tau, vy * tau - g * tau**2 / 2  # (5), relative to the centre at the collision
-    t_f = [s for s in sp.solve(sp.Eq(yt, -xt * sp.tan(gamma)), tau) if s != 0][0]  # (7)-(9)
-    steps["(9) t_f"] = t_f
-    steps["(8) x_f"] = sp.simplify(vx * t_f)
-    vy_minus = vy - g * t_f  # (11)
-    steps["(11) dy-_{k+1}"] = sp.expand(vy_minus)
-    # restitution at phi = 0 (L-dot = dy): dy+ = -e dy-  (15)
-    vy_sol = sp.solve(sp.Eq(vy, -e * vy_minus), vy)[0]  # (17)
-    steps["(17) dy+"] = sp.simplify(vy_sol)
-    # half a turn in flight, (18)
-    t_f_sol = sp.simplify(t_f.subs(vy, vy_sol))
-    w_sol = [s for s in sp.solve(sp.Eq(w * t_f_sol, sp.pi), w) if s.is_positive is not False][0]
-    w_sol = sp.simplify(w_sol)
-    Ldot_f = sp.simplify(vy_sol.subs(w, w_sol))
-    flight = sp.simplify(t_f_sol.subs(w, w_sol))
-    speed = sp.simplify(vx.subs(w, w_sol) / sp.cos(gamma))  # (22): along-slope distance / time
+    speed_condition, spin_condition = rod_derivation.invariance_conditions(imp)  # (13)
+    vx_minus = rod_derivation.speed_for_unchanged_spin(spin_condition)
+    (phi_f,) = rod_derivation.vertical_postures(rod_derivation.posture_condition(speed_condition, vx_minus))  # (14)
+    # (14), second half, with (10) and (12): xdot+_k = l thetadot+_k
+    hinge = {xdot_k: vx_minus.subs(rod_derivation.phi, phi_f).subs(rod_derivation.dtheta_minus, dtheta_k)}
+    position = rod_derivation.flight_position(xdot_k, ydot_k)  # (5)
+    x_f = rod_derivation.landing_position(rod_derivation.trajectory(position))  # (6)-(8)
+    t_f = rod_derivation.flight_time(position, x_f)  # (9)
+    _, ydot_next, _ = rod_derivation.velocities_before_next(xdot_k, ydot_k, dtheta_k, t_f)  # (10)-(12)
+    ydot_f = rod_derivation.vertical_speed(rod_derivation.restitution_at_vertical(imp), ydot_next)  # (15), (17)
+    at_f = {ydot_k: ydot_f}
+    w_f = rod_derivation.solve_spin(rod_derivation.half_turn_condition(dtheta_k, t_f).subs(at_f).subs(hinge))  # (18)->(20)
+
+    def at_fixed_point(expr):
+        return sp.simplify(expr.subs(at_f).subs(hinge).subs(dtheta_k, w_f))
+
     return ClosedForm(
-        theta=theta_f, dtheta=w_sol, Ldot=Ldot_f, dx=sp.simplify(vx.subs(w, w_sol)), dy=Ldot_f,
-        flight_time=flight, step_x=sp.simplify((vx * t_f_sol).subs(w, w_sol)), mean_speed=speed, steps=steps,
+        theta=phi_f - rod_model.gamma, dtheta=w_f, Ldot=at_fixed_point(rod_derivation.axial_speed_at_vertical()),
+        dx=at_fixed_point(xdot_k), dy=at_fixed_point(ydot_k), flight_time=at_fixed_point(t_f),
+        step_x=at_fixed_point(x_f), mean_speed=at_fixed_point(rod_derivation.mean_speed(x_f, t_f)),
     )
 
 

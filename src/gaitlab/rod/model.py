@@ -28,8 +28,10 @@ from ..core.hybrid import Discrete, Event, Flow, HybridModel, Output, Parameter,
 from ..core.params import build as declared_parameters
 
 # coordinates and velocities
+# (LaTeX names: every notebook and printed expression shows them as the paper writes them; the
+# FMU's variable names are the states' own names below, the C locals are derived from these)
 x, y, theta = sp.symbols("x y theta", real=True)
-dx, dy, dtheta = sp.symbols("dx dy dtheta", real=True)
+dx, dy, dtheta = sp.symbols(r"\dot{x} \dot{y} \dot{\theta}", real=True)
 q = sp.Matrix([x, y, theta])
 dq = sp.Matrix([dx, dy, dtheta])
 
@@ -99,24 +101,16 @@ def impact_map(sign: int) -> dict[sp.Symbol, sp.Expr]:
 
     The post-impact velocity is written in the rod's frame, v+ = a u + b n_perp
     (a: along the axis from the contact, b: across it), and solved symbolically
-    from the three conditions of Sec. II-B:
+    from the three conditions of Sec. II-B (:mod:`.derivation`, step by step):
       * axial restitution, Eq. (2): Ldot+ = a = -e Ldot-;
       * the contact end sticks across the axis: b - l dtheta+ = 0;
       * angular momentum about the contact point is conserved, which gives Eq. (3).
     """
-    ang = contact_angle(sign)
-    contact = end_position(sign)
-    a_p, b_p, w_p = sp.symbols("a_p b_p w_p", real=True)
-    v_p = a_p * axis(ang) + b_p * across(ang)
-    eqs = [
-        a_p + e * axial_velocity(ang, dx, dy),
-        b_p - l * w_p,
-        angular_momentum_about(contact, v_p[0], v_p[1], w_p) - angular_momentum_about(contact, dx, dy, dtheta),
-    ]
-    eqs = [sp.trigsimp(sp.expand(eq)) for eq in eqs]
-    sol = sp.solve(eqs, [a_p, b_p, w_p], dict=True)[0]
-    v_new = sol[a_p] * axis(ang) + sol[b_p] * across(ang)
-    return {dx: v_new[0], dy: v_new[1], dtheta: sol[w_p]}
+    from . import derivation as rod_derivation  # the derivation reads this module's geometry
+
+    unknowns = rod_derivation.impact_unknowns()
+    conditions = rod_derivation.impact_conditions(sign, unknowns)
+    return rod_derivation.impact_velocities(rod_derivation.solve_impact(conditions, unknowns), unknowns, sign)
 
 
 def approach_speed(sign: int) -> sp.Expr:

@@ -20,7 +20,8 @@ from ..core import solve
 from ..core.engine import engine
 from ..core.section import ReturnMap, Section
 from . import model as rod_model
-from .fixed_point import Ldot_p, dtheta_p, full_state, post_collision_velocity, tau, theta_p
+from .derivation import Ldot_k, dtheta_k, t, theta_k
+from .fixed_point import full_state, post_collision_velocity
 from .model import gamma, l
 
 
@@ -96,12 +97,12 @@ def symbolic_map():
     strikes at time T after the collision; h(x_k, T) the height of end B, whose
     zero defines T.
     """
-    v = post_collision_velocity(theta_p, dtheta_p, Ldot_p)
-    centre0 = l * rod_model.axis(theta_p)  # contact end at the origin
-    x_t = centre0[0] + v[0] * tau
-    y_t = centre0[1] + v[1] * tau - rod_model.g * tau**2 / 2
-    th_t = theta_p + dtheta_p * tau
-    pre = {rod_model.x: x_t, rod_model.y: y_t, rod_model.theta: th_t, rod_model.dx: v[0], rod_model.dy: v[1] - rod_model.g * tau, rod_model.dtheta: dtheta_p}
+    v = post_collision_velocity(theta_k, dtheta_k, Ldot_k)
+    centre0 = l * rod_model.axis(theta_k)  # contact end at the origin
+    x_t = centre0[0] + v[0] * t
+    y_t = centre0[1] + v[1] * t - rod_model.g * t**2 / 2
+    th_t = theta_k + dtheta_k * t
+    pre = {rod_model.x: x_t, rod_model.y: y_t, rod_model.theta: th_t, rod_model.dx: v[0], rod_model.dy: v[1] - rod_model.g * t, rod_model.dtheta: dtheta_k}
     h = rod_model.height(rod_model.end_position(+1)).subs(pre)
     post = rod_model.impact_map(+1)
     vx_n, vy_n, w_n = (post[s].subs(pre) for s in (rod_model.dx, rod_model.dy, rod_model.dtheta))
@@ -114,10 +115,10 @@ def symbolic_map():
 @lru_cache(maxsize=1)
 def _jacobian_functions():
     F, h = symbolic_map()
-    X = sp.Matrix([theta_p, dtheta_p, Ldot_p])
+    X = sp.Matrix([theta_k, dtheta_k, Ldot_k])
     # dF/dx = F_x + F_T dT/dx,   dT/dx = -h_x / h_T   (implicit function theorem)
-    J = F.jacobian(X) - F.diff(tau) * (h.diff(tau) ** -1) * sp.Matrix([h]).jacobian(X)
-    args = (theta_p, dtheta_p, Ldot_p, tau, rod_model.M, rod_model.I, rod_model.L, rod_model.e, gamma, rod_model.g)
+    J = F.jacobian(X) - F.diff(t) * (h.diff(t) ** -1) * sp.Matrix([h]).jacobian(X)
+    args = (theta_k, dtheta_k, Ldot_k, t, rod_model.M, rod_model.I, rod_model.L, rod_model.e, gamma, rod_model.g)
     return (sp.lambdify(args, J, "numpy", cse=True), sp.lambdify(args, h, "numpy", cse=True),
             sp.lambdify(args, F, "numpy", cse=True))
 
