@@ -14,123 +14,265 @@
 # # The bouncing rod: derivation of the fixed point and its stability
 #
 # Miyamoto, Sano, Ikemata, Maruyama and Fujimoto, *A Study of Bouncing Rod Dynamics
-# Aiming at Passive Running*.  This notebook re-derives every equation of the paper
-# with sympy from the one model declaration in `gaitlab.rod.model`, and checks each
-# step numerically against the full hybrid simulation.  Every `assert` is a real
-# check: a failing identity fails the pipeline.
+# Aiming at Passive Running*.  This notebook re-derives the paper's equations with sympy, one
+# step per cell, from the one model declaration in `gaitlab.rod.model`: each step is a function of
+# `gaitlab.rod.derivation` (the library's fixed point, appendix map and FMU are built from the same
+# functions), and each result is shown as an equation with the paper's number.  The closed forms
+# the paper prints (`gaitlab.rod.printed`, typed in) are only compared with these results.  Every
+# `assert` is a real check: a failing identity fails the pipeline.
 #
 # **Conventions.** The slope descends in $+x$ at angle $\gamma$.  $\theta$ is the
 # rod's angle from the slope normal, clockwise, so $\varphi=\theta+\gamma$ is its
 # angle from the vertical; $u=(\sin\varphi,\cos\varphi)$ points from the contact end
-# to the centre of mass, $l=L/2$.
+# to the centre of mass, $u_\perp=(\cos\varphi,-\sin\varphi)$ across it, $l=L/2$.
 
 # %%
-
 import numpy as np
 import sympy as sp
+from IPython.display import Math, display
 
-from gaitlab.rod import analysis as rod_analysis, fixed_point, model as rod_model, simplified
+from gaitlab.core.claims import formulas_equal
+from gaitlab.core.params import defaults as declared_defaults
+from gaitlab.rod import analysis as rod_analysis
+from gaitlab.rod import derivation as rod_derivation
+from gaitlab.rod import fixed_point, printed, simplified
+from gaitlab.rod import model as rod_model
+from gaitlab.rod.claims import SAMPLE_RANGES
+from gaitlab.rod.derivation import (dtheta_k, dtheta_minus, phi, theta_k, theta_k1, x_t, xdot_k, xdot_minus, ydot_k,
+                                    ydot_minus)
+from gaitlab.rod.model import e, gamma, l
 
 sp.init_printing()
+
+
+#: the paper writes the half-length l; the model declares the length L (l = L/2); shown in l
+half_length = sp.Symbol("l", positive=True)
+
+
+def in_l(expr):
+    """``expr`` for display, in the paper's l instead of L/2 (only where L occurs)."""
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(in_l)
+    if not isinstance(expr, sp.Basic) or not expr.has(rod_model.L):
+        return expr
+    return sp.factor_terms(sp.cancel(expr.xreplace({rod_model.L: 2 * half_length})))
+
+
+def show(tag, lhs, rhs=None):
+    """Display ``lhs = rhs`` (or the relation ``lhs``) as math, numbered as the paper numbers it."""
+    relation, (lhs, rhs) = (sp.Eq, (lhs, rhs)) if rhs is not None else (lhs.func, lhs.args)
+    text = sp.latex(relation(in_l(lhs), in_l(rhs), evaluate=False))
+    display(Math(text + (rf"\tag{{{tag}}}" if tag else "")))
+
+
+def same(derived, paper) -> bool:
+    """derived == paper identically: simplify, or at random points where simplify cannot decide."""
+    return formulas_equal(derived, paper, SAMPLE_RANGES)
+
+
 model = rod_model.build_model()
 [(s.name, s.unit, s.description) for s in model.states]
 
 # %% [markdown]
 # ## 1. Flight (1) and collision (2)–(3)
 #
-# Flight is ballistic.  The collision is solved from three conditions: the axial
-# rebound $\dot L^+=-e\dot L^-$ (2), the contact end sticking across the axis (the
-# hinge), and the angular momentum about the contact point (3).  sympy solves them:
+# Flight is ballistic; the model's flow is the right-hand side of $\ddot x, \ddot y, \ddot\theta$:
 
 # %%
-imp = rod_model.impact_map(-1)
-imp[rod_model.dtheta]
+acceleration = sp.Matrix(sp.symbols(r"\ddot{x} \ddot{y} \ddot{\theta}"))
+show(1, acceleration, model.flows[0].rhs[3:, :])
 
 # %% [markdown]
-# This is Eq. (3): $(Ml^2+I)\dot\theta^+ = Ml(\dot x^-\cos\varphi-\dot y^-\sin\varphi)+I\dot\theta^-$.
+# The collision is instantaneous.  The post-impact velocity is written in the rod's frame,
+# $v^+=a^+u+b^+u_\perp$, with the spin $\dot\theta^+$.  Three conditions fix it: the axial
+# rebound (2) $\dot L^+=-e\dot L^-$, the contact end sticking across the axis (the hinge of the
+# "hinged movement": $b^+ = l\dot\theta^+$), and the angular momentum about the contact point,
+# conserved through the collision.
 
 # %%
-phi = rod_model.theta + rod_model.gamma
-eq3 = (rod_model.M * rod_model.l * (rod_model.dx * sp.cos(phi) - rod_model.dy * sp.sin(phi)) + rod_model.I * rod_model.dtheta) / (rod_model.M * rod_model.l**2 + rod_model.I)
-assert sp.simplify(imp[rod_model.dtheta] - eq3) == 0
+unknowns = rod_derivation.impact_unknowns()
+conditions = rod_derivation.impact_conditions(-1, unknowns)
+for tag, condition in zip((2, "hinge", "momentum"), conditions):
+    show(tag, condition)
 
 # %% [markdown]
-# The post-collision velocity of the centre is $v^+=\dot L^+u+l\dot\theta^+u_\perp$.
-# The appendix's (34)–(35) drop the axial term $\dot L^+u$; the difference is
-# $-e\dot L^-u$, of order $e$ (erratum `rod.eq34_35`):
+# The three are linear in $a^+, b^+, \dot\theta^+$: `sympy.solve` gives the impact map, and its
+# spin is Eq. (3).
 
 # %%
-err = simplified.printed_velocity_error()
-err
+solution = rod_derivation.solve_impact(conditions, unknowns)
+imp = rod_derivation.impact_velocities(solution, unknowns, -1)
+assert imp == rod_model.impact_map(-1)  # the model's (and the FMU's) impact map is this one
+show(3, unknowns[2], sp.simplify(imp[rod_model.dtheta]))
 
 # %%
-u = rod_model.axis(rod_model.theta)
-assert sp.simplify(err - (-rod_model.e * rod_model.axial_velocity(rod_model.theta, rod_model.dx, rod_model.dy)) * u) == sp.zeros(2, 1)
+assert sp.simplify(imp[rod_model.dtheta] - printed.EQ3) == 0
+show(3, unknowns[2], printed.EQ3)  # as printed: the same
 
 # %% [markdown]
-# ## 2. The fixed point (13)–(22)
+# ## 2. The flight between collisions (4)–(12)
 #
-# `gaitlab.rod.fixed_point.derive` solves the conditions of Sec. IV step by step:
+# At a period-one fixed point the rod lands in the posture it left, with the other end:
+# $\theta^-_{k+1}=\theta^+_k+\pi$ (4).  From collision $k$ (the contact at the origin) the centre
+# flies on the parabola (5):
 
 # %%
+show(4, sp.Symbol(r"\theta^{-}_{k+1}"), theta_k + sp.pi)
+position = rod_derivation.flight_position(xdot_k, ydot_k)
+show(5, sp.Matrix(sp.symbols("x_t y_t")), sp.Matrix(position))
+
+# %% [markdown]
+# Eliminating $t$ (`solve` $x_t(t)$ for $t$, `subs` into $y_t$) gives the trajectory (6):
+
+# %%
+path = rod_derivation.trajectory(position)
+y_t = sp.Symbol("y_t")
+show(6, y_t, path)
+assert sp.simplify(path - printed.EQ6) == 0
+
+# %% [markdown]
+# The next collision is in the same posture, so the centre is back on the slope's line (7);
+# `solve` (6) = (7) for the landing point besides $x_t=0$, then (5) for the time to reach it:
+
+# %%
+show(7, y_t, -x_t * sp.tan(gamma))
+x_f = rod_derivation.landing_position(path)
+t_f = rod_derivation.flight_time(position, x_f)
+show(8, sp.Symbol("x_f"), x_f)
+show(9, sp.Symbol("t_f"), t_f)
+assert sp.simplify(x_f - printed.EQ8) == 0 and sp.simplify(t_f - printed.EQ9) == 0
+
+# %% [markdown]
+# Only $\dot y$ changes in flight (1):
+
+# %%
+before_next = rod_derivation.velocities_before_next(xdot_k, ydot_k, dtheta_k, t_f)
+for tag, lhs, rhs in zip((10, 11, 12), (xdot_minus, ydot_minus, dtheta_minus), before_next):
+    show(tag, lhs, rhs)
+assert sp.simplify(before_next[1] - printed.EQ11) == 0
+
+# %% [markdown]
+# ## 3. The necessary condition (13) and the vertical posture (14)
+#
+# A fixed point needs the collision to leave $\dot x$ and $\dot\theta$ unchanged (13).  In the
+# pre-impact variables ($\varphi=\theta+\gamma$ at the collision), the impact map's $\dot x^+$ and
+# $\dot\theta^+$ must equal $\dot x^-$ and $\dot\theta^-$:
+
+# %%
+speed_condition, spin_condition = rod_derivation.invariance_conditions(imp)
+show(13, speed_condition)
+show(13, spin_condition)
+
+# %% [markdown]
+# `solve` the spin condition for $\dot x^-$, `subs` it into the speed condition, `factor`:
+
+# %%
+vx_for_spin = rod_derivation.speed_for_unchanged_spin(spin_condition)
+show("", xdot_minus, vx_for_spin)
+posture = rod_derivation.posture_condition(speed_condition, vx_for_spin)
+show("", posture, 0)
+
+# %% [markdown]
+# The factor $\sin\varphi$ must vanish: the other factor vanishes only when
+# $\dot y^-=-l\dot\theta^-\sin\varphi$, and with the $\dot x^-$ above the contact end then arrives at
+# rest — no collision at all.  With the contact end below the centre ($|\varphi|<\pi/2$) the posture
+# is vertical, and the spin condition becomes $\dot x^- = l\dot\theta^-$: Eq. (14).  (The text after
+# (14) says "Equation (13) means that the posture at collision is vertical"; it is (14) that says so,
+# erratum `rod.text_eq13`.)
+
+# %%
+display([in_l(root) for root in sp.solve(posture, phi)])
+(phi_f,) = rod_derivation.vertical_postures(posture)
+show(14, theta_k, phi_f - gamma)
+show(14, xdot_minus, vx_for_spin.subs(phi, phi_f))
+assert vx_for_spin.subs(phi, phi_f) == l * dtheta_minus
+# by (10) and (12) the same holds just after collision k
+hinge = {xdot_k: vx_for_spin.subs(phi, phi_f).subs(dtheta_minus, dtheta_k)}
+
+# %% [markdown]
+# ## 4. The vertical collision (15)–(17)
+#
+# At $\varphi=0$ the axis is vertical: the impact map's $\dot y^+$ is $-e\dot y^-$, and `solve`
+# gives (15); the axial speed $\dot L^+$ is then $\dot y^+$ (16).
+
+# %%
+restitution = rod_derivation.restitution_at_vertical(imp)
+show("", restitution)
+(ydot_before,) = sp.solve(restitution, ydot_minus)
+show(15, ydot_minus, ydot_before)
+axial_speed = rod_derivation.axial_speed_at_vertical()
+show(16, sp.Symbol(r"\dot{L}^{+}_{k}"), axial_speed)
+assert sp.simplify(ydot_before - printed.EQ15) == 0 and sp.simplify(axial_speed - printed.EQ16) == 0
+
+# %% [markdown]
+# At the fixed point $\dot y^-_{k+1}=\dot y^-_k$: (15) equals (11); `solve` for $\dot y^+_k$:
+
+# %%
+ydot_f = rod_derivation.vertical_speed(restitution, before_next[1])
+show(17, ydot_k, ydot_f)
+assert sp.simplify(ydot_f - printed.EQ17) == 0
+
+# %% [markdown]
+# ## 5. The half-turn condition (18) and the fixed point (19)–(22)
+#
+# The bar must turn by 180° in the flight, so that the other end strikes in the same posture:
+
+# %%
+half_turn = rod_derivation.half_turn_condition(dtheta_k, t_f)
+show(18, half_turn)
+assert sp.simplify(half_turn.rhs - printed.EQ18) == 0
+
+# %% [markdown]
+# `subs` (17) and (14) into (18), and `solve` for the spin (the root positive for $0<e<1$):
+
+# %%
+half_turn_at_f = half_turn.subs(ydot_k, ydot_f).subs(hinge)
+show(18, sp.simplify(half_turn_at_f))
+dtheta_f = rod_derivation.solve_spin(half_turn_at_f)
+show(19, sp.Symbol(r"\theta^{+}_{f}"), phi_f - gamma)
+show(20, sp.Symbol(r"\dot{\theta}^{+}_{f}"), dtheta_f)
+
+
+# %% [markdown]
+# The axial speed (16) with (17) and (20) is (21); the mean speed is the along-slope distance
+# $x_f/\cos\gamma$ over $t_f$ (22):
+
+# %%
+def at_fixed_point(expr):
+    return sp.simplify(expr.subs(ydot_k, ydot_f).subs(hinge).subs(dtheta_k, dtheta_f))
+
+
+Ldot_f = at_fixed_point(axial_speed)
+show(21, sp.Symbol(r"\dot{L}^{+}_{f}"), Ldot_f)
+speed = rod_derivation.mean_speed(x_f, t_f)
+show(22, sp.Symbol(r"\bar{v}_f"), speed)
+speed_f = at_fixed_point(speed)
+show(22, sp.Symbol(r"\bar{v}_f"), speed_f)
+
+# %% [markdown]
+# They equal the printed (19)–(22) (`simplify`, or at random points where it cannot decide), and the
+# library's `fixed_point.derive()` composes exactly these steps:
+
+# %%
+for tag, ours, theirs in ((19, phi_f - gamma, printed.EQ19), (20, dtheta_f, printed.EQ20), (21, Ldot_f, printed.EQ21),
+                          (22, speed_f, printed.EQ22)):
+    assert same(ours, theirs), tag
+    show(tag, sp.Symbol("printed"), theirs)
 cf = fixed_point.derive()
-for name, value in cf.steps.items():
-    print(f"{name:35s} {value}")
+assert (cf.theta, cf.dtheta, cf.Ldot, cf.mean_speed) == (phi_f - gamma, dtheta_f, Ldot_f, speed_f)
+assert same(dtheta_f * at_fixed_point(t_f), sp.pi)  # the half turn, in the closed form
 
 # %% [markdown]
-# The intermediate results equal the printed (8), (9), (11) and (17), with
-# $\dot x^+_k=l\dot\theta$ (`w`) and $\dot y^+_k$ (`v_y`):
-
-# %%
-w, vy = sp.symbols("w v_y", positive=True)
-xd = rod_model.l * w
-printed_steps = {
-    "(8) x_f": 2 * xd * (vy + xd * sp.tan(rod_model.gamma)) / rod_model.g,
-    "(9) t_f": 2 * (vy + xd * sp.tan(rod_model.gamma)) / rod_model.g,
-    "(11) dy-_{k+1}": -vy - 2 * xd * sp.tan(rod_model.gamma),
-    "(17) dy+": 2 * rod_model.e * sp.tan(rod_model.gamma) / (1 - rod_model.e) * xd,
-}
-for key, printed_form in printed_steps.items():
-    assert sp.simplify(cf.steps[key] - printed_form) == 0, key
-    print(key, "agrees with the print")
-
-# %% [markdown]
-# (13) forces $\sin\varphi=0$: the posture at collision is vertical, (14) (the text
-# says "Equation (13) means…"; it is (14), erratum `rod.text_eq13`).  The results:
-
-# %%
-cf.dtheta, cf.Ldot, cf.mean_speed
-
-# %% [markdown]
-# They equal the printed (20)–(22):
-
-# %%
-e, g, gam, l = rod_model.e, rod_model.g, rod_model.gamma, rod_model.l
-printed = {
-    "(20)": (cf.dtheta, sp.sqrt((1 - e) * sp.pi * g / (2 * (1 + e) * l * sp.tan(gam)))),
-    "(21)": (cf.Ldot, sp.sqrt(2 * e**2 * sp.pi * l * g * sp.tan(gam) / ((1 + e) * (1 - e)))),
-    "(22)": (cf.mean_speed, sp.sqrt((1 - e) * sp.pi * l * g / ((1 + e) * sp.sin(2 * gam)))),
-}
-from gaitlab.core.claims import formulas_equal
-from gaitlab.rod.claims import SAMPLE_RANGES
-
-for eq, (ours, theirs) in printed.items():
-    assert formulas_equal(ours, theirs, SAMPLE_RANGES), eq
-    print(eq, "agrees with the derivation")
-
-# %% [markdown]
-# ## 3. The closed form against the simulated return map
+# ## 6. The closed form against the simulated return map
 #
 # The running bar of Sec. III ($M=0.46$ kg, $I=0.0125$ kg m², $L=0.57$ m) with
-# $e=0.001$ on the 18.5° slope.  Newton's method on the *simulated* map
-# (either end may strike, scipy's DOP853 with event location) converges to the
-# closed form; the difference is the $10^{-10}$ m contact clearance of the resets.
+# $e=0.001$ on the 18.5° slope: the model's declared defaults (`gaitlab params rod`).
+# Newton's method on the *simulated* map (either end may strike, scipy's DOP853 with event
+# location) converges to the closed form; the difference is the $10^{-10}$ m contact clearance of
+# the resets.
 
 # %%
-from gaitlab.core.config import load
-
-cfg = load("results/rod/config.yaml", "workflow/schemas/rod.schema.yaml", "rod")  # validated, as the pipeline ran it
-params = rod_analysis.bar_params(cfg, "running_bar")
+params = declared_defaults("gaitlab.rod")
 res = rod_analysis.fixed_point_analysis(params)
 print("closed form", res["closed_form"])
 print("Newton     ", res["newton"])
@@ -138,7 +280,7 @@ assert np.allclose(res["closed_form"], res["newton"], rtol=1e-8, atol=1e-9)
 assert abs(res["flight_time"] - res["flight_time_closed_form"]) < 1e-8
 
 # %% [markdown]
-# ## 4. The Jacobian $J_f$ (26) two ways
+# ## 7. The Jacobian $J_f$ (26) two ways
 #
 # Finite differences of the simulated map, and the symbolic derivative of the map
 # in closed form (ballistic flight, collision time by the implicit-function theorem):
@@ -158,18 +300,69 @@ lam = np.sort(np.abs(res["eigenvalues"]))
 assert lam[0] < 1e-6 and lam[-1] > 1
 
 # %% [markdown]
-# ## 5. The appendix: (38), (27), (28) and $a_f$
+# ## 8. The appendix: the approximate map (33)–(38)
 #
-# (38) follows from (3) with (33)–(37).  Its partial derivatives at the fixed point
-# give (27)–(28): $\partial F/\partial\theta_k=0$, $\partial F/\partial\dot\theta_k=1$,
-# and $a_f=\partial F/\partial\theta_{k+1}$.
+# With a constant spin the rod turns from $\theta^+_k$ to $\theta^-_{k+1}=\theta^+_{k+1}+\pi$ (33).
+# The appendix then writes the post-collision velocity as the hinge velocity alone (34)–(35):
 
 # %%
-parts = simplified.partials_at_fixed_point()
-assert parts["F_theta_k"] == 0 and parts["F_omega"] == 1
-a_f_printed = rod_model.M * l * sp.pi * g / (rod_model.M * l**2 + rod_model.I) * sp.sqrt(2 * (1 + e) * l * sp.tan(gam) / ((1 - e) * sp.pi * g))
-assert formulas_equal(parts["a_f"], a_f_printed, SAMPLE_RANGES)
-parts["a_f"]
+t_next = rod_derivation.next_collision_time()
+show(33, sp.Symbol("t_{k+1}"), t_next)
+vx_printed, vy_printed = rod_derivation.printed_post_velocity()
+show(34, xdot_k, vx_printed)
+show(35, ydot_k, vy_printed)
+
+# %% [markdown]
+# The exact impact map has in addition the axial rebound $\dot L^+u=-e\dot L^-u$, of order $e$
+# (erratum `rod.eq34_35`): the exact velocity minus (34)–(35) is
+
+# %%
+err = simplified.printed_velocity_error()
+err
+
+# %%
+u = rod_model.axis(rod_model.theta)
+assert sp.simplify(err - (-e * rod_model.axial_velocity(rod_model.theta, rod_model.dx, rod_model.dy)) * u) == sp.zeros(2, 1)
+
+# %% [markdown]
+# The flight (10)–(12) with $t_{k+1}$ gives (36)–(37); `subs` them into (3) at collision $k+1$, in the
+# frame of the end that strikes then (posture $\theta^+_{k+1}$), and the spin after it is (38):
+
+# %%
+vx_next, vy_next, _ = rod_derivation.velocities_before_next(vx_printed, vy_printed, dtheta_k, t_next)
+show(36, xdot_minus, vx_next)
+show(37, ydot_minus, vy_next)
+spin_map = rod_derivation.next_spin(imp, vx_next, vy_next)
+dtheta_next = sp.Symbol(r"\dot{\theta}^{+}_{k+1}")
+show(38, dtheta_next, sp.simplify(spin_map))
+assert sp.simplify(spin_map - printed.EQ38) == 0 and spin_map == simplified.approximate_next_dtheta()
+
+# %% [markdown]
+# ## 9. (27), (28) and $a_f$
+#
+# `diff` (38) with respect to $\theta^+_k$, $\theta^+_{k+1}$ and $\dot\theta^+_k$ and `subs` the fixed
+# point $\theta^+_k=\theta^+_{k+1}=-\gamma$, $\dot\theta^+_k=\dot\theta^+_f$:
+
+# %%
+parts = rod_derivation.partials(spin_map, rod_derivation.fixed_point_of_map(dtheta_f))
+for var, value in parts.items():
+    show("", sp.Symbol(rf"\left.\frac{{\partial\dot{{\theta}}^{{+}}_{{k+1}}}}{{\partial {sp.latex(var)}}}\right|_{{f}}"), value)
+assert parts[theta_k] == 0 and parts[dtheta_k] == 1
+
+# %% [markdown]
+# By the chain rule through $\theta^+_{k+1}$, with $a_f=\partial(38)/\partial\theta^+_{k+1}$ at the
+# fixed point, the first derivative vanishing gives (27) and the third being one gives (28):
+
+# %%
+A, B, a_f = sp.symbols(r"\left.\frac{\partial\theta^{+}_{k+1}}{\partial\theta^{+}_{k}}\right|_{f} "
+                       r"\left.\frac{\partial\theta^{+}_{k+1}}{\partial\dot{\theta}^{+}_{k}}\right|_{f} a_f", real=True)
+show(27, sp.Symbol(r"\left.\frac{\partial\dot{\theta}^{+}_{k+1}}{\partial\theta^{+}_{k}}\right|_{f}"),
+     parts[theta_k] + a_f * A)
+show(28, sp.Symbol(r"\left.\frac{\partial\dot{\theta}^{+}_{k+1}}{\partial\dot{\theta}^{+}_{k}}\right|_{f}"),
+     parts[dtheta_k] + a_f * B)
+show("a_f", a_f, parts[theta_k1])
+assert same(parts[theta_k1], printed.A_F)
+show("a_f", sp.Symbol("printed"), printed.A_F)
 
 # %% [markdown]
 # Because (34)–(35) drop $\dot L^+$, (27)–(28) hold for the exact map only to
@@ -182,18 +375,33 @@ print("(28) relative deviation", abs(J[1, 1] - res["a_f"] * J[0, 1] - 1) / abs(J
 print("eigenvalues of (29):", np.abs(res["eigenvalues_2x2"]), " of the 3x3:", np.abs(res["eigenvalues"]))
 
 # %% [markdown]
-# ## 6. The stability region (30)–(32)
+# ## 10. The stability region (29)–(32)
 #
-# Jury's conditions for the 2×2 matrix (29):
+# With (27)–(28) the Jacobian on $[\theta^+,\dot\theta^+]$ is (29).  Both eigenvalues of a real 2×2
+# matrix lie inside the unit circle iff $|\det J|<1$, $1-\operatorname{tr}J+\det J>0$ and
+# $1+\operatorname{tr}J+\det J>0$ (Jury); `simplify` each:
 
 # %%
-(A, B, a), conds, (tr, det) = simplified.stability_region_conditions()
-conds
+J29 = rod_derivation.reduced_jacobian(A, B, a_f)
+show(29, sp.Symbol("J_f"), J29)
+show("", sp.Symbol(r"\det J_f"), sp.simplify(J29.det()))
+jury = rod_derivation.jury_conditions(J29)
+for condition in jury:
+    show("", condition)
 
 # %% [markdown]
-# These are (31) and (32) and $|A|<1$; the paper's (30) keeps only $A<1$, but the
-# lower bound $A>-1$ follows from (31)+(32) (erratum `rod.eq30`, harmless).  The
-# fixed point violates (31) and (32):
+# The second and third are the printed (31) and (32); the first is $|A|<1$, of which (30) prints
+# only $A<1$ — the lower bound $A>-1$ follows from (31)+(32) (erratum `rod.eq30`, harmless):
+
+# %%
+paper_conditions = printed.stability_conditions(A, B, a_f)
+for tag, condition in zip((30, 31, 32), paper_conditions):
+    show(tag, condition)
+for ours, theirs in zip(jury[1:], paper_conditions[1:]):  # the same half-plane
+    assert sp.simplify((ours.lhs - ours.rhs) - (theirs.rhs - theirs.lhs)) == 0
+
+# %% [markdown]
+# The fixed point violates (31) and (32): it is unstable, as the eigenvalues say.
 
 # %%
 res["stability_conditions"]
