@@ -11,6 +11,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from ..core import cache
 from . import derivation as rod_derivation
 from . import model as rod_model
 from .derivation import dtheta_k, xdot_k, ydot_k
@@ -38,6 +39,13 @@ def post_collision_velocity(theta_c, dtheta_c, Ldot_c) -> sp.Matrix:
 
 @lru_cache(maxsize=1)
 def derive() -> ClosedForm:
+    """The closed form, from the disk cache of derivations when gaitlab's sources are unchanged
+    (every rod job of the pipeline needs it; deriving costs a few seconds)."""
+    label = f"{__name__}.derive"
+    return cache.cached(label, cache.source_key(label, __name__), _derive)
+
+
+def _derive() -> ClosedForm:
     """(13) -> (14) -> (5)-(9) -> (11) -> (15)-(17) -> (18) -> (19)-(22)."""
     imp = rod_model.impact_map(-1)
     speed_condition, spin_condition = rod_derivation.invariance_conditions(imp)  # (13)
