@@ -30,6 +30,41 @@ def snakemake(cwd: Path, *args, check=True):
     return proc
 
 
+def pipeline_snakemake(cwd: Path, *args, shadow=False, check=True):
+    """Snakemake in a copy as the whole-DAG tests run it: ``PYTHONPATH=src`` relative to each job's
+    directory, the robustness sweeps on their tiny grids, and with ``shadow`` every job shadowed
+    (``GAITLAB_SHADOW=minimal``), so a job that reads a file it did not declare fails."""
+    env = dict(os.environ, PYTHONPATH="src", PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}",
+               GAITLAB_ROBUSTNESS_CONFIG="config/robustness_small.yaml")
+    env.pop("GAITLAB_SHADOW", None)
+    if shadow:
+        env["GAITLAB_SHADOW"] = "minimal"
+    proc = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env, capture_output=True, text=True)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout[-5000:]}\n{proc.stderr[-20000:]}")
+    return proc
+
+
+def pytest_collection_modifyitems(items):
+    """Every test that reads the whole DAG's outputs (the ``pipeline`` fixture, directly or through
+    another fixture) joins one xdist group; pytest runs with ``--dist loadgroup`` (pyproject's addopts),
+    so they share one worker and the one build of ``pipeline`` below.  (xdist's own hook, which reads
+    the mark, runs after this one: it is ``trylast``.)"""
+    for item in items:
+        if "pipeline" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.xdist_group("pipeline"))
+
+
+@pytest.fixture(scope="session")
+def pipeline(tmp_path_factory):
+    """The WHOLE DAG (every model, FMU, sweep, notebook, the report and the site) built once, shadowed,
+    in a clean copy of the repository -- never in the checkout, where the reader's own results live
+    and where another test's Snakemake could race it."""
+    copy = clean_copy(tmp_path_factory.mktemp("dag"))
+    pipeline_snakemake(copy, "--cores", "2", "all", shadow=True)
+    return copy
+
+
 @pytest.fixture(scope="session")
 def repo_copy(tmp_path_factory):
     return clean_copy(tmp_path_factory.mktemp("clone"))

@@ -13,30 +13,20 @@ import json
 import math
 import os
 import re
-import subprocess
-import sys
+import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
-from conftest import clean_copy
+from conftest import pipeline_snakemake
 
 from gaitlab.core import claims as core_claims
 
 MODELS = ["rod", "biped", "hopper"]
 
 
-def smk(cwd: Path, *args, shadow=False, check=True):
-    env = dict(os.environ, PYTHONPATH="src", PATH=f"{Path(sys.executable).parent}:{os.environ['PATH']}",
-               GAITLAB_ROBUSTNESS_CONFIG="config/robustness_small.yaml")  # the sweeps on tiny grids
-    env.pop("GAITLAB_SHADOW", None)
-    if shadow:
-        env["GAITLAB_SHADOW"] = "minimal"
-    proc = subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env, capture_output=True, text=True)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout[-5000:]}\n{proc.stderr[-20000:]}")
-    return proc
+smk = pipeline_snakemake
 
 
 def planned_jobs(cwd: Path, *args) -> dict[str, int]:
@@ -50,10 +40,8 @@ def planned_jobs(cwd: Path, *args) -> dict[str, int]:
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    copy = clean_copy(tmp_path_factory.mktemp("dag"))
-    smk(copy, "--cores", "2", "all", shadow=True)
-    return copy
+def built(pipeline):
+    return pipeline
 
 
 def _json(copy, rel):
@@ -183,8 +171,9 @@ def test_a_bad_override_is_refused_with_its_key(built, tmp_path):
 def test_the_fmu_build_depends_on_its_config(built):
     path = built / "config/biped.yaml"
     st = path.stat()
-    try:
-        os.utime(path, (st.st_atime, st.st_mtime + 3600))
+    try:  # newer than every output (the copy keeps the checkout's older mtimes: +1 h of those would not do)
+        later = max(time.time(), st.st_mtime) + 3600
+        os.utime(path, (later, later))
         jobs = planned_jobs(built, "all")
         assert jobs.get("fmu_build_fmi2", 0) >= 1 and jobs.get("fmu_build_fmi3", 0) >= 1, jobs
     finally:

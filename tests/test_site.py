@@ -15,15 +15,13 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import ROOT, snakemake
+from conftest import ROOT
 
 from gaitlab.core.claims import DIFFERS, NOT_REPRODUCIBLE, REPRODUCED, Verdict
 from gaitlab.site import browser
 from gaitlab.site.build import build, figures_of
 from gaitlab.site.data import config_value, derive_causes, reason_key
 
-SITE = ROOT / "results" / "site"
-NOTEBOOK_HTML = ROOT / "results" / "notebooks"
 PAPERS = ["rod", "biped", "hopper"]
 
 
@@ -93,18 +91,12 @@ def test_command_line_refuses_bad_input_before_any_work(tmp_path):
 
 # --- the site built from the pipeline's outputs ----------------------------------------------------------------
 
-def _snakefile() -> str:
-    """The main Snakefile once it includes the site's rules; until then the wrapper that adds them."""
-    return "Snakefile" if "site.smk" in (ROOT / "Snakefile").read_text() else "workflow/Snakefile.site"
-
-
 @pytest.fixture(scope="session")
-def site():
-    """results/site and the landing page's screenshot, brought up to date by the pipeline (a no-op when they are)."""
-    targets = ["results/site"] + (["results/report/site_landing.png"] if browser.available() else [])
-    # --nolock: another test may run a dry run in the same checkout at the same time (xdist)
-    snakemake(ROOT, "-s", _snakefile(), "--cores", "2", "--nolock", *targets)
-    return SITE
+def site(pipeline):
+    """results/site (and, where Chromium is, the landing page's screenshot) of the whole DAG's one build
+    in a clean copy (conftest's ``pipeline``): the pages are read where they were built."""
+    assert (pipeline / "results" / "site" / "index.html").is_file()
+    return pipeline / "results" / "site"
 
 
 def test_every_claim_figure_notebook_erratum_has_a_page(site):
@@ -124,7 +116,7 @@ def test_every_claim_figure_notebook_erratum_has_a_page(site):
         captions = yaml.safe_load((ROOT / "claims" / "captions" / f"{key}.yaml").read_text())
         for stem in captions:
             assert (site / key / "figures" / f"{stem}.html").is_file(), stem
-        for nb in sorted(NOTEBOOK_HTML.glob(f"{key}*.ipynb")):
+        for nb in sorted((site.parent / "notebooks").glob(f"{key}*.ipynb")):
             assert (site / key / "notebooks" / f"{nb.stem}.html").is_file(), nb.stem
     assert (site / "fmu.html").is_file() and (site / "search.html").is_file()
 
@@ -162,7 +154,7 @@ def test_landing_links_reach_everything_in_two_clicks(site):
 def test_provenance_on_every_page_and_no_clock(site):
     from gaitlab.site.provenance import REBUILD, provenance
 
-    prov = provenance(ROOT)
+    prov = provenance(site.parents[1])
     for page in _site_pages(site):
         text = page.read_text()
         for value in (prov["config"], prov["lock"], REBUILD):
@@ -174,18 +166,19 @@ def test_build_is_byte_reproducible_and_atomic(site, tmp_path):
 
     (Two fresh builds, not one against results/site: the commit in the footer is not a
     Snakemake input, so results/site may carry an older commit of the same inputs.)"""
-    first = build(ROOT, PAPERS, tmp_path / "first" / "site")
-    again = build(ROOT, PAPERS, tmp_path / "site")
+    built = site.parents[1]
+    first = build(built, PAPERS, tmp_path / "first" / "site")
+    again = build(built, PAPERS, tmp_path / "site")
     files = sorted(p.relative_to(first) for p in first.rglob("*") if p.is_file())
     assert files == sorted(p.relative_to(again) for p in again.rglob("*") if p.is_file())
     assert len(files) > 100
     differ = [str(f) for f in files if (first / f).read_bytes() != (again / f).read_bytes()]
     assert differ == []
     broken = tmp_path / "broken"
-    shutil.copytree(ROOT / "claims", broken / "claims")
+    shutil.copytree(built / "claims", broken / "claims")
     for d in ("config", "results", "figures", "fmu", "workflow", "src"):
-        (broken / d).symlink_to(ROOT / d)
-    (broken / "environment.lock").symlink_to(ROOT / "environment.lock")
+        (broken / d).symlink_to(built / d)
+    (broken / "environment.lock").symlink_to(built / "environment.lock")
     text = (broken / "claims" / "captions" / "rod.yaml").read_text().replace("inputs: [running_bar, fig9]",
                                                                              "inputs: [running_bar, fig99]")
     (broken / "claims" / "captions" / "rod.yaml").write_text(text)
@@ -212,7 +205,7 @@ def _site_pages(site: Path) -> list[Path]:
     return sorted(p for p in site.rglob("*.html") if "_static" not in p.parts and "_images" not in p.parts)
 
 
-def _check_in_browser(pages: list[Path]) -> dict[str, dict]:
+def _check_in_browser(pages: list[Path], root: Path) -> dict[str, dict]:
     problems = {}
     with browser.offline_page() as page:
         for path in pages:
@@ -222,23 +215,24 @@ def _check_in_browser(pages: list[Path]) -> dict[str, dict]:
                                            "broken_links": browser.broken_links(rep.links),
                                            "overflow_px": rep.overflow_px}.items() if v}
             if found:
-                problems[str(path.relative_to(ROOT))] = found
+                problems[str(path.relative_to(root))] = found
     return problems
 
 
 def test_every_site_page_in_an_offline_browser(site, chromium):
     pages = _site_pages(site)
     assert len(pages) > 40
-    assert _check_in_browser(pages) == {}
+    assert _check_in_browser(pages, site.parents[1]) == {}
 
 
 @pytest.mark.xfail(strict=True, reason="results/notebooks/*.html load MathJax 2.7.7 and require.js from cdnjs "
                    "(core/notebook.py renders with nbconvert's lab template): offline every equation stays raw LaTeX. "
                    "Issue 11 item 1 fixes the exporter; strict, so the fix turns this into a failure until the mark goes.")
 def test_every_notebook_html_in_an_offline_browser(site, chromium):
-    pages = sorted(NOTEBOOK_HTML.glob("*.html"))
-    assert len(pages) == len(list(NOTEBOOK_HTML.glob("*.ipynb"))) > 0
-    assert _check_in_browser(pages) == {}
+    notebooks = site.parent / "notebooks"
+    pages = sorted(notebooks.glob("*.html"))
+    assert len(pages) == len(list(notebooks.glob("*.ipynb"))) > 0
+    assert _check_in_browser(pages, site.parents[1]) == {}
 
 
 def test_search_works_offline(site, chromium):
@@ -253,7 +247,7 @@ def test_search_works_offline(site, chromium):
 def test_landing_screenshot_is_a_pipeline_output(site, chromium):
     import struct
 
-    png = ROOT / "results" / "report" / "site_landing.png"
+    png = site.parent / "report" / "site_landing.png"
     head = png.read_bytes()[:24]
     assert head[:8] == b"\x89PNG\r\n\x1a\n"
     width, height = struct.unpack(">II", head[16:24])
