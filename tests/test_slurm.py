@@ -12,11 +12,10 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import ROOT, clean_copy
 
-ROOT = Path(__file__).resolve().parents[1]
 TARGET = "results/robustness/attractor.json"
-CONFIG = [f"robustness_config={ROOT / 'config' / 'robustness_small.yaml'}",
-          f"robustness_schema={ROOT / 'workflow' / 'schemas' / 'robustness.schema.yaml'}"]
+CONFIG = ["robustness_config=config/robustness_small.yaml"]
 
 pytestmark = pytest.mark.skipif(
     os.geteuid() != 0 or (shutil.which("apt-get") is None and shutil.which("slurmctld") is None),
@@ -24,11 +23,12 @@ pytestmark = pytest.mark.skipif(
 
 
 def _snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
-    workdir.mkdir(parents=True, exist_ok=True)
-    (workdir / "Snakefile").write_text(f'include: "{ROOT / "workflow" / "rules" / "robustness.smk"}"\n')
-    env = dict(os.environ, PYTHONPATH=str(ROOT / "src"), PYTHONHASHSEED="0", MPLBACKEND="Agg",
+    """The repository's Snakefile, in a fresh clean copy at ``workdir``."""
+    clean_copy(workdir)
+    env = dict(os.environ, PYTHONPATH=str(workdir / "src"), PYTHONHASHSEED="0", MPLBACKEND="Agg",
                PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}")
-    return subprocess.run([sys.executable, "-m", "snakemake", "-s", "Snakefile", *args],
+    env.pop("GAITLAB_ROBUSTNESS_CONFIG", None)
+    return subprocess.run([sys.executable, "-m", "snakemake", *args],
                           check=False, cwd=workdir, env=env, capture_output=True, text=True, timeout=900)
 
 
@@ -38,7 +38,7 @@ def test_slurm_sweep_equals_local(tmp_path):
     assert up.returncode == 0, up.stdout + up.stderr
     local = _snakemake(tmp_path / "local", "-c", "1", TARGET, "--config", *CONFIG, "robustness_shards=1")
     assert local.returncode == 0, local.stderr[-3000:]
-    slurm = _snakemake(tmp_path / "slurm", "--profile", str(ROOT / "profiles" / "slurm"), TARGET,
+    slurm = _snakemake(tmp_path / "slurm", "--profile", "profiles/slurm", TARGET,
                        "--config", *CONFIG, "robustness_shards=3")
     assert slurm.returncode == 0, slurm.stderr[-3000:]
     assert "submitted with SLURM jobid" in slurm.stderr  # the shards really went through the cluster

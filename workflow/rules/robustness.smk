@@ -18,10 +18,8 @@ with open(ROB_CONFIG) as _fh:
 ROB_TASKS = ["attractor", "chart", "basin", "push", "slope_step", "rod_survival"]
 ROB_CLI = "python -m gaitlab.biped.robustness"
 # the sweeps walk the compiled model (gaitlab.fmi.capi builds the generated C with the shared layer)
-# (the package's own source lister: this file is also included alone, from a working directory
-# outside the repository -- tests/test_slurm.py does -- where the code is the installed package's)
 ROB_CODE = (_rob_sources("core", "models", "biped", "rod", "fmi") + sorted(glob.glob("src/gaitlab/fmi/c/*"))
-            + ["config/biped.yaml", "config/rod.yaml"]) if os.path.isdir("src/gaitlab") else []
+            + ["config/biped.yaml", "config/rod.yaml"])
 
 
 rule robust_shard:
@@ -113,8 +111,6 @@ rule robustness_all:
 
 
 # the robustness notebook computes its own small examples with the compiled engine; it joins the
-# one notebook rule of the main workflow (absent when this file is included alone, as on a cluster test)
-ROBUSTNESS_TARGETS = list(rules.robustness_all.input)
-if "NOTEBOOKS" in globals():
-    NOTEBOOKS["biped_4_robustness"] = dict(notebook="notebooks/biped_4_robustness.py", code=ROB_CODE)
-    ROBUSTNESS_TARGETS += notebook_outputs("biped_4_robustness")
+# one notebook rule of the main workflow
+NOTEBOOKS["biped_4_robustness"] = dict(notebook="notebooks/biped_4_robustness.py", code=ROB_CODE)
+ROBUSTNESS_TARGETS = [*rules.robustness_all.input, *notebook_outputs("biped_4_robustness")]
