@@ -45,6 +45,8 @@ from gaitlab.rod.model import e, gamma, l
 sp.init_printing()
 
 
+#: the left-hand side of a closed form as the paper prints it
+as_printed = sp.Symbol(r"\text{printed}")
 #: the paper writes the half-length l; the model declares the length L (l = L/2); shown in l
 half_length = sp.Symbol("l", positive=True)
 
@@ -257,7 +259,7 @@ show(22, sp.Symbol(r"\bar{v}_f"), speed_f)
 for tag, ours, theirs in ((19, phi_f - gamma, printed.EQ19), (20, dtheta_f, printed.EQ20), (21, Ldot_f, printed.EQ21),
                           (22, speed_f, printed.EQ22)):
     assert same(ours, theirs), tag
-    show(tag, sp.Symbol("printed"), theirs)
+    show(tag, as_printed, theirs)
 cf = fixed_point.derive()
 assert (cf.theta, cf.dtheta, cf.Ldot, cf.mean_speed) == (phi_f - gamma, dtheta_f, Ldot_f, speed_f)
 assert same(dtheta_f * at_fixed_point(t_f), sp.pi)  # the half turn, in the closed form
@@ -360,9 +362,9 @@ show(27, sp.Symbol(r"\left.\frac{\partial\dot{\theta}^{+}_{k+1}}{\partial\theta^
      parts[theta_k] + a_f * A)
 show(28, sp.Symbol(r"\left.\frac{\partial\dot{\theta}^{+}_{k+1}}{\partial\dot{\theta}^{+}_{k}}\right|_{f}"),
      parts[dtheta_k] + a_f * B)
-show("a_f", a_f, parts[theta_k1])
+show("below 28", a_f, parts[theta_k1])
 assert same(parts[theta_k1], printed.A_F)
-show("a_f", sp.Symbol("printed"), printed.A_F)
+show("below 28", as_printed, printed.A_F)
 
 # %% [markdown]
 # Because (34)–(35) drop $\dot L^+$, (27)–(28) hold for the exact map only to
