@@ -50,7 +50,7 @@ def test_repository_root_from_any_folder_below_it_and_a_clear_error_outside(tmp_
     assert repository_root(ROOT / "notebooks") == ROOT
     assert repository_root(ROOT / "src" / "gaitlab" / "core") == ROOT
     assert repository_root(ROOT) == ROOT
-    with pytest.raises(FileNotFoundError, match=f"{tmp_path}.*not inside a gaitlab checkout.*Snakefile"):
+    with pytest.raises(FileNotFoundError, match=f"{tmp_path}.*not inside a gaitlab checkout.*notebooks, src/gaitlab"):
         repository_root(tmp_path)
 
 

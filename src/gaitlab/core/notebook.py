@@ -22,8 +22,10 @@ from pathlib import Path
 
 from .io import write_text
 
-#: what marks a gaitlab checkout's root: the pipeline, the notebooks and the package source
-ROOT_MARKERS = ("Snakefile", "notebooks", "src/gaitlab")
+#: what marks a gaitlab checkout's root: the notebooks and the package source.  (Not the Snakefile:
+#: a shadowed pipeline job runs in a folder holding only its declared inputs, and that folder --
+#: not the checkout around it -- is the root its notebook must read from.)
+ROOT_MARKERS = ("notebooks", "src/gaitlab")
 
 
 def repository_root(start: str | Path | None = None) -> Path:
