@@ -35,12 +35,14 @@ from urllib.parse import unquote
 MATHJAX_PACKAGE = "sphinx-mathjax-offline"
 MATHJAX_FILE = "static/mathjax/tex-svg-full.js"
 
-# the delimiters of nbconvert's MathJax 2 set-up (sympy's LaTeX outputs use $ and $$), in MathJax 3's terms
+# the delimiters of nbconvert's MathJax 2 set-up (sympy's LaTeX outputs use $ and $$), in MathJax 3's terms;
+# no context menu: its accessibility items load further components, which an inlined MathJax (no script URL)
+# looks for at file:///a11y/..., and speech rules from a CDN
 MATHJAX_CONFIG = """window.MathJax = {
   tex: {inlineMath: [['$', '$'], ['\\\\(', '\\\\)']], displayMath: [['$$', '$$'], ['\\\\[', '\\\\]']],
         processEscapes: true, processEnvironments: true, tags: 'ams'},
   svg: {fontCache: 'global'},
-  options: {ignoreHtmlClass: 'tex2jax_ignore', processHtmlClass: 'tex2jax_process'}
+  options: {ignoreHtmlClass: 'tex2jax_ignore', processHtmlClass: 'tex2jax_process', enableMenu: false}
 };"""
 
 TEMPLATE = """{%- extends 'index.html.j2' -%}
