@@ -25,13 +25,17 @@ t_ph, th2_D, th2_amp, T_ph = sp.symbols("t_phase th2_start th2_delta T_phase", r
 f_thr = sp.Symbol("f_thrust", real=True)  # f_b: the thrust set at the bottom
 # state: the thrust's correction for the joint's work since the bottom
 f_corr = sp.Symbol("thrust_correction", real=True)
-kp, kd = sp.symbols("kp kd", positive=True)
-sigma_f, sigma_s = sp.symbols("sigma_f sigma_s", positive=True)
-dd0 = sp.Symbol("dd0", positive=True)
-K_f = sp.symbols("Kf1:5", real=True)
-c_f = sp.symbols("cf1:5", real=True)
-K_s = sp.symbols("Ks1:5", real=True)
-c_s = sp.symbols("cs1:5", real=True)
+kp, kd = sp.symbols("k_p k_d", positive=True)
+sigma_f, sigma_s = sp.symbols(r"\sigma_f \sigma_s", positive=True)
+dd0 = sp.Symbol(r"\dot{d}_0", positive=True)
+# the gains and offsets of Sec. 4, rendered K_{f1} ...; their parameter names (parameters.yaml) are Kf1 ...
+K_f, c_f, K_s, c_s = (tuple(sp.Symbol(f"{v}_{{{ph}{k}}}", real=True) for k in range(1, 5))
+                      for v, ph in (("K", "f"), ("c", "f"), ("K", "s"), ("c", "s")))
+
+
+def gain_name(sym: sp.Symbol) -> str:
+    """The parameter name of a gain or offset symbol: K_{f1} -> Kf1."""
+    return sym.name.replace("_{", "").replace("}", "")
 
 
 def th2_reference(t):

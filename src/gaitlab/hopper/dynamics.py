@@ -17,12 +17,14 @@ from functools import cache
 import sympy as sp
 
 # physical parameters (Table 1)
-m1, m2, J1, J2, l0, l1, K, g = sp.symbols("m1 m2 J1 J2 l0 l1 K g", positive=True)
+# (LaTeX names, so that every notebook and printed expression renders them as the paper writes them;
+# the FMU variables are the State / Parameter names; the C locals are fmi.variables.c_name of these)
+m1, m2, J1, J2, l0, l1, K, g = sp.symbols("m_1 m_2 J_1 J_2 l_0 l_1 K g", positive=True)
 # generalized coordinates and velocities, shared by both phases
-th1, th2, d, x, y = sp.symbols("th1 th2 d x y", real=True)
-dth1, dth2, dd, dx, dy = sp.symbols("dth1 dth2 dd dx dy", real=True)
+th1, th2, d, x, y = sp.symbols(r"\theta_1 \theta_2 d x y", real=True)
+dth1, dth2, dd, dx, dy = sp.symbols(r"\dot{\theta}_1 \dot{\theta}_2 \dot{d} \dot{x} \dot{y}", real=True)
 # inputs
-tau2, f = sp.symbols("tau2 f", real=True)
+tau2, f = sp.symbols(r"\tau_2 f", real=True)
 
 M = m1 + m2
 e_r = sp.Matrix([sp.sin(th1), sp.cos(th1)])  # unit vector along the leg, toe -> hip

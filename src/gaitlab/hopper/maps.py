@@ -1,21 +1,24 @@
-"""The paper's phase-mapping matrices (9)-(13) and the fixed point (14)-(18).
+"""The paper's phase-mapping matrices (9)-(13) and the fixed point (14)-(18), in numbers.
 
 All matrices act on the boundary states of Sec. 3.2:
 
 * x_s^- = [th1, th1d, th2, dd] after touch-down, x_s^+ the same before lift-off;
 * x_f^- = [th1, th1d, th2, xd, yd] after lift-off, x_f^+ the same before touch-down.
 
-The stance map (9) is rebuilt from the paper's approximation: the radial motion
-is the gravity-shifted harmonic d = -A sin(w t - phi) + B, the leg rotation is
-angular momentum about the toe with 1/I(d) expanded to first order in d - l0,
-and gravity enters through one Picard step of th1dd = (g M r_c / I_s) th1.
+Every entry is the closed form :mod:`gaitlab.hopper.derivation` derives step by
+step from the model (the stance map (9) from the paper's approximation: the
+radial motion the gravity-shifted harmonic d = -A sin(w t - phi) + B, the leg
+rotation from the angular momentum about the toe with 1/I(d) to first order in
+d - l0, gravity by one Picard step of th1dd = (g M r_c / I_s) th1), lambdified;
+this module only evaluates them at a plant and an operating point.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
-from scipy.integrate import cumulative_simpson
+
+from . import derivation
 
 #: index names of the Poincare-section state x_f^-
 SECTION = ["th1", "dth1", "th2", "dx", "dy"]
@@ -39,98 +42,71 @@ class Plant:
         return cls(**{k: float(values[k]) for k in cls.__dataclass_fields__})
 
     @property
+    def values(self) -> tuple[float, ...]:
+        """The parameters in the order of :data:`derivation.PLANT`."""
+        return tuple(getattr(self, f.name) for f in fields(self))
+
+    def _abbreviation(self, name: str) -> float:
+        return float(derivation.numeric_maps()["abbreviations"][name](*self.values))
+
+    @property
     def M(self) -> float:
-        return self.m1 + self.m2
+        return self._abbreviation("M")
 
     @property
     def r_c(self) -> float:  # toe -> COM at d = l0 (l_com)
-        return (self.m1 * (self.l0 + self.l1 / 2) + self.m2 * (self.l0 + self.l1)) / self.M
+        return self._abbreviation("r_c")
 
     @property
     def I_s(self) -> float:  # inertia about the toe at d = l0
-        return self.J1 + self.J2 + self.m1 * (self.l0 + self.l1 / 2) ** 2 + self.m2 * (self.l0 + self.l1) ** 2
+        return self._abbreviation("I_s")
 
     @property
     def I_f(self) -> float:  # inertia about the COM, I_s - M r_c^2
-        return self.J1 + self.J2 + self.m1 * self.m2 / self.M * (self.l1 / 2) ** 2
+        return self._abbreviation("I_f")
 
     @property
     def R(self) -> float:  # R_{l/u} of (11)
-        return -self.J2 / self.I_f
+        return float(derivation.numeric_maps()["Bf"](*self.values)[0, 0])
 
 
 def radial_motion(pl: Plant, dd_td: float):
     """(omega, phi, A, t_s) of the approximate radial motion of (9)."""
-    if dd_td >= 0:
+    _check_compressing(dd_td)
+    return tuple(float(v) for v in derivation.numeric_maps()["radial"](*pl.values, dd_td))
+
+
+def _check_compressing(dd_td: float) -> None:
+    if not dd_td < 0:
         raise ValueError(f"touch-down radial velocity dd_td = {dd_td!r} must be < 0 (the spring compresses)")
-    w = np.sqrt(pl.K / pl.M)
-    s = pl.M * pl.g / pl.K
-    phi = np.arctan2(s, -dd_td / w)
-    A = np.hypot(s, dd_td / w)
-    return w, phi, A, (np.pi + 2 * phi) / w
 
 
-def stance_matrices(pl: Plant, dd_td: float, sigma_s: float = 1.0, n: int = 4001):
+def stance_matrices(pl: Plant, dd_td: float, sigma_s: float = 1.0):
     """A_s (4x4), B_s (4x1) of (9) on x_s = [th1, th1d, th2, dd].
 
-    ``sigma_s``: the upper-body swing of (7) lasts sigma_s * t_s.
+    ``sigma_s``: the upper-body swing of (7) lasts sigma_s * t_s (0 < sigma_s <= 1).
     """
-    w, phi, A, ts = radial_motion(pl, dd_td)
-    t = np.linspace(0.0, ts, n)
-    dl = -A * np.sin(w * t - phi) - pl.M * pl.g / pl.K  # d - l0
-    Idl = cumulative_simpson(dl, x=t, initial=0.0)
-    T2 = sigma_s * ts
-    tau = np.minimum(t, T2)
-    u = 0.5 * (1 - np.cos(np.pi * tau / T2))  # th2s(t) - th2s(0) per unit Delta
-    du = np.where(t < T2, 0.5 * np.pi / T2 * np.sin(np.pi * tau / T2), 0.0)
-    Ia, c = pl.I_s, pl.g * pl.M * pl.r_c / pl.I_s
-    k = 2 * pl.M * pl.r_c / Ia  # d(1/I)/dd * I_s at l0
-    cols = []
-    # basis: th10 = 1, th1d0 = 1 (H = I_s th1d0), Delta = 1
-    for th10, dth10, delta in ((1, 0, 0), (0, 1, 0), (0, 0, 1)):
-        H = Ia * dth10
-        th1m = th10 + H / Ia * t - k * H / Ia * Idl - pl.J2 / Ia * delta * u
-        dth1m = H / Ia - k * H / Ia * dl - pl.J2 / Ia * delta * du
-        dgrav = c * cumulative_simpson(th1m, x=t, initial=0.0)
-        grav = cumulative_simpson(dgrav, x=t, initial=0.0)
-        cols.append((th1m[-1] + grav[-1], dth1m[-1] + dgrav[-1]))
-    As = np.zeros((4, 4))
-    Bs = np.zeros((4, 1))
-    As[0, 0], As[1, 0] = cols[0]
-    As[0, 1], As[1, 1] = cols[1]
-    Bs[0, 0], Bs[1, 0] = cols[2]
-    As[2, 2], Bs[2, 0] = 1.0, 1.0  # th2_lo = th2_td + Delta_s
-    As[3, 3] = -1.0  # dd_lo = -dd_td (energy regulated)
-    return As, Bs
+    _check_compressing(dd_td)
+    if not 0 < sigma_s <= 1:
+        raise ValueError(f"sigma_s = {sigma_s!r} must be in (0, 1]: the stance swing ends by lift-off")
+    num = derivation.numeric_maps()
+    return num["As"](*pl.values, dd_td, sigma_s), num["Bs"](*pl.values, dd_td, sigma_s)
 
 
 def gamma_sf(pl: Plant, th1: float) -> np.ndarray:
     """Gamma_{s->f} (10), 5x4."""
-    G = np.zeros((5, 4))
-    G[0, 0] = G[1, 1] = G[2, 2] = 1.0
-    G[3, 1], G[3, 3] = pl.r_c * np.cos(th1), np.sin(th1)  # Tr42
-    G[4, 1], G[4, 3] = -pl.r_c * np.sin(th1), np.cos(th1)  # -Tr52
-    return G
+    return derivation.numeric_maps()["Gsf"](*pl.values, th1)
 
 
 def flight_matrices(pl: Plant, t_f: float):
     """A_f, B_f of (11), 5x5 and 5x1."""
-    Af = np.eye(5)
-    Af[0, 1] = t_f
-    Af[4, 4] = -1.0
-    Bf = np.array([[pl.R], [0.0], [1.0], [0.0], [0.0]])
-    return Af, Bf
+    num = derivation.numeric_maps()
+    return num["Af"](t_f), num["Bf"](*pl.values)
 
 
 def gamma_fs(pl: Plant, th1: float) -> np.ndarray:
     """Gamma_{f->s} (12), 4x5."""
-    G = np.zeros((4, 5))
-    G[0, 0] = G[2, 2] = 1.0
-    G[1, 1] = pl.I_f / pl.I_s
-    G[1, 3] = pl.M * pl.r_c * np.cos(th1) / pl.I_s  # T24
-    G[1, 4] = -pl.M * pl.r_c * np.sin(th1) / pl.I_s  # -T25
-    G[3, 3], G[3, 4] = np.sin(th1), np.cos(th1)
-    return G
+    return derivation.numeric_maps()["Gfs"](*pl.values, th1)
 
 
 @dataclass(frozen=True)

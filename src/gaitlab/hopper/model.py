@@ -48,7 +48,7 @@ FALL_ANGLE = 1.0471975511965976  # 60 deg: |th1| beyond it is a fall
 def _parameters() -> list[Parameter]:
     syms = {"m1": hopper_dynamics.m1, "m2": hopper_dynamics.m2, "J1": hopper_dynamics.J1, "J2": hopper_dynamics.J2, "l0": hopper_dynamics.l0, "l1": hopper_dynamics.l1, "K": hopper_dynamics.K, "g": hopper_dynamics.g, "dd0": controller.dd0,
             "kp": controller.kp, "kd": controller.kd, "sigma_f": controller.sigma_f, "sigma_s": controller.sigma_s}
-    syms.update({str(s): s for s in (*controller.K_f, *controller.c_f, *controller.K_s, *controller.c_s)})
+    syms.update({controller.gain_name(s): s for s in (*controller.K_f, *controller.c_f, *controller.K_s, *controller.c_s)})
     return declared_parameters(__package__, syms)
 
 
