@@ -393,3 +393,9 @@ errata:
     correct: "K_f and K_s"
     effect: "K_g undefined"
     checked_by: "-"
+  - id: hopper.eq9_th1m_rate
+    equation: "(9)"
+    printed: "thetadot_1m = H_1d/I_con - 2(m1+m2) (H_1d/I_con) I_com (d - l0) - (J2/I_con) thetadot_2, beside theta_1m(t) = theta_10 + (H_1d/I_con) t - 2 H_c (m1+m2) (I_com/I_con^2) int_0^t (d - l0) dt - (J2/I_con)(theta_2s(t) - theta_2s(0))"
+    correct: "thetadot_1m = H_c/I_s - 2(m1+m2) r_c H_c/I_s^2 (d - l0) - (J2/I_s) thetadot_2 (I_con = I_s, I_com = r_c = l_com): the first-order expansion of (H_c - J2 thetadot_2)/I(d), and the derivative of the printed theta_1m"
+    effect: "a factor 1/I_con missing in the rate's second term (with the I_com the angle needs); the printed angle, which the map uses, is right"
+    checked_by: "tests/test_hopper_derivation.py::test_leg_rotation_first_order_and_printed_forms"

@@ -18,24 +18,34 @@
 # printed next.
 
 # %%
+from pathlib import Path
+
 import numpy as np
 import sympy as sp
 import yaml
-from IPython.display import display
+from IPython.display import Math, display
 
 from gaitlab.core.config import load
-from gaitlab.core.io import read_json
+from gaitlab.hopper import analysis as hopper_analysis
 from gaitlab.hopper import controller
+from gaitlab.hopper import derivation as dv
 from gaitlab.hopper import dynamics as hopper_dynamics
 from gaitlab.hopper import gaits as hopper_gaits
-from gaitlab.hopper.figures import FIG_OF_GAIT
 from gaitlab.hopper import model as hopper_model
-from gaitlab.hopper.maps import Plant
+from gaitlab.models import spec
 
 np.set_printoptions(precision=4, suppress=True)
-cfg = load("results/hopper/config.yaml", "workflow/schemas/hopper.schema.yaml", "hopper")  # as the pipeline ran
+# the checkout holding this notebook: the working directory (repository root) or one of its parents (notebooks/)
+ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if spec("hopper").config_file(p).is_file())
+cfg = load(spec("hopper").config_file(ROOT), None, "hopper")  # validated, defaults filled from the package
 for c in cfg["choices"]:
     print(f"- {c['id']}: {c['text']}\n")
+
+
+def show(tag, lhs, rhs):
+    """Display lhs = rhs as an equation labelled with the paper's number."""
+    display(Math(sp.latex(sp.Eq(lhs, rhs, evaluate=False)) + rf"\tag{{{tag}}}"))
+
 
 # %% [markdown]
 # ## 1. Stance dynamics by Lagrange (Eq. (2) and the appendix)
@@ -150,22 +160,243 @@ assert sp.simplify(controller.correction_rate(P).subs(hopper_dynamics.d, hopper_
 print("thrust of (8): f =", controller.thrust(), "with f_thrust = (E_ref - E)/(l0 - d) at the bottom and dc/dt = P/(l0 - d)")
 
 # %% [markdown]
-# ## 4. Mapping matrices (9)-(13)
+# ## 4. Mapping matrices (9)-(13), derived from the model
 #
-# The stance map (9) is rebuilt from the paper's description (radial harmonic motion, $1/I(d)$ to
-# first order, one Picard step for gravity; in (9) the printed $\theta_{1lo}$ and $\dot\theta_{1lo}$ are
-# swapped, erratum `hopper.eq9_swap`).  Below: the approximation against finite differences of the
-# full nonlinear stance (the model's own flow, energy regulation on), at the vertical operating point.
+# Each step below is one function of `gaitlab.hopper.derivation` (a `dsolve`, `solve`, `series`, `integrate`,
+# `diff` or `jacobian`), called here one at a time; `gaitlab.hopper.maps` evaluates the very same closed forms.
+# After each step the paper's printed form is compared with the derivation, entry by entry.
+#
+# ### 4.1 The radial motion of (9)
+# The $d$-row of the stance equations with the leg vertical, not rotating, thrust off, and its solution from
+# touch-down ($d(0) = l_0$, $\dot d(0) = \dot d_{td}$):
 
 # %%
-M_ = read_json("results/hopper/matrices.json")
+eq_radial = dv.radial_equation(st)
+show("9", eq_radial.lhs, eq_radial.rhs)
+d_sol = dv.radial_solution(eq_radial)
+show("9", sp.Function("d")(dv.t), d_sol)
+
+# %% [markdown]
+# (9) prints $d = -A\sin(\omega t - \phi) + B$; matching it to the solution coefficient by coefficient gives its constants:
+
+# %%
+consts = dv.harmonic_constants(d_sol)
+for sym, val in consts.items():
+    show("9", sym, val)
+form = dv.harmonic_form()
+for t_num in (0.013, 0.071, 0.12):  # the printed form with these constants is the solution
+    pt = {dv.t: t_num, dv.dd_td: -1.3, m1: 4.09, m2: 12.3, l0: 0.291, K: 8000, g: 9.8}
+    assert abs(float(form.subs(consts).subs(pt) - d_sol.subs(pt))) < 1e-12
+
+# %% [markdown]
+# The stance ends when the spring is back at $l_0$ (`solve` $d(t_s) = l_0$); $\dot d$ there by `diff`:
+
+# %%
+t_s_expr = dv.stance_duration(form)
+show("9", dv.t_s, t_s_expr)
+printed_ts = sp.pi / dv.omega + 2 * dv.phi / dv.omega  # (9): t_s = pi/w + 2 phi/w
+assert sp.simplify(t_s_expr - printed_ts) == 0
+dd_lo = dv.liftoff_radial_speed(form, t_s_expr)
+show("9", sp.Symbol(r"\dot{d}_{lo}"), dd_lo)
+assert sp.simplify(dd_lo.subs(consts) + dv.dd_td) == 0  # (9): d_lo = -d_td, as printed
+print("t_s and d_lo = -d_td as printed")
+
+# %% [markdown]
+# ### 4.2 The leg rotation: angular momentum about the toe
+# (9) prints $H_c = (J_1 + J_2 + m_1(d + l_1/2)^2 + m_2(d + l_1)^2)\dot\theta_{1m} + J_2\dot\theta_2$; the derivation keeps
+# the inertia $I(d)$ abstract while expanding, and `solve`s for $\dot\theta_1$:
+
+# %%
+H_expr = dv.momentum_about_toe()
+show("9", dv.H_c, H_expr)
+printed_H = (J1 + J2 + m1 * (d + l1 / 2) ** 2 + m2 * (d + l1) ** 2) * dth1 + J2 * hopper_dynamics.dth2
+assert sp.simplify(H_expr.subs(dv.inertia(d), hopper_dynamics.inertia_about_toe(d)) - printed_H) == 0
+assert sp.simplify(printed_H - hopper_dynamics.angular_momentum_about_toe_stance()) == 0  # the model's H
+rate = dv.leg_rate_from_momentum(H_expr)
+show("9", dth1, rate)
+slope = dv.inertia_slope()
+show("9", sp.Subs(sp.Derivative(dv.inertia(d), d), d, l0), slope)
+assert sp.simplify(slope - 2 * hopper_dynamics.M * hopper_dynamics.r_c0) == 0  # I'(l0) = 2 M r_c
+
+# %% [markdown]
+# To first order in the small $d - l_0$ and $\dot\theta_2$ (`series`), with $I(l_0) = I_s$ and $I'(l_0) = 2Mr_c$:
+
+# %%
+rate1 = dv.first_order(rate)
+show("9", sp.Symbol(r"\dot{\theta}_{1m}"), rate1)
+
+# %% [markdown]
+# (9) prints $\dot\theta_{1m} = \frac{H}{I_{con}} - 2(m_1 + m_2)\frac{H}{I_{con}}I_{com}(d - l_0) - \frac{J_2}{I_{con}}\dot\theta_2$ and
+# $\theta_{1m}(t) = \theta_{10} + \frac{H}{I_{con}}t - 2H_c(m_1 + m_2)\frac{I_{com}}{I_{con}^2}\int_0^t(d - l_0)dt - \frac{J_2}{I_{con}}(\theta_{2s}(t) - \theta_{2s}(0))$,
+# $I_{con} = I_s$.  The angle is right with $I_{com} = r_c$ (the paper's $l_{com}$); with that same $I_{com}$ the printed
+# rate lacks a factor $1/I_{con}$ in its second term (it is then not the derivative of the printed angle):
+# erratum `hopper.eq9_th1m_rate`.
+
+# %%
+Icom = dv.r_c
+printed_rate = dv.H_c / dv.I_s - 2 * dv.M_t * dv.H_c / dv.I_s * Icom * (d - l0) - J2 / dv.I_s * hopper_dynamics.dth2
+print("printed rate - derived, I_com = r_c:      ", sp.factor(printed_rate - rate1))
+assert sp.simplify(printed_rate.subs(Icom, dv.r_c / dv.I_s) - rate1) == 0  # with the missing 1/I_con restored
+theta1m = dv.leg_angle(rate1)
+show("9", sp.Symbol(r"\theta_{1m}(t)"), theta1m)
+tau = dv.tau
+printed_angle = (dv.th1_0 + dv.H_c / dv.I_s * dv.t
+                 - 2 * dv.H_c * dv.M_t * Icom / dv.I_s**2 * sp.integrate(form.subs(dv.t, tau) - l0, (tau, 0, dv.t))
+                 - J2 / dv.I_s * (dv.th2_s(dv.t) - dv.th2_s(0)))
+assert sp.simplify(printed_angle - theta1m) == 0
+assert sp.simplify(sp.diff(theta1m, dv.t) - rate1.subs({d: form, hopper_dynamics.dth2: dv.th2_s(dv.t).diff(dv.t)})) == 0
+print("theta_1m(t) as printed; its rate is the derived first-order rate")
+
+# %% [markdown]
+# The upper body follows (7) over $T_2 = \sigma_s t_s$ (choice `swing_duration`; (9) prints $T_2 = t_s$) and is held after:
+
+# %%
+swing = dv.swing_profile()
+show("7", dv.th2_s(dv.t), swing)
+C_s, D_s, w2s = dv.delta_s / 2, hopper_dynamics.th2, sp.pi / dv.T_2  # (7): C_s = Delta/2, D_s = th2_td, w_2s = pi/T
+assert sp.simplify(sp.piecewise_fold(swing).args[0][0] - (C_s * (1 - sp.cos(w2s * dv.t)) + D_s)) == 0  # the swing
+theta1m_sw = dv.with_swing(theta1m)
+
+# %% [markdown]
+# ### 4.3 The gravity term of (9)
+# Gravity changes $H_c$ at the rate of its torque about the toe, $-\partial V/\partial\theta_1$; to first order about the
+# vertical, and integrated along $\theta_{1m}$ once (one Picard step) and twice:
+
+# %%
+torque = dv.gravity_torque(st)
+show("9", sp.Symbol(r"\dot{H}_{c,grav}"), torque)
+torque_lin = dv.linear_gravity(torque)
+show("9", sp.Symbol(r"\dot{H}_{c,grav}"), torque_lin)
+printed_grav = g * (m1 * (l0 + l1 / 2) + m2 * (l0 + l1))  # (9): th1d_grav = (g (m1 (l0 + l1/2) + m2 (l0 + l1)) / I_con) int th1
+assert sp.simplify((torque_lin / th1).subs(dv.ABBREVIATIONS) - printed_grav) == 0
+dgrav = dv.gravity_rate(torque_lin, theta1m_sw)
+grav = dv.gravity_angle(torque_lin, theta1m_sw)
+show("9", sp.Symbol(r"\dot{\theta}_{1grav}(t_s)"), sp.collect(sp.expand(dgrav), [dv.H_c, dv.delta_s, dv.th1_0]))
+print("theta_1grav(t_s) has", sp.count_ops(grav), "operations (shown through A_s below)")
+
+# %% [markdown]
+# ### 4.4 $A_s$, $B_s$ of (9)
+# At lift-off (printed with $\theta_{1lo}$ and $\dot\theta_{1lo}$ swapped: erratum `hopper.eq9_swap`),
+# $\theta_{1lo} = \theta_{1m}(t_s) + \theta_{1grav}(t_s)$, $\dot\theta_{1lo} = \dot\theta_{1m}(t_s) + \dot\theta_{1grav}(t_s)$,
+# $\theta_{2lo} = \theta_{2td} + \Delta\theta_{2s}$, $\dot d_{lo} = -\dot d_{td}$, with $H_c = I_s\dot\theta_{10}$; the `jacobian`s:
+
+# %%
+rate_t = dv.with_swing(rate1.subs({d: form, hopper_dynamics.dth2: dv.th2_s(dv.t).diff(dv.t)}))
+A_s, B_s = dv.stance_matrices(dv.at_liftoff(theta1m_sw) + grav, dv.at_liftoff(rate_t) + dgrav, -dv.dd_td)
+show("9", sp.Symbol("A_s"), A_s.applyfunc(lambda e: sp.collect(e, [dv.t_s, dv.I_s])))
+show("9", sp.Symbol("B_s"), B_s)
+
+# %% [markdown]
+# Evaluated at the vertical operating point ($\dot d_{td} = -\dot d_0$, $\sigma_s$ of the model) and against finite
+# differences of the full nonlinear stance (the model's own flow, energy regulation on):
+
+# %%
+pl = hopper_analysis.plant(cfg)
+dd0_v, sigma_v = cfg["plant"]["dd0"]["value"], cfg["controller"]["sigma_s"]["value"]
+at_op = {dv.dd_td: -dd0_v, dv.sigma: sigma_v, **dict(zip(dv.PLANT, pl.values))}
+As_num = np.array(dv.in_parameters(A_s, st).subs(at_op).evalf(), float)
+Bs_num = np.array(dv.in_parameters(B_s, st).subs(at_op).evalf(), float)
+M_ = hopper_analysis.matrices_report(cfg)  # the library's maps and the full model's finite differences
+assert np.allclose(As_num, M_["A_s"], atol=1e-12) and np.allclose(Bs_num[:, 0], M_["B_s"], atol=1e-12)
 for k in ("A_s", "A_s_full_fd", "B_s", "B_s_full_fd"):
     print(k, "\n", np.array(M_[k]))
-As, Js = np.array(M_["A_s"]), np.array(M_["A_s_full_fd"])
-rel = np.abs(As[:2, :2] - Js[:2, :2]) / np.abs(Js[:2, :2])
+Js = np.array(M_["A_s_full_fd"])
+rel = np.abs(As_num[:2, :2] - Js[:2, :2]) / np.abs(Js[:2, :2])
 print("relative difference of the th1 block:", rel.max())
 assert rel.max() < 0.04
 assert abs(Js[3, 3]) < 1e-3  # energy regulation: dd_lo does not depend on dd_td (the paper's -1 is the passive spring)
+
+# %% [markdown]
+# ### 4.5 Lift-off, $\Gamma_{s\to f}$ of (10)
+# The COM velocity (3) at $d = l_0$, written as a matrix on $x_s^+$ (`jacobian` with the angle in the entries frozen):
+
+# %%
+G_sf = dv.liftoff_transition()
+show("10", sp.Symbol(r"\Gamma_{s \to f}"), G_sf)
+M_sum = m1 + m2
+Tr42 = m1 / M_sum * (d + l1 / 2) * sp.cos(th1) + m2 / M_sum * ((d + l1) * sp.cos(th1))
+Tr52 = m1 / M_sum * (d + l1 / 2) * sp.sin(th1) + m2 / M_sum * ((d + l1) * sp.sin(th1))
+printed_Gsf = sp.Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, Tr42, 0, sp.sin(th1)],
+                         [0, -Tr52, 0, sp.cos(th1)]]).subs(d, l0)
+assert (G_sf - printed_Gsf).applyfunc(sp.simplify) == sp.zeros(5, 4)
+vel = hopper_dynamics.liftoff_com_velocity()
+assert (G_sf * dv.x_s - sp.Matrix([th1, dth1, hopper_dynamics.th2, *vel])).applyfunc(sp.simplify) == sp.zeros(5, 1)
+print("(10) as printed, Tr42 and Tr52 at d = l0; it reproduces the lift-off map (3) exactly")
+
+# %% [markdown]
+# ### 4.6 Flight, $A_f$, $B_f$ of (11)
+# $\theta_1$ is cyclic about the COM: its momentum is conserved.  The flight time from the ballistic height (`dsolve`,
+# `solve`), the leg angle from the momentum (`solve`, `integrate`):
+
+# %%
+p_th1 = dv.flight_momentum(fl)
+show("11", sp.Symbol(r"p_{\theta_1}"), p_th1)
+height = dv.ballistic_height()
+show("11", sp.Symbol("y(t) - y(0)"), height)
+t_f_expr = dv.flight_duration(height)
+show("11", dv.t_f, t_f_expr)
+assert sp.simplify(height.diff(dv.t).subs(dv.t, t_f_expr) + dv.dy_lo) == 0  # yd_td = -yd_lo: the -1 of A_f
+theta1_td = dv.flight_leg_angle(p_th1)
+show("11", sp.Symbol(r"\theta_{1td}"), theta1_td)
+A_f, B_f = dv.flight_matrices(theta1_td)
+show("11", sp.Symbol("A_f"), A_f)
+show("11", sp.Symbol("B_f"), B_f)
+R_lu = -J2 / (J1 + J2 + m1 * m2 / (m1 + m2) * (l1 / 2) ** 2)  # (11) as printed
+printed_Af = sp.eye(5)
+printed_Af[0, 1], printed_Af[4, 4] = dv.t_f, -1
+assert A_f == printed_Af and (B_f - sp.Matrix([R_lu, 0, 1, 0, 0])).applyfunc(sp.simplify) == sp.zeros(5, 1)
+print("(11) as printed, R_l/u included")
+
+# %% [markdown]
+# ### 4.7 Touch-down, $\Gamma_{f\to s}$ of (12)
+# $\dot\theta_1^+$ from the angular momentum about the toe, $\dot d^+$ the radial COM velocity (5), as a matrix on $x_f^+$:
+
+# %%
+G_fs = dv.touchdown_transition()
+show("12", sp.Symbol(r"\Gamma_{f \to s}"), G_fs)
+I_s_e, I_f_e = hopper_dynamics.I_s, hopper_dynamics.I_f
+T24 = (m1 * (l0 + l1 / 2) * sp.cos(th1) + m2 * ((l0 + l1) * sp.cos(th1))) / I_s_e  # first printed pair
+T25 = (m1 * (l0 + l1 / 2) * sp.sin(th1) + m2 * ((l0 + l1) * sp.sin(th1))) / I_s_e
+printed_Gfs = sp.Matrix([[1, 0, 0, 0, 0], [0, I_f_e / I_s_e, 0, T24, -T25], [0, 0, 1, 0, 0],
+                         [0, 0, 0, sp.sin(th1), sp.cos(th1)]])  # the printed I_f / I_g read as I_f / I_s (erratum hopper.eq12_Ig)
+assert (G_fs - printed_Gfs).applyfunc(sp.simplify) == sp.zeros(4, 5)
+T24_normalized = m1 / M_sum * (l0 + l1 / 2) * sp.cos(th1) + m2 / M_sum * ((l0 + l1) * sp.cos(th1))  # the later print
+print("T24 (normalized print) / derived =", sp.simplify(T24_normalized / G_fs[1, 3]), " (erratum hopper.eq12_T24)")
+assert sp.simplify(T24_normalized - G_fs[1, 3]) != 0
+printed_If = I_s_e - (m1 + m2) * hopper_dynamics.r_c0**2  # I_f = I_s - (m1 + m2)(x_con^2 + y_con^2)
+assert sp.simplify(printed_If - I_f_e) == 0
+print("(12) as printed (first pair T24, T25), with I_g -> I_s; I_f of Sec. 3.2.4 as printed")
+
+# %% [markdown]
+# ### 4.8 The Poincaré map (13)
+# The products, with $A_s$ written by its entries $a_{ij}$ (the derived ones above) to keep them readable:
+
+# %%
+a_sym = sp.Matrix(2, 2, lambda i, j: sp.Symbol(f"a_{{{i + 1}{j + 1}}}"))
+b_sym = sp.Matrix([sp.Symbol("b_1"), sp.Symbol("b_2")])
+A_s_g = sp.Matrix(sp.BlockDiagMatrix(a_sym, sp.diag(1, -1)))
+B_s_g = sp.Matrix([b_sym, sp.Matrix([1, 0])])
+Abar, B1bar, B2bar = dv.poincare_matrices(A_s_g, B_s_g, A_f, B_f, G_sf, G_fs)
+show("13", sp.Symbol(r"\bar{A}"), Abar.applyfunc(sp.factor))
+show("13", sp.Symbol(r"\bar{B}_1"), B1bar)
+show("13", sp.Symbol(r"\bar{B}_2"), B2bar.applyfunc(sp.factor))
+
+# %% [markdown]
+# **The section state is degenerate.**  At $\theta_1 = 0$ the 4th row of $\bar A$ is $r_c$ times its 2nd (in the first four
+# columns): $\dot x = r_c\cos\theta_1\dot\theta_1 + \sin\theta_1\dot d$ at lift-off.  So $\bar A$ has a structural zero eigenvalue and,
+# with one input, $(\bar A, \bar B_2)$ an uncontrollable mode; the 4th entry of $K_f$ is weakly determined by any pole-placement
+# rule (it trades off against the 2nd).  Symbolically, then in numbers at the vertical operating point:
+
+# %%
+vertical = {th1: 0}
+assert (Abar[3, :4] - hopper_dynamics.r_c0 * Abar[1, :4]).subs(vertical).applyfunc(sp.simplify) == sp.zeros(1, 4)
+print("Gamma_sf =\n", np.array(M_["Gamma_sf"]), "\nGamma_fs =\n", np.array(M_["Gamma_fs"]))
+print("A-bar =\n", np.array(M_["Abar"]))
+print("B-bar_1 =", np.array(M_["B1"]), " B-bar_2 =", np.array(M_["B2"]))
+print(f"I_s = {M_['I_s']:.4f} kg m^2, I_f = {M_['I_f']:.4f} kg m^2, r_c = {M_['r_c']:.4f} m, R_l/u = {M_['R']:.4f}")
+print("eig(A-bar) =", np.linalg.eigvals(np.array(M_["Abar"])))
+A_ = np.array(M_["Abar"])
+assert np.allclose(A_[3, :4], pl.r_c * A_[1, :4], atol=1e-12)
 
 # %% [markdown]
 # The flight map (11) is exact at the vertical operating point (finite differences of the full flight):
@@ -176,28 +407,8 @@ for k in ("A_f", "A_f_full_fd", "B_f", "B_f_full_fd"):
 assert np.allclose(M_["A_f"], M_["A_f_full_fd"], atol=1e-5) and np.allclose(M_["B_f"], M_["B_f_full_fd"], atol=1e-5)
 
 # %% [markdown]
-# $\Gamma_{s\to f}$ (10) and $\Gamma_{f\to s}$ (12) are exact *factorizations* of the lift-off and
-# touch-down maps, $x_f^- = \Gamma_{s\to f}(\theta_1)x_s^+$ (tested against the model's resets), but not their
-# Jacobians: the $\theta_1$-dependence of the entries is dropped.  The composed map (13):
-
-# %%
-print("Gamma_sf =\n", np.array(M_["Gamma_sf"]), "\nGamma_fs =\n", np.array(M_["Gamma_fs"]))
-print("A-bar =\n", np.array(M_["Abar"]))
-print("B-bar_1 =", np.array(M_["B1"]), " B-bar_2 =", np.array(M_["B2"]))
-print(f"I_s = {M_['I_s']:.4f} kg m^2, I_f = {M_['I_f']:.4f} kg m^2, r_c = {M_['r_c']:.4f} m, R_l/u = {M_['R']:.4f}")
-print("eig(A-bar) =", np.array([complex(v["re"], v["im"]) if isinstance(v, dict) else v for v in M_["eig_Abar"]]))
-
-# %% [markdown]
-# **The section state is degenerate.**  At lift-off $\dot x = r_c\cos\theta_1\dot\theta_1 + \sin\theta_1\dot d$, so at
-# $\theta_1 = 0$ the 4th entry of $\bar x_f = [\theta_1, \dot\theta_1, \theta_2, \dot x]$ is $r_c\dot\theta_1$: rows 2 and 4
-# of $\bar A$ are proportional, $\bar A$ has a structural zero eigenvalue and, with one input, the pair
-# $(\bar A, \bar B_2)$ has an uncontrollable mode.  The 4th entry of $K_f$ is therefore weakly determined
-# by any pole-placement rule (it trades off against the 2nd).
-
-# %%
-A_ = np.array(M_["Abar"])
-pl = Plant.from_mapping({k: v["value"] for k, v in cfg["plant"].items()})
-assert np.allclose(A_[3, :4], pl.r_c * A_[1, :4], atol=1e-12)
+# $\Gamma_{s\to f}$ (10) and $\Gamma_{f\to s}$ (12) are exact *factorizations* of the lift-off and touch-down maps (checked above),
+# but not their Jacobians: the $\theta_1$-dependence of the entries is dropped.
 
 # %% [markdown]
 # ## 5. Fixed point (14)-(18)
@@ -234,9 +445,10 @@ assert np.allclose(x, x18, atol=1e-10)
 # LQR ($Q = I$, $R = 1$).
 
 # %%
-T2 = read_json("results/hopper/table2.json")
-print(open("results/hopper/table2.md").read())
-published = {c["id"]: c["value"] for c in yaml.safe_load(open("claims/hopper.yaml"))["claims"]}
+claims_file = spec("hopper").claims_file(ROOT)  # the published values: comparison targets only
+T2 = hopper_analysis.table2(cfg, claims_file)  # what the pipeline's rule hopper_table2 computes
+print(hopper_analysis.table2_markdown(T2)[0])
+published = {c["id"]: c["value"] for c in yaml.safe_load(claims_file.read_text())["claims"]}
 XF = ["th1_lo", "dth1_lo", "th2_lo", "dx_lo", "dy_lo"]
 for gait, r in T2.items():
     tab = np.array([published[f"hopper.table2.{gait}.{k}"] for k in XF])
@@ -268,15 +480,36 @@ for gait, r in T2.items():
 # lift-off return map is found by Newton; $\rho(J)$ is the spectral radius of its finite-difference Jacobian.
 
 # %%
-for gait in hopper_gaits.GAITS:
-    r = read_json(f"results/hopper/{FIG_OF_GAIT[gait]}_{gait}.json")
-    s = r["summary"]
-    print(f"{gait:8s} z* = {np.round(r['z_star'], 4)}  rho(J full) = {r['rho']:.3f}  rho(J linear hop map) = "
-          f"{r['rho_linear_jac']:.3f}  rho(A_fix) = {r['rho_linear_Abar']:.3f}  measured rate = {r['empirical_rate']:.3f}"
-          f"  xd = {s['mean_dx']:.3f} m/s  th2 lo/td = {s['th2_lo']:.3f}/{s['th2_td']:.3f}  (dead-beat K_f: rho = {r['deadbeat']['rho']:.3f})")
+import matplotlib.pyplot as plt
+
+RUNS = {}
+cfg_short = {**cfg, "simulation": {**cfg["simulation"], "hops": 12}}  # 12 of the pipeline's 30 hops: the time budget
+for gait in hopper_gaits.GAITS:  # the core of the pipeline's rule hopper_gait (its sigma_s sensitivity is left to it)
+    Ks_g, Kf_g, _, cs_g = hopper_analysis.published_gait(cfg, gait)
+    inv_g = T2[gait]["inverse"]
+    params = hopper_analysis.full_params(cfg, Ks_g, Kf_g, np.array(inv_g["c_f"]), cs_g, inv_g["dd0"])
+    run = hopper_analysis.full_gait(cfg_short, params, hopper_analysis.section_z(inv_g["x"], inv_g["dy"]))
+    RUNS[gait] = dict(run, params=params, empirical_rate=hopper_analysis.empirical_rate(run["err"]),
+                      summary=hopper_analysis.gait_summary(run))
+    r, summ = RUNS[gait], RUNS[gait]["summary"]
+    print(f"{gait:8s} z* = {np.round(r['z_star'], 4)}  rho(J full) = {r['rho']:.3f}  rho(A_fix) = {inv_g['rho_Abar']:.3f}"
+          f"  measured rate = {r['empirical_rate']:.3f}  xd = {summ['mean_dx']:.3f} m/s  th2 lo/td = "
+          f"{summ['th2_lo']:.3f}/{summ['th2_td']:.3f}")
     assert abs(r["empirical_rate"] - r["rho"]) < 0.1  # the perturbed run contracts at the Jacobian's rate
-    print("          sensitivity of rho to sigma_s (choice swing_duration):",
-          {k: round(v["rho"], 3) for k, v in r["sensitivity_sigma_s"].items()})
+
+# %%
+fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True, constrained_layout=True)
+names = RUNS["hold"]["hopper"].names
+for ax, gait in zip(axes.flat, hopper_gaits.GAITS):
+    tr = RUNS[gait]["traj"]
+    for state, label in (("th1", r"$\theta_1$"), ("th2", r"$\theta_2$")):
+        ax.plot(tr.t, tr.x[:, names.index(state)], label=label)
+    ax.set_title(gait)
+    ax.set_ylabel("angle (rad)")
+for ax in axes[1]:
+    ax.set_xlabel("$t$ (s)")
+axes[0, 0].legend(loc="upper right")
+plt.show()
 
 # %% [markdown]
 # The energy regulation reaches its target in every gait: the energy just before each lift-off of a
@@ -284,11 +517,10 @@ for gait in hopper_gaits.GAITS:
 # compensated as it was done (tests/test_hopper_energy.py checks the same with the energy computed by hand):
 
 # %%
-from gaitlab.hopper.poincare import FullHopper
 
 for gait in hopper_gaits.GAITS:
-    r = read_json(f"results/hopper/{FIG_OF_GAIT[gait]}_{gait}.json")
-    fh = FullHopper(r["params"])
+    r = RUNS[gait]
+    fh = r["hopper"]
     pv = dict(zip(fh.model.p, fh.p))
     E_ref = float(controller.design_energy().subs(pv))
     tr = fh.simulate_hops(np.array(r["z_star"]) + np.array(cfg["simulation"]["perturbation"]), 6, dt_out=1e-4)
@@ -302,22 +534,19 @@ for gait in hopper_gaits.GAITS:
     assert max(map(abs, miss)) < 1e-8  # J (choice energy_regulation)
 
 # %%
-rho = {g: read_json(f"results/hopper/{FIG_OF_GAIT[g]}_{g}.json")["rho"] for g in hopper_gaits.GAITS}
+rho = {g: RUNS[g]["rho"] for g in hopper_gaits.GAITS}
 print("rho(J):", {g: round(v, 3) for g, v in rho.items()}, " slowest:", max(rho, key=rho.get),
       " every gait converges:", all(v < 1 for v in rho.values()))
 assert max(rho, key=rho.get) == "mirror" and all(v < 1 for v in rho.values())  # the verdicts below
 
 # %% [markdown]
-# ![Fig. 4](../../figures/hopper/fig4_hold.png)
-# ![Fig. 5](../../figures/hopper/fig5_mirror.png)
-# ![Fig. 6](../../figures/hopper/fig6_double.png)
-# ![Fig. 7](../../figures/hopper/fig7_upright.png)
+# The pipeline draws these runs as Figs. 4-7 (`figures/hopper/fig4_hold.png` ...).
 #
 # **Verdicts.**  Hold hops in place with the torso inclined at the fixed $\theta_2$ and converges fast;
 # double and upright hop forward, non-symmetrically (torso), and converge; upright converges faster
 # than mirror and double (the paper's "fast").  Mirror hops forward symmetrically ($\theta_2^{lo} = -\theta_2^{td}$)
 # and converges with the published gain, the slowest of the four as the paper says ($\rho(J)$ close to 1);
-# this holds for every stance swing duration we tried (sigma_s 0.85-1, printed above; the flight swing
+# this holds for every stance swing duration we tried (sigma_s 0.85-1, in the pipeline's gait results; the flight swing
 # duration cannot matter: angular momentum is conserved in flight).  Being so close to 1, the mirror verdict
 # is the one that depends on the energy regulation reaching its target: with a thrust set once at the
 # bottom (the rejected reading of choice `energy_regulation`) the lift-off energy falls short by the torso's
@@ -351,27 +580,7 @@ print(f"double: rho(A_fix) = {np.max(np.abs(np.linalg.eigvals(A_fix))):.3f}, con
 assert const["radius"] == 1e3
 
 # %% [markdown]
-# The measured basins (pipeline rule `hopper_basin`; radii in fractions of the scale, the smallest over the
-# 8 rays; "narrow" below `basin.narrow` of config, choice `basin_narrow`):
-
-# %%
-BA = read_json("results/hopper/basin.json")["summary"]
-for gait, v in BA["gaits"].items():
-    print(f"{gait:8s} full model {v['full_radius']:.3f} along {v['full_narrowest']} (rho(J) = {v['full_rho']:.3f}; "
-          f"next amplitude: {hopper_basin.describe(v['full_bound_status'])})  paper's recursive map {v['linear_radius']:.3f}  "
-          f"narrow: {v['narrow']}")
-    assert v["full_radius"] <= v["linear_radius"]  # the full model never converges from farther than the map
-    assert (v["full_rho"] >= 1) == (v["full_radius"] == 0.0)
-print("narrow for every gait:", BA["narrow_all"])
-
-# %% [markdown]
-# ![basin](../../figures/hopper/basin.png)
-#
-# How much the paper's recursive map overstates the full model's range of convergence, gait by gait
-# (computed from the measurement above; a radius of 0 means the gait's fixed point is unstable in the
-# full model):
-
-# %%
-for gait, v in BA["gaits"].items():
-    ratio = v["linear_radius"] / v["full_radius"] if v["full_radius"] > 0 else float("inf")
-    print(f"{gait:8s} map / full-model radius = {ratio:.1f}; narrow (< {cfg['basin']['narrow']:.0%} of the scale): {v['narrow']}")
+# The measured basins of the full model (pipeline rule `hopper_basin`, `results/hopper/basin.json` and
+# `figures/hopper/basin.png`; radii in fractions of the scale, the smallest over the 8 rays; "narrow" below
+# `basin.narrow` of config, choice `basin_narrow`) take some 8 x 4 x 5 full-model runs per gait: too long for this
+# notebook, which stays within its time budget; `tests/test_hopper_basin.py` checks the sweep.
