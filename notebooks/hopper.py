@@ -293,9 +293,12 @@ show("9", sp.Symbol("B_s"), B_s)
 # %%
 pl = hopper_analysis.plant(cfg)
 dd0_v, sigma_v = cfg["plant"]["dd0"]["value"], cfg["controller"]["sigma_s"]["value"]
-at_op = {dv.dd_td: -dd0_v, dv.sigma: sigma_v, **dict(zip(dv.PLANT, pl.values))}
-As_num = np.array(dv.in_parameters(A_s, st).subs(at_op).evalf(), float)
-Bs_num = np.array(dv.in_parameters(B_s, st).subs(at_op).evalf(), float)
+plant_values = {dv.dd_td: -dd0_v, **dict(zip(dv.PLANT, pl.values))}
+at_op = {k: sp.Float(v.subs(dv.ABBREVIATIONS).subs(plant_values)) for k, v in {**consts, **dv.ABBREVIATIONS}.items()}
+at_op[dv.t_s] = t_s_expr.subs(at_op)
+at_op.update({dv.T_2: sigma_v * at_op[dv.t_s], **plant_values})  # the numbers of w, phi, A, B, t_s, I_s, r_c, M
+As_num = np.array(A_s.subs(at_op), float)
+Bs_num = np.array(B_s.subs(at_op), float)
 M_ = hopper_analysis.matrices_report(cfg)  # the library's maps and the full model's finite differences
 assert np.allclose(As_num, M_["A_s"], atol=1e-12) and np.allclose(Bs_num[:, 0], M_["B_s"], atol=1e-12)
 for k in ("A_s", "A_s_full_fd", "B_s", "B_s_full_fd"):
@@ -483,7 +486,7 @@ for gait, r in T2.items():
 import matplotlib.pyplot as plt
 
 RUNS = {}
-cfg_short = {**cfg, "simulation": {**cfg["simulation"], "hops": 12}}  # 12 of the pipeline's 30 hops: the time budget
+cfg_short = {**cfg, "simulation": {**cfg["simulation"], "hops": 8}}  # 8 of the pipeline's 30 hops: the time budget
 for gait in hopper_gaits.GAITS:  # the core of the pipeline's rule hopper_gait (its sigma_s sensitivity is left to it)
     Ks_g, Kf_g, _, cs_g = hopper_analysis.published_gait(cfg, gait)
     inv_g = T2[gait]["inverse"]
@@ -523,7 +526,7 @@ for gait in hopper_gaits.GAITS:
     fh = r["hopper"]
     pv = dict(zip(fh.model.p, fh.p))
     E_ref = float(controller.design_energy().subs(pv))
-    tr = fh.simulate_hops(np.array(r["z_star"]) + np.array(cfg["simulation"]["perturbation"]), 6, dt_out=1e-4)
+    tr = r["traj"]  # the perturbed run above
     onames = [o.name for o in fh.model.outputs]
     out = lambda t_, x_, d_, name, fh=fh, onames=onames: fh.sim.num.outputs(t_, x_, d_, fh.p)[onames.index(name)]
     miss = [out(e.t, e.x_minus, e.d_minus, "energy") - E_ref for e in tr.events if e.name == "liftoff"]

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from . import derivation
 from . import dynamics as hopper_dynamics
 
 # discrete variables of the controller
@@ -56,11 +57,9 @@ def joint_acceleration(t):
 
 
 def stance_duration(dd_td):
-    """t_s of the approximate radial motion (9): d = -A sin(w t - phi) + B with
-    B = l0 - M g / K, d(0) = l0, d'(0) = dd_td; t_s = (pi + 2 phi) / w."""
-    w = sp.sqrt(hopper_dynamics.K / hopper_dynamics.M)
-    phi = sp.atan2(hopper_dynamics.M * hopper_dynamics.g / hopper_dynamics.K, -dd_td / w)
-    return (sp.pi + 2 * phi) / w
+    """t_s of the approximate radial motion (9), d = -A sin(w t - phi) + B from d(0) = l0,
+    d'(0) = dd_td: t_s = (pi + 2 phi) / w, as :mod:`derivation` derives it (one derivation)."""
+    return derivation.stance_time(hopper_dynamics.stance()).subs(hopper_dynamics.dd, dd_td)
 
 
 def design_energy():

@@ -283,6 +283,14 @@ def in_parameters(expr, lag):
     return expr.subs({k: v for k, v in ABBREVIATIONS.items()})
 
 
+def stance_time(lag) -> sp.Expr:
+    """t_s of (9) in the plant parameters and the radial speed dd at touch-down (the controller's
+    stance swing lasts sigma_s t_s).  dd is only real here, not negative, so that phi stays the atan2
+    of (A sin(phi), A cos(phi)) and t_s stays defined (and continuous) for any touch-down state."""
+    consts = harmonic_constants(radial_solution(radial_equation(lag)).subs(dd_td, dd))
+    return stance_duration(harmonic_form()).subs(consts).subs(ABBREVIATIONS)
+
+
 def _symbolic_maps() -> dict:
     st, fl = hopper_dynamics.stance(), hopper_dynamics.flight()
     As, Bs = stance_map_steps(st)
