@@ -11,6 +11,9 @@ claims:
     value: 4.69
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: &printed_2dp "Table 2 prints two decimals: half a unit of the last digit"
+    qualifier: "guessed rule"
+    cause: &kf_guessed_rule "Table 2's K_f are the paper's inputs, the result of a design rule it does not state; these rows compare them with our guess of that rule (dead-beat pole placement on the paper's maps), not a computation the paper describes"
   - id: hopper.table2.hold.Kf2
     statement: "Table 2, hold: matching flight feedback gain K_f entry 2 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -18,6 +21,9 @@ claims:
     value: 1.0
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.hold.Kf3
     statement: "Table 2, hold: matching flight feedback gain K_f entry 3 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -25,6 +31,9 @@ claims:
     value: 0.38
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.hold.Kf4
     statement: "Table 2, hold: matching flight feedback gain K_f entry 4 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -32,6 +41,9 @@ claims:
     value: 1.36
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.hold.th1_lo
     statement: "Table 2, hold: fixed point x_f^- entry th1_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -39,6 +51,8 @@ claims:
     value: 0.0
     unit: rad
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: &inputs_inconsistent "Table 2's printed inputs (c_f = [0 0 -0.1], dd0 = 1.5 m/s of Table 1) do not give its printed fixed points through (14)-(18); an offset and a lift-off speed fitted per gait do (hopper.table2_inputs_consistent), so the published inputs and outputs are inconsistent"
   - id: hopper.table2.hold.dth1_lo
     statement: "Table 2, hold: fixed point x_f^- entry dth1_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -46,6 +60,8 @@ claims:
     value: 0.0
     unit: rad/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.hold.th2_lo
     statement: "Table 2, hold: fixed point x_f^- entry th2_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -53,6 +69,8 @@ claims:
     value: 0.36
     unit: rad
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.hold.dx_lo
     statement: "Table 2, hold: fixed point x_f^- entry dx_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -60,6 +78,8 @@ claims:
     value: 0.0
     unit: m/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.hold.dy_lo
     statement: "Table 2, hold: fixed point x_f^- entry dy_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -67,6 +87,8 @@ claims:
     value: 1.0
     unit: m/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.mirror.Kf1
     statement: "Table 2, mirror: matching flight feedback gain K_f entry 1 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -74,6 +96,9 @@ claims:
     value: 2.74
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.mirror.Kf2
     statement: "Table 2, mirror: matching flight feedback gain K_f entry 2 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -81,6 +106,9 @@ claims:
     value: 0.55
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.mirror.Kf3
     statement: "Table 2, mirror: matching flight feedback gain K_f entry 3 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -88,6 +116,9 @@ claims:
     value: -0.19
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.mirror.Kf4
     statement: "Table 2, mirror: matching flight feedback gain K_f entry 4 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -95,6 +126,9 @@ claims:
     value: 1.55
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.mirror.th1_lo
     statement: "Table 2, mirror: fixed point x_f^- entry th1_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -102,6 +136,8 @@ claims:
     value: 0.02
     unit: rad
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.mirror.dth1_lo
     statement: "Table 2, mirror: fixed point x_f^- entry dth1_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -109,6 +145,8 @@ claims:
     value: 0.2
     unit: rad/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.mirror.th2_lo
     statement: "Table 2, mirror: fixed point x_f^- entry th2_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -116,6 +154,8 @@ claims:
     value: -0.14
     unit: rad
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.mirror.dx_lo
     statement: "Table 2, mirror: fixed point x_f^- entry dx_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -123,6 +163,8 @@ claims:
     value: 0.15
     unit: m/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.mirror.dy_lo
     statement: "Table 2, mirror: fixed point x_f^- entry dy_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -130,6 +172,8 @@ claims:
     value: 0.91
     unit: m/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.double.Kf1
     statement: "Table 2, double: matching flight feedback gain K_f entry 1 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -137,6 +181,9 @@ claims:
     value: 2.18
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.double.Kf2
     statement: "Table 2, double: matching flight feedback gain K_f entry 2 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -144,6 +191,9 @@ claims:
     value: 0.95
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.double.Kf3
     statement: "Table 2, double: matching flight feedback gain K_f entry 3 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -151,6 +201,9 @@ claims:
     value: -0.24
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.double.Kf4
     statement: "Table 2, double: matching flight feedback gain K_f entry 4 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -158,6 +211,9 @@ claims:
     value: 0.74
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.double.th1_lo
     statement: "Table 2, double: fixed point x_f^- entry th1_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -165,6 +221,8 @@ claims:
     value: 0.01
     unit: rad
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.double.dth1_lo
     statement: "Table 2, double: fixed point x_f^- entry dth1_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -172,6 +230,8 @@ claims:
     value: 0.13
     unit: rad/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.double.th2_lo
     statement: "Table 2, double: fixed point x_f^- entry th2_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -179,6 +239,8 @@ claims:
     value: -0.12
     unit: rad
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.double.dx_lo
     statement: "Table 2, double: fixed point x_f^- entry dx_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -186,6 +248,8 @@ claims:
     value: 0.1
     unit: m/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.double.dy_lo
     statement: "Table 2, double: fixed point x_f^- entry dy_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -193,6 +257,8 @@ claims:
     value: 0.94
     unit: m/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.upright.Kf1
     statement: "Table 2, upright: matching flight feedback gain K_f entry 1 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -200,6 +266,9 @@ claims:
     value: 2.85
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.upright.Kf2
     statement: "Table 2, upright: matching flight feedback gain K_f entry 2 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -207,6 +276,9 @@ claims:
     value: 0.6
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.upright.Kf3
     statement: "Table 2, upright: matching flight feedback gain K_f entry 3 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -214,6 +286,9 @@ claims:
     value: 0.0
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.upright.Kf4
     statement: "Table 2, upright: matching flight feedback gain K_f entry 4 (ours: dead-beat pole placement at the fixed point)"
     source: "Table 2"
@@ -221,6 +296,9 @@ claims:
     value: 1.02
     unit: "rad per unit"
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    qualifier: "guessed rule"
+    cause: *kf_guessed_rule
   - id: hopper.table2.upright.th1_lo
     statement: "Table 2, upright: fixed point x_f^- entry th1_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -228,6 +306,8 @@ claims:
     value: 0.03
     unit: rad
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.upright.dth1_lo
     statement: "Table 2, upright: fixed point x_f^- entry dth1_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -235,6 +315,8 @@ claims:
     value: 0.3
     unit: rad/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.upright.th2_lo
     statement: "Table 2, upright: fixed point x_f^- entry th2_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -242,6 +324,8 @@ claims:
     value: 0.0
     unit: rad
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.upright.dx_lo
     statement: "Table 2, upright: fixed point x_f^- entry dx_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -249,6 +333,8 @@ claims:
     value: 0.22
     unit: m/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.table2.upright.dy_lo
     statement: "Table 2, upright: fixed point x_f^- entry dy_lo, from (18) with the published inputs (K_s, K_f, c_f, Table 1)"
     source: "Table 2"
@@ -256,6 +342,8 @@ claims:
     value: 0.87
     unit: m/s
     tol: {abs: 0.005}
+    tol_reason: *printed_2dp
+    cause: *inputs_inconsistent
   - id: hopper.hold_in_place
     statement: "hold position: converges to a fixed point, hopping in one place with an inclined upper body"
     source: "Sec. 5.1.1, Fig. 4"
@@ -301,11 +389,13 @@ claims:
     source: "Table 1, Table 2"
     kind: bool
     value: true
+    qualifier: "inverse problem"
   - id: hopper.table2_inputs_consistent
     statement: "Table 2's fixed points follow from (18) with the published inputs (K_s, K_f, c_f = [0 0 -0.1])"
     source: "Table 2, Sec. 5.1"
     kind: bool
     value: true
+    qualifier: "inverse problem"
   - id: hopper.fig4_converges
     statement: "Fig. 4 (hold position): the simulated hopping converges to a fixed point"
     source: "Fig. 4, Sec. 5.1.1"

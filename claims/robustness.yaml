@@ -13,6 +13,7 @@ claims:
     value: 4.4
     unit: deg
     tol: {rounding: 1}
+    tol_reason: "'~4.4 deg' is printed to one decimal: equal once ours is rounded to one"
   - id: robustness.period4_at_5deg
     statement: "at psi = 5.00 deg the stable gait is asymmetric with period four"
     source: "Sec. 7.4, Figs. 7.12-7.14"
@@ -20,6 +21,7 @@ claims:
     value: 4
     unit: steps
     tol: {abs: 0}
+    tol_reason: "a period is a whole number of steps: exact"
   - id: robustness.cascade_then_chaos
     statement: "periods 2^k with k increasing with psi, then chaotic gaits beyond a threshold slope"
     source: "Sec. 7.4"

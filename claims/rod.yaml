@@ -11,6 +11,7 @@ claims:
     printed: "-gamma"
     unit: rad
     tol: {abs: 1.0e-7}
+    tol_reason: &simulated_vs_printed "the printed formula, evaluated at the same parameters, against Newton on the simulated return map: the width covers the integrator's and Newton's error (about 1e-9 relative), not a modelling difference"
   - id: rod.eq20_dtheta_f
     statement: "fixed-point angular velocity after collision"
     source: "Eq. (20), Sec. IV-C"
@@ -18,6 +19,7 @@ claims:
     printed: "sqrt((1 - e)*pi*g/(2*(1 + e)*l*tan(gamma)))"
     unit: rad/s
     tol: {rel: 1.0e-7}
+    tol_reason: *simulated_vs_printed
   - id: rod.eq21_Ldot_f
     statement: "fixed-point axial velocity after collision"
     source: "Eq. (21), Sec. IV-C"
@@ -25,6 +27,7 @@ claims:
     printed: "sqrt(2*e**2*pi*l*g*tan(gamma)/((1 + e)*(1 - e)))"
     unit: m/s
     tol: {rel: 1.0e-6}
+    tol_reason: "the printed formula, evaluated at the same parameters, against Newton on the simulated return map: the width covers the integrator's and Newton's error (about 1e-9 relative), not a modelling difference; 1e-6 because e = 0.001 makes Ldot small, so its relative error is larger"
   - id: rod.eq22_mean_speed
     statement: "mean speed of the fixed point along the slope"
     source: "Eq. (22), Sec. IV-C"
@@ -32,6 +35,7 @@ claims:
     printed: "sqrt((1 - e)*pi*l*g/((1 + e)*sin(2*gamma)))"
     unit: m/s
     tol: {rel: 1.0e-7}
+    tol_reason: "the printed formula, evaluated at the same parameters, against Newton on the simulated return map: the width covers the integrator's and Newton's error (about 1e-9 relative), not a modelling difference (ours: the simulated mean speed)"
   - id: rod.a_f
     statement: "a_f of the simplified Jacobian (27)-(29)"
     source: "Sec. V-B, below Eq. (28)"
@@ -39,6 +43,7 @@ claims:
     printed: "M*l*pi*g/(M*l**2 + I)*sqrt(2*(1 + e)*l*tan(gamma)/((1 - e)*pi*g))"
     unit: "1/s"
     tol: {rel: 1.0e-2}
+    tol_reason: "a_f is derived from the approximate velocities (34)-(35) (erratum rod.eq34_35), exact only to O(Ldot+/(l thetadot+)); ours is the full map's ratio J21/J11, so 1 % is the approximation's size at e = 0.001"
   - id: rod.eq27
     statement: "d(dtheta_{k+1})/d(theta_k) = a_f d(theta_{k+1})/d(theta_k) holds for the full map (relative deviation below 1%)"
     source: "Eq. (27)"
@@ -56,6 +61,7 @@ claims:
     value: 14.5
     unit: km/h
     tol: {rel: 0.1}
+    tol_reason: "a measured belt speed against the model's, which the paper says 'corresponds'; it gives no measurement error, so 10 % is our choice of what 'corresponds' means"
   - id: rod.gamma_min_treadmill
     statement: "the slope must exceed 16 deg, or the fixed point's speed exceeds the treadmill's limit"
     source: "Sec. IV-C, Fig. 7"
@@ -63,6 +69,7 @@ claims:
     value: 16.0
     unit: deg
     tol: {abs: 0.5}
+    tol_reason: "the paper states 16 deg as a whole number of degrees: half a degree is the rounding of the printed value"
   - id: rod.hmax_peak
     statement: "H_max is largest at theta- = -35 deg"
     source: "Sec. II-C, Fig. 4"
@@ -70,6 +77,7 @@ claims:
     value: -35.0
     unit: deg
     tol: {abs: 2.5}
+    tol_reason: "a peak position stated in words and shown as a curve (Fig. 4), not computed in the paper; -35 deg reads as rounded to 5 deg, so half of that, 2.5 deg, is our choice"
   - id: rod.jump_peak_near_zero
     statement: "the jump distance is largest for theta- near zero"
     source: "Sec. II-C, Fig. 4"
@@ -77,6 +85,7 @@ claims:
     value: 0.0
     unit: deg
     tol: {abs: 10.0}
+    tol_reason: "'near zero' is stated without a number; within 10 deg of zero is our reading"
   - id: rod.posture_vertical
     statement: "at the fixed point the posture at collision is vertical (theta+ + gamma = 0)"
     source: "Sec. IV-B, IV-C; Sec. III-B (experiment: almost vertical)"
@@ -114,6 +123,7 @@ claims:
     value: 9
     unit: steps
     tol: {abs: 0}
+    tol_reason: "a count of steps: exact"
   - id: rod.experiment_point
     statement: "experimental point of Fig. 7 (for the figure's comparison overlay)"
     source: "Sec. III-B"

@@ -178,3 +178,28 @@ FMU_TARGETS = [
 rule fmu_all:
     input:
         FMU_TARGETS,
+
+
+# The hopper's four gaits as FMU start values beside its FMUs: fmu/hopper_<gait>.ssv (SSP 1.0 parameter
+# values), every parameter and the state just after a lift-off from the gait's fixed point, from the
+# gait's saved run (gaitlab.hopper.startvalues); the site's FMU page lists them.
+HOPPER_SSV = [f"fmu/hopper_{gait}.ssv" for gait in HOPPER_FIG] if "hopper" in MODELS else []
+
+
+rule fmu_hopper_startvalues:
+    input:
+        run=lambda w: f"results/hopper/{HOPPER_FIG[w.gait]}_{w.gait}.json",
+        code=gaitlab_sources("core", "fmi", "hopper"),
+    output:
+        "fmu/hopper_{gait}.ssv",
+    wildcard_constraints:
+        gait="|".join(HOPPER_FIG) if "hopper" in MODELS else "$^",
+    log:
+        "logs/fmu/fmu_hopper_startvalues_{gait}.log",
+    benchmark:
+        "results/benchmarks/fmu/fmu_hopper_startvalues_{gait}.tsv"
+    shell:
+        "python -m gaitlab.hopper startvalues {wildcards.gait} --run {input.run} --ssv {output} > {log} 2>&1"
+
+
+FMU_TARGETS += HOPPER_SSV

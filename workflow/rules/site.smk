@@ -24,6 +24,7 @@ rule site:
         schemas=expand("workflow/schemas/{m}.schema.yaml", m=SITE_PAPERS),
         papers=SITE_PAPER_FILES,
         fmu="fmu/README.md",
+        start_values=HOPPER_SSV,  # the hopper's gait start values, listed on the FMU page
         lock="environment.lock",
         defaults=sorted(glob.glob("src/gaitlab/*/parameters.yaml")),
         code=gaitlab_sources("core", "site") + sorted(glob.glob("src/gaitlab/site/*/*")) + ["src/gaitlab/site/about.md"],

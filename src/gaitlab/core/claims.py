@@ -15,14 +15,77 @@ import yaml
 
 REPRODUCED, DIFFERS, NOT_REPRODUCIBLE = "reproduced", "differs", "not reproducible"
 
+#: The one verdict vocabulary of the report and the site, in display order, each with its definition.
+VERDICTS = {
+    REPRODUCED: "our value is within the claim's stated tolerance of the paper's (or the statement holds)",
+    DIFFERS: "our value is outside the tolerance (or the statement does not hold); the claim's row says why",
+    NOT_REPRODUCIBLE: "no value can be computed from what the paper publishes; the row gives the reason",
+}
+
+QUALITATIVE, INVERSE_PROBLEM, GUESSED_RULE = "qualitative", "inverse problem", "guessed rule"
+#: What a verdict rests on, where it is not a plain comparison of two numbers: one qualifier (or none)
+#: per claim, beside its verdict.  A bool claim is qualitative unless its `qualifier:` says otherwise.
+QUALIFIERS = {
+    QUALITATIVE: "the paper states a behaviour, not a number (converges, hops forward, is narrow); the verdict is "
+                 "on a measured criterion that the claim's row states",
+    INVERSE_PROBLEM: "the paper leaves inputs unstated; ours are fitted so that its published outputs hold, so the "
+                     "verdict is on consistency, not on an independent prediction",
+    GUESSED_RULE: "the paper prints the result of a design step it does not describe; ours follows our guess of "
+                  "that rule (the row names it), so a difference may be the guess's, not the paper's",
+}
+
+KINDS = ("number", "formula", "bool", "overlay")
+#: the fields of a claim: required for every claim, and for the kinds that compare numbers
+_REQUIRED = ("id", "statement", "source", "kind")
+_REQUIRED_NUMBER = {"number": ("value", "tol", "tol_reason"), "formula": ("printed", "tol", "tol_reason")}
+_OPTIONAL = {"value", "unit", "tol", "tol_reason", "cause", "qualifier", "printed"}  # an overlay adds its own data
+
+
+def _check_claim(c: dict, where: str) -> list[str]:
+    """The schema of one claim: every problem, each naming the claim, the field and what is valid."""
+    if not isinstance(c, dict):
+        return [f"{where}: a claim must be a mapping, got {c!r}"]
+    name = f"{where} {c.get('id', '(no id)')}"
+    errs = [f"{name}: missing field {k!r}" for k in _REQUIRED if k not in c]
+    kind = c.get("kind")
+    unknown = sorted(set(c) - set(_REQUIRED) - _OPTIONAL) if kind != "overlay" else []
+    if unknown:  # a misspelt field (tol_reson) would otherwise be silently ignored
+        errs.append(f"{name}: unknown fields {unknown} (valid: {sorted(set(_REQUIRED) | _OPTIONAL)})")
+    if kind is not None and kind not in KINDS:
+        errs.append(f"{name}: kind {kind!r} is not one of {list(KINDS)}")
+    if kind in ("number", "formula"):
+        # every tolerance carries its reason (why this width, not another)
+        errs += [f"{name}: a {kind} claim needs {k!r}" for k in _REQUIRED_NUMBER[kind] if k not in c]
+        tol = c.get("tol")
+        if tol is not None and (not isinstance(tol, dict) or not tol or set(tol) - {"abs", "rel", "rounding"}):
+            errs.append(f"{name}: tol {tol!r} must map some of abs, rel, rounding to numbers")
+    for k in ("tol_reason", "cause"):
+        if k in c and not (isinstance(c[k], str) and c[k].strip()):
+            errs.append(f"{name}: {k} must be a non-empty sentence, got {c[k]!r}")
+    if "qualifier" in c and c["qualifier"] not in QUALIFIERS:
+        errs.append(f"{name}: qualifier {c['qualifier']!r} is not one of {list(QUALIFIERS)}")
+    return errs
+
 
 def load(path: str | Path) -> dict:
+    """A claims file, checked against the claims schema (all problems at once, before any use)."""
     data = yaml.safe_load(Path(path).read_text())
-    ids = [c["id"] for c in data.get("claims", [])]
+    claims = data.get("claims", []) if isinstance(data, dict) else None
+    if not isinstance(claims, list):
+        raise ValueError(f"{path}: no list 'claims:'")
+    errs = [e for c in claims for e in _check_claim(c, str(path))]
+    if errs:
+        raise ValueError("invalid claims file:\n  " + "\n  ".join(errs))
+    ids = [c["id"] for c in claims]
     dup = {i for i in ids if ids.count(i) > 1}
     if dup:
         raise ValueError(f"{path}: duplicate claim ids {sorted(dup)}")
     return data
+
+
+def qualifier(c: dict) -> str:
+    """A claim's qualifier: its `qualifier:` field, else qualitative for a statement (bool), else none."""
+    return c.get("qualifier", QUALITATIVE if c["kind"] == "bool" else "")
 
 
 def claim(data: dict, claim_id: str) -> dict:
@@ -65,6 +128,9 @@ class Verdict:
     tolerance: str
     verdict: str
     how: str
+    qualifier: str = ""  # one of QUALIFIERS, or "" for a plain comparison of numbers
+    tol_reason: str = ""  # why the tolerance is what it is (number and formula claims)
+    cause: str = ""  # the root cause this claim shares with others (its `cause:` field), or ""
 
 
 def _tolerance_text(tol: dict | None) -> str:
@@ -94,7 +160,8 @@ def judge(c: dict, measured: dict | None) -> Verdict:
     paper = measured.get("paper_value", c.get("value")) if measured else c.get("value")
     tol = c.get("tol")
     base = dict(id=c["id"], statement=c["statement"], source=c["source"], paper=paper,
-                tolerance=_tolerance_text(tol) if kind in ("number", "formula") else "equal")
+                tolerance=_tolerance_text(tol) if kind in ("number", "formula") else "equal",
+                qualifier=qualifier(c), tol_reason=c.get("tol_reason", ""), cause=c.get("cause", ""))
     if measured is None:
         return Verdict(**base, ours=None, difference=None, verdict=NOT_REPRODUCIBLE, how="no value was computed")
     ours = measured.get("value")

@@ -3,15 +3,18 @@
     python -m gaitlab.core.report --paper rod claims/rod.yaml results/rod/claims_values.json config/rod.yaml \
         [--paper biped ...] [--fmu results/fmu/rod_fmpy.json ...] --md results/report/report.md --html ...
 
-One section per paper: the claims table (paper, ours, difference, tolerance,
-verdict, how), the errata found by the derivations, and the choices made
-where the paper is silent (from the model's config).  With ``--fmu``, a last
+One section per paper (an h2; its parts h3s): the claims table (paper, ours,
+difference, tolerance and its reason, verdict and qualifier, how), the root causes
+several claims share, the model's own summary tables, the errata found by the
+derivations, and the choices made where the paper is silent (from the model's
+config).  The verdict vocabulary is gaitlab.core.claims's, shown once as a legend.  With ``--fmu``, a last
 section on the FMUs: which importers ran them here, their verdicts, and for an
 importer that did not run, why and how to enable it.
 """
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import re
 import sys
 from collections import Counter
@@ -19,7 +22,7 @@ from collections import Counter
 import markdown
 import yaml
 
-from .claims import judge_all, load
+from .claims import QUALIFIERS, REPRODUCED, VERDICTS, judge_all, load
 from .io import markdown_table, read_json, write_text
 
 
@@ -33,8 +36,52 @@ def _fmt(v) -> str:
     return str(v)
 
 
+def _verdict_cell(v) -> str:
+    return f"**{v.verdict}**" + (f" ({v.qualifier})" if v.qualifier else "")
+
+
+def _tolerance_cell(v) -> str:
+    return v.tolerance + (f" — {v.tol_reason}" if v.tol_reason else "")
+
+
+def cause_lines(verdicts) -> list[str]:
+    """The non-reproduced claims that share a root cause (their `cause:` field), the largest group first."""
+    groups: dict[tuple[str, str], list[str]] = {}
+    for v in verdicts:
+        if v.verdict != REPRODUCED and v.cause:
+            groups.setdefault((v.verdict, v.cause), []).append(v.id)
+    ranked = sorted(groups.items(), key=lambda kv: (-len(kv[1]), kv[0]))
+    return [f"- {len(ids)} {verdict} share one cause: {cause.rstrip('.')} ({ids[0]} … {ids[-1]})." if len(ids) > 1
+            else f"- 1 {verdict}: {cause.rstrip('.')} ({ids[0]})." for (verdict, cause), ids in ranked]
+
+
+def _counts(count: Counter) -> str:
+    return ", ".join(f"{count[k]} {k}" for k in VERDICTS if count[k])
+
+
+def extra_section(text: str, verdicts) -> str:
+    """A model's own summary table, its headings moved so that the top one is an h3 (under the
+    paper's h2), every claim id it names in backticks followed by that claim's verdict (a pattern
+    such as `hopper.table2.*.Kf*`: the verdicts of the claims it matches, counted): the summary's
+    verdicts are the claims', judged here, in the one vocabulary."""
+    levels = [len(m) for m in re.findall(r"^(#+) ", text, flags=re.M)]
+    shift = 3 - min(levels) if levels else 0
+    text = re.sub(r"^(#+) ", lambda m: "#" * (len(m.group(1)) + shift) + " ", text, flags=re.M)
+    def verdict_of(m):
+        name = m.group(1)
+        members = [v for v in verdicts if fnmatch.fnmatchcase(v.id, name)]
+        if not members:
+            return m.group(0)
+        if len(members) == 1:
+            return f"`{name}` {_verdict_cell(members[0])}"
+        count = Counter(_verdict_cell(v) for v in members)  # a pattern: the verdicts of all it matches
+        return f"`{name}` " + ", ".join(f"{n} {cell}" for cell, n in sorted(count.items(), key=lambda kv: -kv[1]))
+    return re.sub(r"`([\w.*]+)`", verdict_of, text)
+
+
 def paper_section(claims_path: str, values_path: str, config_path: str,
                   extra: list[str] = ()) -> tuple[str, Counter]:
+    """One paper: an h2 with its claims, own summaries, errata and choices as h3s."""
     data = load(claims_path)
     values = read_json(values_path)
     verdicts = judge_all(data, values, require_all=True)
@@ -43,14 +90,17 @@ def paper_section(claims_path: str, values_path: str, config_path: str,
     cfg = (yaml.safe_load(open(config_path)) or {}).get(key, {})
     count = Counter(v.verdict for v in verdicts)
     out = [f"## {paper['title']}\n", f"*{paper['authors']}*\n",
-           "Verdicts: " + ", ".join(f"{n} {k}" for k, n in sorted(count.items())) + f" (of {len(verdicts)} claims).\n",
-           "### Claims\n"]
-    rows = [[v.id, v.statement, v.source, _fmt(v.paper), _fmt(v.ours), _fmt(v.difference), v.tolerance,
-             f"**{v.verdict}**", v.how] for v in verdicts]
-    out.append(markdown_table(["id", "claim", "source", "paper", "ours", "difference", "tolerance", "verdict", "how / why"],
-                              rows))
-    for path in extra:  # a model's own summary tables (e.g. a verdict per table and figure)
-        out.append("\n" + re.sub(r"^(#+) ", r"#\1 ", open(path).read(), flags=re.M))  # one level down
+           f"Verdicts: {_counts(count)} (of {len(verdicts)} claims).\n"]
+    causes = cause_lines(verdicts)
+    if causes:
+        out.append("Root causes shared by several claims (the claims' `cause:`):\n\n" + "\n".join(causes) + "\n")
+    out.append("### Claims\n")
+    rows = [[v.id, v.statement, v.source, _fmt(v.paper), _fmt(v.ours), _fmt(v.difference), _tolerance_cell(v),
+             _verdict_cell(v), v.how + (f" Root cause: {v.cause}" if v.cause else "")] for v in verdicts]
+    out.append(markdown_table(["id", "claim", "source", "paper", "ours", "difference", "tolerance — its reason",
+                               "verdict", "how / why"], rows))
+    for path in extra:  # a model's own summary tables (e.g. the claims per table and figure)
+        out.append("\n" + extra_section(open(path).read(), verdicts))
     errata = data.get("errata", [])
     out.append(f"\n### Errata ({len(errata)})\n")
     if errata:
@@ -65,6 +115,14 @@ def paper_section(claims_path: str, values_path: str, config_path: str,
     return "\n".join(out) + "\n", count
 
 
+def legend() -> str:
+    """The verdicts and qualifiers, as defined once in gaitlab.core.claims (the site shows the same text)."""
+    return ("Verdicts:\n\n" + "\n".join(f"- **{v}**: {d}." for v, d in VERDICTS.items())
+            + "\n\nA qualifier beside a verdict says what it rests on, where that is not a plain comparison of two "
+              "numbers:\n\n" + "\n".join(f"- *{q}*: {d}." for q, d in QUALIFIERS.items())
+            + "\n\nEvery tolerance is followed by its reason.\n")
+
+
 def build(papers: list[tuple[str, str, str, str]], extras: list[tuple[str, str]] = ()) -> str:
     sections, total = [], Counter()
     for key, claims_path, values_path, config_path in papers:
@@ -73,10 +131,9 @@ def build(papers: list[tuple[str, str, str, str]], extras: list[tuple[str, str]]
         total += count
     head = ["# gaitlab reproduction report\n",
             "Every number and checkable statement the papers publish, beside the value this pipeline computes. "
-            "Published values come only from `claims/*.yaml`; ours come from the pipeline's results. "
-            "Verdicts: **reproduced** (within the stated tolerance), **differs** (outside it; the last column says why), "
-            "**not reproducible** (no value can be computed from what is published; the reason is given).\n",
-            "Overall: " + ", ".join(f"{n} {k}" for k, n in sorted(total.items())) + ".\n"]
+            "Published values come only from `claims/*.yaml`; ours come from the pipeline's results.\n",
+            legend(),
+            f"Overall: {_counts(total)}; each paper's section groups its differences by root cause.\n"]
     return "\n".join(head + sections)
 
 
@@ -110,12 +167,22 @@ def fmu_section(paths: list[str]) -> str:
     return "\n".join(out) + "\n"
 
 
+# The page fits a 1280 px window: the text column is bounded, and a table or code block wider than it
+# scrolls inside its own box (a wrapper div) instead of widening the page; long words (ids, paths) may break.
 HTML_HEAD = """<!DOCTYPE html>
-<html><head><meta charset="utf-8"><title>gaitlab reproduction report</title>
-<style>body{font-family:sans-serif;max-width:110em;margin:auto;padding:1em}
+<html><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
+<title>gaitlab reproduction report</title>
+<style>body{font-family:sans-serif;max-width:80em;margin:auto;padding:1em;overflow-wrap:anywhere}
+.table-wrap{max-width:100%;overflow-x:auto}
 table{border-collapse:collapse;font-size:85%}td,th{border:1px solid #ccc;padding:3px 6px;vertical-align:top}
-th{background:#eee}</style></head><body>
+th{background:#eee}pre{max-width:100%;overflow-x:auto;white-space:pre-wrap}</style></head><body>
 """
+
+
+def to_html(text: str) -> str:
+    body = markdown.markdown(text, extensions=["tables", "toc"])
+    body = body.replace("<table>", '<div class="table-wrap"><table>').replace("</table>", "</table></div>")
+    return HTML_HEAD + body + "\n</body></html>\n"
 
 
 def main(argv=None) -> int:
@@ -133,7 +200,7 @@ def main(argv=None) -> int:
     if args.fmu:
         text += "\n" + fmu_section(args.fmu)
     write_text(args.md, text)
-    write_text(args.html, HTML_HEAD + markdown.markdown(text, extensions=["tables"]) + "\n</body></html>\n")
+    write_text(args.html, to_html(text))
     return 0
 
 

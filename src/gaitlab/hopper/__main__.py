@@ -5,6 +5,7 @@
     python -m gaitlab.hopper gait mirror --config C --schema S --table2 results/hopper/table2.json --json J --png P --svg S
     python -m gaitlab.hopper basin --config C --schema S --table2 T --gaits results/hopper/fig*_*.json --json J --png P --svg S
     python -m gaitlab.hopper claims --table2 T --gaits results/hopper/fig*_*.json --basin B --json J --verdicts M
+    python -m gaitlab.hopper startvalues mirror --run results/hopper/fig5_mirror.json --ssv fmu/hopper_mirror.ssv
 """
 from __future__ import annotations
 
@@ -64,6 +65,16 @@ def _claims(args, cfg):
     write_text(args.verdicts, hopper_claims.verdicts_markdown(vals))
 
 
+def _startvalues(args, cfg):
+    from .startvalues import write_ssv
+    run = read_json(args.run)
+    if run.get("gait") != args.name:
+        print(f"python -m gaitlab.hopper startvalues: {args.run} is the run of gait {run.get('gait')!r}, "
+              f"not {args.name!r}", file=sys.stderr)
+        raise SystemExit(2)
+    write_ssv(args.ssv, args.name, run)
+
+
 _GAITS = ("--gaits", dict(nargs="+", required=True, metavar="PATH", help="the four results/hopper/<fig>_<gait>.json"))
 VERBS = {
     "table2": Verb(_table2, "Table 2: gains and fixed points by the paper's maps, and the inverse problem",
@@ -75,6 +86,9 @@ VERBS = {
                   outputs=("json", "png", "svg"), options=(_GAITS,)),
     "claims": Verb(_claims, "our value for every claim of claims/hopper.yaml and the verdicts",
                    inputs=("table2", "basin"), outputs=("json", "verdicts"), options=(_GAITS,), config=False),
+    "startvalues": Verb(_startvalues, "the FMU start values (SSP .ssv) that put the hopper FMU on one gait",
+                        inputs=("run",), outputs=("ssv",), config=False,
+                        options=(("name", dict(choices=list(hopper_gaits.GAITS))),)),
 }
 
 if __name__ == "__main__":

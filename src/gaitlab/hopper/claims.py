@@ -23,6 +23,19 @@ def _narrow_claim(basin) -> dict:
                     + ", ".join(f"{g} {v['rho_Abar']:.3f}" for g, v in s["gaits"].items()) + ")")
 
 
+def converges(run: dict) -> bool:
+    """A gait converges: its perturbed run hopped to the end without a failure and its full
+    return map contracts (rho(J) < 1).  The one criterion of every convergence claim."""
+    return bool(run["status"] == "max_events" and run["rho"] < 1)
+
+
+def slowest_converging(runs: dict) -> str | None:
+    """The gait that converges most slowly (largest rho(J) among those that converge): a gait
+    that does not converge is not "slow", so it can never be the answer."""
+    rho = {g: r["rho"] for g, r in runs.items() if converges(r)}
+    return max(rho, key=rho.get) if rho else None
+
+
 def claims_values(t2: dict, runs: dict, basin: dict) -> dict:
     """``t2``: table2.json; ``runs``: gait -> its saved gait run; ``basin``: basin.json."""
     vals = {}
@@ -40,7 +53,7 @@ def claims_values(t2: dict, runs: dict, basin: dict) -> dict:
                                 f"the maps give {xi[i]:.4f}")
     s = {g: runs[g]["summary"] for g in runs}
     rho = {g: runs[g]["rho"] for g in runs}
-    conv = {g: runs[g]["status"] == "max_events" and runs[g]["rho"] < 1 for g in runs}
+    conv = {g: converges(runs[g]) for g in runs}
     vals["hopper.hold_in_place"] = dict(value=bool(conv["hold"] and abs(s["hold"]["mean_dx"]) < 1e-3
                                                    and abs(s["hold"]["th2_lo"]) > 0.05),
                                         how=f"full model: rho = {rho['hold']:.3f}, mean xd = {s['hold']['mean_dx']:.2e} m/s, "
@@ -49,14 +62,16 @@ def claims_values(t2: dict, runs: dict, basin: dict) -> dict:
         value=bool(conv["mirror"] and s["mirror"]["mean_dx"] > 0.01 and s["mirror"]["asym_th2"] < 0.02),
         how=f"full model: rho = {rho['mirror']:.3f}, xd = {s['mirror']['mean_dx']:.3f} m/s, |th2_lo + th2_td| = "
             f"{s['mirror']['asym_th2']:.3g}, |th1_lo + th1_td| = {s['mirror']['asym_th1']:.3g}")
-    vals["hopper.mirror_slow"] = dict(value=bool(rho["mirror"] == max(rho.values())),
-                                      how="spectral radii of the full return map: " + ", ".join(f"{g} {v:.3f}" for g, v in rho.items()))
+    rates = "spectral radii of the full return map: " + ", ".join(f"{g} {v:.3f}" for g, v in rho.items())
+    vals["hopper.mirror_slow"] = dict(value=slowest_converging(runs) == "mirror",
+                                      how=rates + "; slowest of the gaits that converge: " + str(slowest_converging(runs)))
     for g, cid in (("double", "hopper.double_forward_nonsymmetric"), ("upright", "hopper.upright_forward_nonsymmetric")):
         vals[cid] = dict(value=bool(conv[g] and s[g]["mean_dx"] > 0.01 and s[g]["asym_th1"] + s[g]["asym_th2"] > 0.02),
                          how=f"full model: rho = {rho[g]:.3f}, xd = {s[g]['mean_dx']:.3f} m/s, |th1_lo + th1_td| = "
                              f"{s[g]['asym_th1']:.3g}, |th2_lo + th2_td| = {s[g]['asym_th2']:.3g}")
-    vals["hopper.upright_fast"] = dict(value=bool(rho["upright"] < min(rho["mirror"], rho["double"])),
-                                       how="spectral radii of the full return map: " + ", ".join(f"{g} {v:.3f}" for g, v in rho.items()))
+    # "converges fast" needs it to converge: a diverging gait is not fast (nor slow)
+    vals["hopper.upright_fast"] = dict(value=bool(conv["upright"] and rho["upright"] < min(rho["mirror"], rho["double"])),
+                                       how=rates)
     rA = {g: t2[g]["published_inputs"]["rho_Abar"] for g in t2}
     vals["hopper.all_stable"] = dict(value=bool(all(v < 1 for v in rA.values())),
                                      how="rho(A_fix) of our maps with the published inputs: " + ", ".join(f"{g} {v:.3f}" for g, v in rA.items())
@@ -84,22 +99,24 @@ def claims_values(t2: dict, runs: dict, basin: dict) -> dict:
 
 
 def verdicts_markdown(vals) -> str:
-    """One verdict per table and figure (exact / to rounding / qualitative only / not reproducible)."""
+    """The claims per table and figure, with what was done and why.  No verdict is written here: the
+    report follows each claim id (or id pattern) with its verdict, judged by gaitlab.core.claims."""
     rows = [
-        ["Table 1", "inputs used as printed", "qualitative only",
+        ["Table 1", "`hopper.table1_consistent`", "inputs used as printed",
          vals["hopper.table1_consistent"]["how"] + " (l0 read as 0.291 m from the OCR '0.29 lm')"],
-        ["Table 2, fixed points", "not reproducible from the printed inputs; to rounding with fitted inputs",
-         "to rounding (inverse problem)", vals["hopper.table2_inputs_consistent"]["how"]],
-        ["Table 2, K_f", "rule not stated", "qualitative only",
+        ["Table 2, fixed points", "`hopper.table2_inputs_consistent`, `hopper.table2.*_lo`",
+         "from the printed inputs; the fitted inputs of the inverse problem reproduce them to the printed rounding",
+         vals["hopper.table2_inputs_consistent"]["how"]],
+        ["Table 2, K_f", "`hopper.table2.*.Kf*`", "the paper's design rule is not stated: ours is a guess",
          "dead-beat pole placement on our maps reproduces the mirror gait's K_f within 0.1, the others partly; "
          "the 4th entry is weakly determined (xd = r_c th1d at th1 = 0)"],
     ]
     for g, fig in (("hold", 4), ("mirror", 5), ("double", 6), ("upright", 7)):
         v = vals[f"hopper.fig{fig}_converges"]
-        rows.append([f"Fig. {fig} ({g})", "simulated with the full model", "qualitative only",
+        rows.append([f"Fig. {fig} ({g})", f"`hopper.fig{fig}_converges`", "simulated with the full model",
                      ("converges; " if v["value"] else "does NOT converge with the published gain; ") + v["how"]])
     v = vals["hopper.linear_narrow_convergence"]
-    rows.append(["Sec. 6, range of convergence (figures/hopper/basin)", "measured by bisection along the section "
-                 "coordinates", "qualitative only", ("narrow for every gait; " if v["value"] else "not narrow for "
-                                                     "every gait; ") + v["how"]])
-    return "## Hopper: verdicts per table and figure\n\n" + markdown_table(["item", "status", "verdict", "why"], rows)
+    rows.append(["Sec. 6, range of convergence (figures/hopper/basin)", "`hopper.linear_narrow_convergence`",
+                 "measured by bisection along the section coordinates",
+                 ("narrow for every gait; " if v["value"] else "not narrow for every gait; ") + v["how"]])
+    return "## Hopper: claims per table and figure\n\n" + markdown_table(["item", "claims", "what we did", "why"], rows)

@@ -105,7 +105,12 @@ def stage(inputs: list[Inputs], root: Path, src: Path) -> None:
     write("index.md", index_page(inputs))
     write("verdicts.md", pages.verdicts_page())
     write("about.md", (Path(__file__).parent / "about.md").read_text())
-    write("fmu.md", (root / "fmu" / "README.md").read_text())
+    ssv = sorted((root / "fmu").glob("*.ssv"))  # the hopper's gait start values (rule fmu_hopper_startvalues)
+    for f in ssv:
+        (src / "fmu").mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(f, src / "fmu" / f.name)
+    write("fmu.md", (root / "fmu" / "README.md").read_text()
+          + pages.start_values_section([(f"fmu/{f.name}", read_ssv_values(f)) for f in ssv]))
     for i in inputs:
         p, k = i.paper, i.paper.key
         write(f"{k}/index.md", pages.paper_page(p, [(s, c) for s, _, c in i.figures], [n.stem for n in i.notebooks]))
@@ -122,6 +127,18 @@ def stage(inputs: list[Inputs], root: Path, src: Path) -> None:
             (src / k / "notebooks").mkdir(parents=True, exist_ok=True)
             shutil.copyfile(nb, src / k / "notebooks" / nb.name)
             copy_linked_images(nb, src / k / "notebooks", src)
+
+
+def read_ssv_values(path: Path) -> dict:
+    """name -> value of an SSP parameter-value file (the site shows them; it does not import fmpy)."""
+    import xml.etree.ElementTree as ET
+
+    ns = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    out = {}
+    for p in ET.parse(path).getroot().iterfind("ssv:Parameters/ssv:Parameter", ns):
+        (val,) = list(p)
+        out[p.get("name")] = float(val.get("value"))
+    return out
 
 
 _IMAGE_LINK = re.compile(r"!\[[^\]]*\]\(([^)\s]+)\)")

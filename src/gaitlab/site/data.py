@@ -18,6 +18,7 @@ from gaitlab.core.claims import (
     DIFFERS,
     NOT_REPRODUCIBLE,
     REPRODUCED,
+    VERDICTS,
     Verdict,
     judge_all,
     load,
@@ -25,12 +26,7 @@ from gaitlab.core.claims import (
 from gaitlab.core.config import load as load_config
 from gaitlab.core.io import read_json
 
-# the one verdict vocabulary of the site, in display order, with its definition
-VERDICTS = {
-    REPRODUCED: "our value is within the claim's stated tolerance of the paper's (or the statement holds)",
-    DIFFERS: "our value is outside the tolerance (or the statement does not hold); the claim's row says why",
-    NOT_REPRODUCIBLE: "no value can be computed from what the paper publishes; the row gives the reason",
-}
+# the verdicts and qualifiers are defined once, in gaitlab.core.claims; the site adds only their colours
 VERDICT_CLASS = {v: "verdict-" + v.replace(" ", "-") for v in VERDICTS}
 
 
@@ -107,9 +103,8 @@ def load_paper(claims_path: str | Path, values_path: str | Path, config_path: st
     verdicts = judge_all(data, values, require_all=True)
     raw = {c["id"]: c for c in data["claims"]}
     key = data["paper"]["key"]
-    causes = derive_causes(verdicts, {i: c["cause"] for i, c in raw.items() if c.get("cause")})
-    claims = [Claim(v, str(raw[v.id].get("unit", "")), str(raw[v.id].get("tol_reason", "")), *causes[v.id])
-              for v in verdicts]
+    causes = derive_causes(verdicts, {v.id: v.cause for v in verdicts if v.cause})
+    claims = [Claim(v, str(raw[v.id].get("unit", "")), v.tol_reason, *causes[v.id]) for v in verdicts]
     cfg = load_config(config_path, schema_path, key)
     formulas = [v for v in values.values() if isinstance(v, dict) and "symbolic_match" in v]
     return Paper(key=key, title=data["paper"]["title"], authors=data["paper"]["authors"], claims=claims,

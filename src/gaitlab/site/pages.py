@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import html
 import re
+from pathlib import Path
 
 import yaml
 
@@ -16,7 +17,9 @@ from gaitlab.core.report import (
     _fmt,  # the report's number format: the site and its plain-text twin agree
 )
 
-from .data import VERDICT_CLASS, VERDICTS, Paper, config_value, headlines
+from gaitlab.core.claims import QUALIFIERS, VERDICTS
+
+from .data import VERDICT_CLASS, Paper, config_value, headlines
 
 
 def _e(x) -> str:
@@ -25,6 +28,16 @@ def _e(x) -> str:
 
 def verdict_badge(verdict: str, text: str | None = None) -> str:
     return f'<span class="verdict {VERDICT_CLASS[verdict]}">{_e(text or verdict)}</span>'
+
+
+def qualifier_anchor(q: str) -> str:
+    return "qualifier-" + q.replace(" ", "-")
+
+
+def qualifier_note(q: str) -> str:
+    """A verdict's qualifier, linked to its definition (nothing for a plain comparison of numbers)."""
+    return (f'<div class="qualifier"><a href="../verdicts.html#{qualifier_anchor(q)}">{_e(q)}</a></div>'
+            if q else "")
 
 
 def _html_block(lines: list[str]) -> str:
@@ -77,16 +90,13 @@ def claims_page(p: Paper) -> str:
             f'<td class="id"><a class="anchor" href="#{_e(v.id)}">{_e(v.id)}</a></td><td class="claim">{_e(v.statement)}'
             f'<div class="why">{_e(v.source)}</div></td><td class="num">{_e(_fmt(v.paper))}</td><td class="num">{_e(_fmt(v.ours))}</td>'
             f'<td class="unit">{_e(c.unit)}</td><td class="num">{_e(_fmt(v.difference))}</td><td>{tol}</td>'
-            f'<td>{verdict_badge(v.verdict)}</td><td class="how">{_e(v.how)}{cause}</td></tr>')
+            f'<td>{verdict_badge(v.verdict)}{qualifier_note(v.qualifier)}</td><td class="how">{_e(v.how)}{cause}</td></tr>')
     table = _html_block(['<div class="table-wrap"><table class="claims"><thead><tr>',
                          "".join(f"<th>{h}</th>" for h in head), "</tr></thead><tbody>", *rows,
                          "</tbody></table></div>"])
-    missing = sum(not c.tol_reason for c in p.claims)
-    note = (f"\nThe claims file gives no reason for {missing} of the {len(p.claims)} tolerances "
-            "(a `tol_reason:` field per claim would carry it; see [About](../about.md)).\n" if missing else "")
     return (f"# Claims ({p.key})\n\n*{_md(p.title)}*\n\nEvery number and checkable statement the paper publishes, beside ours. "
-            f"The verdicts are defined on [one page](../verdicts.md).\n{note}\n{cause_table(p, 'claims.html')}\n"
-            f"{table}")
+            f"The verdicts and their qualifiers are defined on [one page](../verdicts.md); under each tolerance, "
+            f"the reason for its width.\n\n{cause_table(p, 'claims.html')}\n{table}")
 
 
 def errata_page(p: Paper) -> str:
@@ -156,6 +166,37 @@ def paper_page(p: Paper, figures: list[tuple[str, dict]], notebooks: list[str]) 
 
 def verdicts_page() -> str:
     rows = "\n".join(f"- {verdict_badge(v)} — {d}." for v, d in VERDICTS.items())
-    return ("# Verdicts\n\nEvery claim of every paper gets one of three verdicts; they are defined here and nowhere else.\n\n"
-            f"{rows}\n\nA claim's *root cause* groups claims that are not reproduced for one shared reason; "
+    quals = "\n".join(f"({qualifier_anchor(q)})=\n### {q}\n\n{d}.\n" for q, d in QUALIFIERS.items())
+    return ("# Verdicts\n\nEvery claim of every paper gets one of three verdicts; they are defined here and nowhere else "
+            "(`gaitlab.core.claims`; the report's legend is the same text).\n\n"
+            f"{rows}\n\n## Qualifiers\n\nWhere a verdict is not a plain comparison of two numbers, one qualifier beside it "
+            f"says what it rests on:\n\n{quals}\nA claim's *root cause* groups claims that are not reproduced for one "
+            "shared reason (its `cause:` field in the claims file, or else its shared reason text); "
             "see [About](about.md) for how it is derived.\n")
+
+
+def start_values_section(files: list[tuple[str, dict]]) -> str:
+    """The FMU page's section on the hopper's gait start values: (site path of the .ssv, its values) per gait."""
+    if not files:
+        return ""
+    rows = []
+    for rel, v in files:
+        gait = Path(rel).stem.split("_", 1)[1]
+        rows.append(f"| {gait} | {{download}}`{Path(rel).name} <{rel}>` | "
+                    + " | ".join(_fmt(v[k]) for k in START_COLUMNS) + " |")
+    return ("\n\n## Start values of the hopper's four gaits\n\n"
+            "Each `.ssv` file beside the FMUs (SSP 1.0 parameter values) sets every settable variable of `Hopper.fmu` "
+            "(FMI 2.0 and 3.0): all parameters -- the gait's published gains `Ks*`, `Kf*`, the offset `cf*` and "
+            "design speed `dd0` of the inverse problem -- and the state, controller discretes and mode just after a "
+            "lift-off from the gait's fixed point. Started there the FMU hops once and lifts off at the same state "
+            "(`tests/test_hopper_startvalues.py` checks it for each file in fmpy). In fmpy:\n\n"
+            "```python\nfrom fmpy import simulate_fmu\nfrom fmpy.ssp.ssd import read_ssv\n\n"
+            "cast = {\"Real\": float, \"Integer\": int}\n"
+            "start = {p.name: cast[p.type](p.value) for p in read_ssv(\"fmu/hopper_mirror.ssv\").parameters}\n"
+            "result = simulate_fmu(\"fmu/Hopper.fmu\", start_values=start, stop_time=5.0)\n```\n\n"
+            "| gait | file | " + " | ".join(START_COLUMNS) + " |\n|" + "---|" * (len(START_COLUMNS) + 2) + "\n"
+            + "\n".join(rows) + "\n")
+
+
+#: the columns of the start-values table: what makes the gaits differ, then where each starts
+START_COLUMNS = ("Ks3", "Kf1", "Kf2", "Kf3", "Kf4", "dd0", "th1", "th2", "dx", "dy")

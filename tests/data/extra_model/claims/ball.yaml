@@ -11,6 +11,7 @@ claims:
     value: 0.4515236409857309
     unit: s
     tol: {rel: 1.0e-6}
+    tol_reason: &closed_form "closed form against the simulation: the width covers the event location's and the integrator's error, far below 1e-6"
   - id: ball.interval_ratio
     statement: "each flight between impacts is e times the one before"
     source: "restitution"
@@ -18,3 +19,4 @@ claims:
     value: 0.8
     unit: "1"
     tol: {rel: 1.0e-6}
+    tol_reason: *closed_form
