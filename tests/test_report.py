@@ -103,7 +103,9 @@ def test_tolerances_carry_reasons_and_shared_causes_are_counted(report_text):
                 for i in range(9)]
     verdicts.append(core_claims.Verdict(id="b.x", statement="", source="", paper=1.0, ours=1.0, difference=0.0,
                                         tolerance="abs 0.1", verdict=REPRODUCED, how="", cause="one cause."))
-    assert core_report.cause_lines(verdicts) == ["- 9 differs share one cause: one cause (b.e0 … b.e8)."]
+    verdicts.append(core_claims.Verdict(id="b.y", statement="", source="", paper=1.0, ours=5.0, difference=4.0,
+                                        tolerance="abs 0.1", verdict=DIFFERS, how="", cause="another"))
+    assert core_report.cause_lines(verdicts) == ["1. 9 differs: one cause (b.e0 … b.e8).", "2. 1 differs: another (b.y)."]
 
 
 def test_shipped_causes_group_the_biped_eigenvalues_and_the_hopper_gains():

@@ -44,15 +44,19 @@ def _tolerance_cell(v) -> str:
     return v.tolerance + (f" — {v.tol_reason}" if v.tol_reason else "")
 
 
-def cause_lines(verdicts) -> list[str]:
-    """The non-reproduced claims that share a root cause (their `cause:` field), the largest group first."""
+def shared_causes(verdicts) -> list[tuple[str, str, list[str]]]:
+    """(verdict, cause, claim ids) of the non-reproduced claims grouped by their `cause:` field,
+    the largest group first: the report numbers them, and each claim's row names its number."""
     groups: dict[tuple[str, str], list[str]] = {}
     for v in verdicts:
         if v.verdict != REPRODUCED and v.cause:
             groups.setdefault((v.verdict, v.cause), []).append(v.id)
-    ranked = sorted(groups.items(), key=lambda kv: (-len(kv[1]), kv[0]))
-    return [f"- {len(ids)} {verdict} share one cause: {cause.rstrip('.')} ({ids[0]} … {ids[-1]})." if len(ids) > 1
-            else f"- 1 {verdict}: {cause.rstrip('.')} ({ids[0]})." for (verdict, cause), ids in ranked]
+    return [(verdict, cause, ids) for (verdict, cause), ids in sorted(groups.items(), key=lambda kv: (-len(kv[1]), kv[0]))]
+
+
+def cause_lines(verdicts) -> list[str]:
+    return [f"{i}. {len(ids)} {verdict}: {cause.rstrip('.')} ({ids[0]}" + (f" … {ids[-1]})." if len(ids) > 1 else ").")
+            for i, (verdict, cause, ids) in enumerate(shared_causes(verdicts), 1)]
 
 
 def _counts(count: Counter) -> str:
@@ -93,10 +97,12 @@ def paper_section(claims_path: str, values_path: str, config_path: str,
            f"Verdicts: {_counts(count)} (of {len(verdicts)} claims).\n"]
     causes = cause_lines(verdicts)
     if causes:
-        out.append("Root causes shared by several claims (the claims' `cause:`):\n\n" + "\n".join(causes) + "\n")
+        out.append("Root causes of the claims not reproduced (the claims' `cause:`), the largest first:\n\n"
+                   + "\n".join(causes) + "\n")
+    number = {i: n for n, (_, _, ids) in enumerate(shared_causes(verdicts), 1) for i in ids}
     out.append("### Claims\n")
     rows = [[v.id, v.statement, v.source, _fmt(v.paper), _fmt(v.ours), _fmt(v.difference), _tolerance_cell(v),
-             _verdict_cell(v), v.how + (f" Root cause: {v.cause}" if v.cause else "")] for v in verdicts]
+             _verdict_cell(v), v.how + (f" (root cause {number[v.id]})" if v.id in number else "")] for v in verdicts]
     out.append(markdown_table(["id", "claim", "source", "paper", "ours", "difference", "tolerance — its reason",
                                "verdict", "how / why"], rows))
     for path in extra:  # a model's own summary tables (e.g. the claims per table and figure)
