@@ -14,7 +14,7 @@ import pytest
 import yaml
 
 from gaitlab.core import claims as core_claims
-from gaitlab.core import report as core_report
+from gaitlab.core import report
 from gaitlab.core.claims import DIFFERS, NOT_REPRODUCIBLE, QUALIFIERS, REPRODUCED, VERDICTS
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -47,7 +47,7 @@ def report_text(tmp_path):
     summary = tmp_path / "summary.md"  # the hopper's, naming claims by id and by pattern
     summary.write_text("## Hopper: claims per table and figure\n\n| item | claims |\n|---|---|\n"
                        "| Fig. 5 | `hopper.fig5_converges` |\n| K_f | `hopper.table2.*.Kf*` |\n| none | `hopper.nothing` |\n")
-    return core_report.build(papers, [("biped", str(extra)), ("biped", str(extra)), ("hopper", str(summary))])
+    return report.build(papers, [("biped", str(extra)), ("biped", str(extra)), ("hopper", str(summary))])
 
 
 def _headings(text: str) -> list[tuple[int, str]]:
@@ -105,7 +105,7 @@ def test_tolerances_carry_reasons_and_shared_causes_are_counted(report_text):
                                         tolerance="abs 0.1", verdict=REPRODUCED, how="", cause="one cause."))
     verdicts.append(core_claims.Verdict(id="b.y", statement="", source="", paper=1.0, ours=5.0, difference=4.0,
                                         tolerance="abs 0.1", verdict=DIFFERS, how="", cause="another"))
-    assert core_report.cause_lines(verdicts) == ["1. 9 differs: one cause (b.e0 … b.e8).", "2. 1 differs: another (b.y)."]
+    assert report.cause_lines(verdicts) == ["1. 9 differs: one cause (b.e0 … b.e8).", "2. 1 differs: another (b.y)."]
 
 
 def test_shipped_causes_group_the_biped_eigenvalues_and_the_hopper_gains():
@@ -148,7 +148,7 @@ def test_qualifier_defaults(tmp_path):
 def test_report_html_wraps_tables_and_fits_1280px(tmp_path, report_text):
     from gaitlab.site import browser
 
-    html = core_report.to_html(report_text + "\n| a | b |\n|---|---|\n| " + "x" * 400 + " | " + "word " * 300 + " |\n")
+    html = report.to_html(report_text + "\n| a | b |\n|---|---|\n| " + "x" * 400 + " | " + "word " * 300 + " |\n")
     assert html.count('<div class="table-wrap"><table>') == html.count("<table>") > 10
     if not browser.available():
         pytest.skip(f"no Chromium at {browser.CHROMIUM}: the width is checked in a browser only (scripts/install_browser.sh)")

@@ -131,11 +131,11 @@ def stage(inputs: list[Inputs], root: Path, src: Path) -> None:
 
 def read_ssv_values(path: Path) -> dict:
     """name -> value of an SSP parameter-value file (the site shows them; it does not import fmpy)."""
-    import xml.etree.ElementTree as ET
+    from xml.etree import ElementTree
 
     ns = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
     out = {}
-    for p in ET.parse(path).getroot().iterfind("ssv:Parameters/ssv:Parameter", ns):
+    for p in ElementTree.parse(path).getroot().iterfind("ssv:Parameters/ssv:Parameter", ns):
         (val,) = list(p)
         out[p.get("name")] = float(val.get("value"))
     return out
