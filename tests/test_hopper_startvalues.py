@@ -52,11 +52,12 @@ def _read(path) -> dict:
     return {p.name: cast[p.type](p.value) for p in read_ssv(str(path), validate=True).parameters}
 
 
+@pytest.mark.parametrize("fmi_version", [2, 3])
 @pytest.mark.parametrize("gait", GAITS)
-def test_start_values_return_to_the_fixed_point_after_one_hop(gait_starts, gait):
+def test_start_values_return_to_the_fixed_point_after_one_hop(gait_starts, gait, fmi_version):
     path, run = gait_starts[gait]
     start = _read(path)
-    fmu = cached_fmu(hopper_model.build_model(), 2)
+    fmu = cached_fmu(hopper_model.build_model(), fmi_version)
     outputs = ["event_count", "hops", *[f"{k}_after_last_event" for k in RETURNING], "x_after_last_event"]
     res = simulate_fmu(str(fmu), fmi_type="CoSimulation", start_values=start, stop_time=0.6, output_interval=1e-3,
                        output=outputs)

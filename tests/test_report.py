@@ -158,3 +158,17 @@ def test_report_html_wraps_tables_and_fits_1280px(tmp_path, report_text):
         p.goto(page.as_uri())
         width = p.evaluate("() => [document.documentElement.scrollWidth, window.innerWidth]")
     assert width[0] <= width[1] == browser.WIDTH, width
+
+
+def test_headline_counts_the_claims_that_share_a_cause(tmp_path):
+    """The hopper's 16 K_f rows made to differ (ours = paper + 1): one shared cause of 16 claims in the headline."""
+    values = _values("hopper")
+    for cid in values:
+        if ".Kf" in cid:
+            values[cid] = dict(values[cid], value=values[cid]["value"] + 1.0)
+    path = tmp_path / "hopper.json"
+    path.write_text(json.dumps(values))
+    text = report.build([("hopper", str(ROOT / "claims/hopper.yaml"), str(path), str(ROOT / "config/hopper.yaml"))])
+    assert "Overall: 34 reproduced, 16 differs. Of the 16 claims not reproduced, 16 come from 1 root cause that" in text
+    assert "1. 16 differs: Table 2's K_f are the paper's inputs" in text
+    assert text.count("(root cause 1)") == 16

@@ -93,6 +93,9 @@ def paper_section(claims_path: str, values_path: str, config_path: str,
     key = paper["key"]
     cfg = (yaml.safe_load(open(config_path)) or {}).get(key, {})
     count = Counter(v.verdict for v in verdicts)
+    # the claims not reproduced that share a root cause with others, counted for the headline
+    count["shared"] = sum(len(ids) for _, _, ids in shared_causes(verdicts) if len(ids) > 1)
+    count["causes"] = sum(len(ids) > 1 for _, _, ids in shared_causes(verdicts))
     out = [f"## {paper['title']}\n", f"*{paper['authors']}*\n",
            f"Verdicts: {_counts(count)} (of {len(verdicts)} claims).\n"]
     causes = cause_lines(verdicts)
@@ -139,7 +142,10 @@ def build(papers: list[tuple[str, str, str, str]], extras: list[tuple[str, str]]
             "Every number and checkable statement the papers publish, beside the value this pipeline computes. "
             "Published values come only from `claims/*.yaml`; ours come from the pipeline's results.\n",
             legend(),
-            f"Overall: {_counts(total)}; each paper's section groups its differences by root cause.\n"]
+            f"Overall: {_counts(total)}. Of the {sum(total[k] for k in VERDICTS if k != REPRODUCED)} claims not "
+            f"reproduced, {total['shared']} come from {total['causes']} root cause{'s' * (total['causes'] != 1)} "
+            "that several claims share "
+            "(each paper's section lists them); the rest each have their own reason, in their row.\n"]
     return "\n".join(head + sections)
 
 
