@@ -18,6 +18,7 @@
 # printed next.
 
 # %%
+import json
 from pathlib import Path
 
 import numpy as np
@@ -25,13 +26,15 @@ import sympy as sp
 import yaml
 from IPython.display import Math, display
 
+from gaitlab.core import cache
 from gaitlab.core.config import load
 from gaitlab.hopper import analysis as hopper_analysis
 from gaitlab.hopper import controller
-from gaitlab.hopper import derivation as dv
+from gaitlab.hopper import derivation as hopper_derivation
 from gaitlab.hopper import dynamics as hopper_dynamics
 from gaitlab.hopper import gaits as hopper_gaits
 from gaitlab.hopper import model as hopper_model
+from gaitlab.hopper.poincare import FullHopper
 from gaitlab.models import spec
 
 np.set_printoptions(precision=4, suppress=True)
@@ -171,34 +174,34 @@ print("thrust of (8): f =", controller.thrust(), "with f_thrust = (E_ref - E)/(l
 # touch-down ($d(0) = l_0$, $\dot d(0) = \dot d_{td}$):
 
 # %%
-eq_radial = dv.radial_equation(st)
+eq_radial = hopper_derivation.radial_equation(st)
 show("9", eq_radial.lhs, eq_radial.rhs)
-d_sol = dv.radial_solution(eq_radial)
-show("9", sp.Function("d")(dv.t), d_sol)
+d_sol = hopper_derivation.radial_solution(eq_radial)
+show("9", sp.Function("d")(hopper_derivation.t), d_sol)
 
 # %% [markdown]
 # (9) prints $d = -A\sin(\omega t - \phi) + B$; matching it to the solution coefficient by coefficient gives its constants:
 
 # %%
-consts = dv.harmonic_constants(d_sol)
+consts = hopper_derivation.harmonic_constants(d_sol)
 for sym, val in consts.items():
     show("9", sym, val)
-form = dv.harmonic_form()
+form = hopper_derivation.harmonic_form()
 for t_num in (0.013, 0.071, 0.12):  # the printed form with these constants is the solution
-    pt = {dv.t: t_num, dv.dd_td: -1.3, m1: 4.09, m2: 12.3, l0: 0.291, K: 8000, g: 9.8}
+    pt = {hopper_derivation.t: t_num, hopper_derivation.dd_td: -1.3, m1: 4.09, m2: 12.3, l0: 0.291, K: 8000, g: 9.8}
     assert abs(float(form.subs(consts).subs(pt) - d_sol.subs(pt))) < 1e-12
 
 # %% [markdown]
 # The stance ends when the spring is back at $l_0$ (`solve` $d(t_s) = l_0$); $\dot d$ there by `diff`:
 
 # %%
-t_s_expr = dv.stance_duration(form)
-show("9", dv.t_s, t_s_expr)
-printed_ts = sp.pi / dv.omega + 2 * dv.phi / dv.omega  # (9): t_s = pi/w + 2 phi/w
+t_s_expr = hopper_derivation.stance_duration(form)
+show("9", hopper_derivation.t_s, t_s_expr)
+printed_ts = sp.pi / hopper_derivation.omega + 2 * hopper_derivation.phi / hopper_derivation.omega  # (9): t_s = pi/w + 2 phi/w
 assert sp.simplify(t_s_expr - printed_ts) == 0
-dd_lo = dv.liftoff_radial_speed(form, t_s_expr)
+dd_lo = hopper_derivation.liftoff_radial_speed(form, t_s_expr)
 show("9", sp.Symbol(r"\dot{d}_{lo}"), dd_lo)
-assert sp.simplify(dd_lo.subs(consts) + dv.dd_td) == 0  # (9): d_lo = -d_td, as printed
+assert sp.simplify(dd_lo.subs(consts) + hopper_derivation.dd_td) == 0  # (9): d_lo = -d_td, as printed
 print("t_s and d_lo = -d_td as printed")
 
 # %% [markdown]
@@ -207,22 +210,22 @@ print("t_s and d_lo = -d_td as printed")
 # the inertia $I(d)$ abstract while expanding, and `solve`s for $\dot\theta_1$:
 
 # %%
-H_expr = dv.momentum_about_toe()
-show("9", dv.H_c, H_expr)
+H_expr = hopper_derivation.momentum_about_toe()
+show("9", hopper_derivation.H_c, H_expr)
 printed_H = (J1 + J2 + m1 * (d + l1 / 2) ** 2 + m2 * (d + l1) ** 2) * dth1 + J2 * hopper_dynamics.dth2
-assert sp.simplify(H_expr.subs(dv.inertia(d), hopper_dynamics.inertia_about_toe(d)) - printed_H) == 0
+assert sp.simplify(H_expr.subs(hopper_derivation.inertia(d), hopper_dynamics.inertia_about_toe(d)) - printed_H) == 0
 assert sp.simplify(printed_H - hopper_dynamics.angular_momentum_about_toe_stance()) == 0  # the model's H
-rate = dv.leg_rate_from_momentum(H_expr)
+rate = hopper_derivation.leg_rate_from_momentum(H_expr)
 show("9", dth1, rate)
-slope = dv.inertia_slope()
-show("9", sp.Subs(sp.Derivative(dv.inertia(d), d), d, l0), slope)
+slope = hopper_derivation.inertia_slope()
+show("9", sp.Subs(sp.Derivative(hopper_derivation.inertia(d), d), d, l0), slope)
 assert sp.simplify(slope - 2 * hopper_dynamics.M * hopper_dynamics.r_c0) == 0  # I'(l0) = 2 M r_c
 
 # %% [markdown]
 # To first order in the small $d - l_0$ and $\dot\theta_2$ (`series`), with $I(l_0) = I_s$ and $I'(l_0) = 2Mr_c$:
 
 # %%
-rate1 = dv.first_order(rate)
+rate1 = hopper_derivation.first_order(rate)
 show("9", sp.Symbol(r"\dot{\theta}_{1m}"), rate1)
 
 # %% [markdown]
@@ -233,29 +236,29 @@ show("9", sp.Symbol(r"\dot{\theta}_{1m}"), rate1)
 # erratum `hopper.eq9_th1m_rate`.
 
 # %%
-Icom = dv.r_c
-printed_rate = dv.H_c / dv.I_s - 2 * dv.M_t * dv.H_c / dv.I_s * Icom * (d - l0) - J2 / dv.I_s * hopper_dynamics.dth2
+Icom = hopper_derivation.r_c
+printed_rate = hopper_derivation.H_c / hopper_derivation.I_s - 2 * hopper_derivation.M_t * hopper_derivation.H_c / hopper_derivation.I_s * Icom * (d - l0) - J2 / hopper_derivation.I_s * hopper_dynamics.dth2
 print("printed rate - derived, I_com = r_c:      ", sp.factor(printed_rate - rate1))
-assert sp.simplify(printed_rate.subs(Icom, dv.r_c / dv.I_s) - rate1) == 0  # with the missing 1/I_con restored
-theta1m = dv.leg_angle(rate1)
+assert sp.simplify(printed_rate.subs(Icom, hopper_derivation.r_c / hopper_derivation.I_s) - rate1) == 0  # with the missing 1/I_con restored
+theta1m = hopper_derivation.leg_angle(rate1)
 show("9", sp.Symbol(r"\theta_{1m}(t)"), theta1m)
-tau = dv.tau
-printed_angle = (dv.th1_0 + dv.H_c / dv.I_s * dv.t
-                 - 2 * dv.H_c * dv.M_t * Icom / dv.I_s**2 * sp.integrate(form.subs(dv.t, tau) - l0, (tau, 0, dv.t))
-                 - J2 / dv.I_s * (dv.th2_s(dv.t) - dv.th2_s(0)))
+tau = hopper_derivation.tau
+printed_angle = (hopper_derivation.th1_0 + hopper_derivation.H_c / hopper_derivation.I_s * hopper_derivation.t
+                 - 2 * hopper_derivation.H_c * hopper_derivation.M_t * Icom / hopper_derivation.I_s**2 * sp.integrate(form.subs(hopper_derivation.t, tau) - l0, (tau, 0, hopper_derivation.t))
+                 - J2 / hopper_derivation.I_s * (hopper_derivation.th2_s(hopper_derivation.t) - hopper_derivation.th2_s(0)))
 assert sp.simplify(printed_angle - theta1m) == 0
-assert sp.simplify(sp.diff(theta1m, dv.t) - rate1.subs({d: form, hopper_dynamics.dth2: dv.th2_s(dv.t).diff(dv.t)})) == 0
+assert sp.simplify(sp.diff(theta1m, hopper_derivation.t) - rate1.subs({d: form, hopper_dynamics.dth2: hopper_derivation.th2_s(hopper_derivation.t).diff(hopper_derivation.t)})) == 0
 print("theta_1m(t) as printed; its rate is the derived first-order rate")
 
 # %% [markdown]
 # The upper body follows (7) over $T_2 = \sigma_s t_s$ (choice `swing_duration`; (9) prints $T_2 = t_s$) and is held after:
 
 # %%
-swing = dv.swing_profile()
-show("7", dv.th2_s(dv.t), swing)
-C_s, D_s, w2s = dv.delta_s / 2, hopper_dynamics.th2, sp.pi / dv.T_2  # (7): C_s = Delta/2, D_s = th2_td, w_2s = pi/T
-assert sp.simplify(sp.piecewise_fold(swing).args[0][0] - (C_s * (1 - sp.cos(w2s * dv.t)) + D_s)) == 0  # the swing
-theta1m_sw = dv.with_swing(theta1m)
+swing = hopper_derivation.swing_profile()
+show("7", hopper_derivation.th2_s(hopper_derivation.t), swing)
+C_s, D_s, w2s = hopper_derivation.delta_s / 2, hopper_dynamics.th2, sp.pi / hopper_derivation.T_2  # (7): C_s = Delta/2, D_s = th2_td, w_2s = pi/T
+assert sp.simplify(sp.piecewise_fold(swing).args[0][0] - (C_s * (1 - sp.cos(w2s * hopper_derivation.t)) + D_s)) == 0  # the swing
+theta1m_sw = hopper_derivation.with_swing(theta1m)
 
 # %% [markdown]
 # ### 4.3 The gravity term of (9)
@@ -263,15 +266,15 @@ theta1m_sw = dv.with_swing(theta1m)
 # vertical, and integrated along $\theta_{1m}$ once (one Picard step) and twice:
 
 # %%
-torque = dv.gravity_torque(st)
+torque = hopper_derivation.gravity_torque(st)
 show("9", sp.Symbol(r"\dot{H}_{c,grav}"), torque)
-torque_lin = dv.linear_gravity(torque)
+torque_lin = hopper_derivation.linear_gravity(torque)
 show("9", sp.Symbol(r"\dot{H}_{c,grav}"), torque_lin)
 printed_grav = g * (m1 * (l0 + l1 / 2) + m2 * (l0 + l1))  # (9): th1d_grav = (g (m1 (l0 + l1/2) + m2 (l0 + l1)) / I_con) int th1
-assert sp.simplify((torque_lin / th1).subs(dv.ABBREVIATIONS) - printed_grav) == 0
-dgrav = dv.gravity_rate(torque_lin, theta1m_sw)
-grav = dv.gravity_angle(torque_lin, theta1m_sw)
-show("9", sp.Symbol(r"\dot{\theta}_{1grav}(t_s)"), sp.collect(sp.expand(dgrav), [dv.H_c, dv.delta_s, dv.th1_0]))
+assert sp.simplify((torque_lin / th1).subs(hopper_derivation.ABBREVIATIONS) - printed_grav) == 0
+dgrav = hopper_derivation.gravity_rate(torque_lin, theta1m_sw)
+grav = hopper_derivation.gravity_angle(torque_lin, theta1m_sw)
+show("9", sp.Symbol(r"\dot{\theta}_{1grav}(t_s)"), sp.collect(sp.expand(dgrav), [hopper_derivation.H_c, hopper_derivation.delta_s, hopper_derivation.th1_0]))
 print("theta_1grav(t_s) has", sp.count_ops(grav), "operations (shown through A_s below)")
 
 # %% [markdown]
@@ -281,9 +284,9 @@ print("theta_1grav(t_s) has", sp.count_ops(grav), "operations (shown through A_s
 # $\theta_{2lo} = \theta_{2td} + \Delta\theta_{2s}$, $\dot d_{lo} = -\dot d_{td}$, with $H_c = I_s\dot\theta_{10}$; the `jacobian`s:
 
 # %%
-rate_t = dv.with_swing(rate1.subs({d: form, hopper_dynamics.dth2: dv.th2_s(dv.t).diff(dv.t)}))
-A_s, B_s = dv.stance_matrices(dv.at_liftoff(theta1m_sw) + grav, dv.at_liftoff(rate_t) + dgrav, -dv.dd_td)
-show("9", sp.Symbol("A_s"), A_s.applyfunc(lambda e: sp.collect(e, [dv.t_s, dv.I_s])))
+rate_t = hopper_derivation.with_swing(rate1.subs({d: form, hopper_dynamics.dth2: hopper_derivation.th2_s(hopper_derivation.t).diff(hopper_derivation.t)}))
+A_s, B_s = hopper_derivation.stance_matrices(hopper_derivation.at_liftoff(theta1m_sw) + grav, hopper_derivation.at_liftoff(rate_t) + dgrav, -hopper_derivation.dd_td)
+show("9", sp.Symbol("A_s"), A_s.applyfunc(lambda e: sp.collect(e, [hopper_derivation.t_s, hopper_derivation.I_s])))
 show("9", sp.Symbol("B_s"), B_s)
 
 # %% [markdown]
@@ -293,10 +296,10 @@ show("9", sp.Symbol("B_s"), B_s)
 # %%
 pl = hopper_analysis.plant(cfg)
 dd0_v, sigma_v = cfg["plant"]["dd0"]["value"], cfg["controller"]["sigma_s"]["value"]
-plant_values = {dv.dd_td: -dd0_v, **dict(zip(dv.PLANT, pl.values))}
-at_op = {k: sp.Float(v.subs(dv.ABBREVIATIONS).subs(plant_values)) for k, v in {**consts, **dv.ABBREVIATIONS}.items()}
-at_op[dv.t_s] = t_s_expr.subs(at_op)
-at_op.update({dv.T_2: sigma_v * at_op[dv.t_s], **plant_values})  # the numbers of w, phi, A, B, t_s, I_s, r_c, M
+plant_values = {hopper_derivation.dd_td: -dd0_v, **dict(zip(hopper_derivation.PLANT, pl.values))}
+at_op = {k: sp.Float(v.subs(hopper_derivation.ABBREVIATIONS).subs(plant_values)) for k, v in {**consts, **hopper_derivation.ABBREVIATIONS}.items()}
+at_op[hopper_derivation.t_s] = t_s_expr.subs(at_op)
+at_op.update({hopper_derivation.T_2: sigma_v * at_op[hopper_derivation.t_s], **plant_values})  # the numbers of w, phi, A, B, t_s, I_s, r_c, M
 As_num = np.array(A_s.subs(at_op), float)
 Bs_num = np.array(B_s.subs(at_op), float)
 M_ = hopper_analysis.matrices_report(cfg)  # the library's maps and the full model's finite differences
@@ -314,7 +317,7 @@ assert abs(Js[3, 3]) < 1e-3  # energy regulation: dd_lo does not depend on dd_td
 # The COM velocity (3) at $d = l_0$, written as a matrix on $x_s^+$ (`jacobian` with the angle in the entries frozen):
 
 # %%
-G_sf = dv.liftoff_transition()
+G_sf = hopper_derivation.liftoff_transition()
 show("10", sp.Symbol(r"\Gamma_{s \to f}"), G_sf)
 M_sum = m1 + m2
 Tr42 = m1 / M_sum * (d + l1 / 2) * sp.cos(th1) + m2 / M_sum * ((d + l1) * sp.cos(th1))
@@ -323,7 +326,7 @@ printed_Gsf = sp.Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, Tr42, 0, 
                          [0, -Tr52, 0, sp.cos(th1)]]).subs(d, l0)
 assert (G_sf - printed_Gsf).applyfunc(sp.simplify) == sp.zeros(5, 4)
 vel = hopper_dynamics.liftoff_com_velocity()
-assert (G_sf * dv.x_s - sp.Matrix([th1, dth1, hopper_dynamics.th2, *vel])).applyfunc(sp.simplify) == sp.zeros(5, 1)
+assert (G_sf * hopper_derivation.x_s - sp.Matrix([th1, dth1, hopper_dynamics.th2, *vel])).applyfunc(sp.simplify) == sp.zeros(5, 1)
 print("(10) as printed, Tr42 and Tr52 at d = l0; it reproduces the lift-off map (3) exactly")
 
 # %% [markdown]
@@ -332,21 +335,21 @@ print("(10) as printed, Tr42 and Tr52 at d = l0; it reproduces the lift-off map 
 # `solve`), the leg angle from the momentum (`solve`, `integrate`):
 
 # %%
-p_th1 = dv.flight_momentum(fl)
+p_th1 = hopper_derivation.flight_momentum(fl)
 show("11", sp.Symbol(r"p_{\theta_1}"), p_th1)
-height = dv.ballistic_height()
+height = hopper_derivation.ballistic_height()
 show("11", sp.Symbol("y(t) - y(0)"), height)
-t_f_expr = dv.flight_duration(height)
-show("11", dv.t_f, t_f_expr)
-assert sp.simplify(height.diff(dv.t).subs(dv.t, t_f_expr) + dv.dy_lo) == 0  # yd_td = -yd_lo: the -1 of A_f
-theta1_td = dv.flight_leg_angle(p_th1)
+t_f_expr = hopper_derivation.flight_duration(height)
+show("11", hopper_derivation.t_f, t_f_expr)
+assert sp.simplify(height.diff(hopper_derivation.t).subs(hopper_derivation.t, t_f_expr) + hopper_derivation.dy_lo) == 0  # yd_td = -yd_lo: the -1 of A_f
+theta1_td = hopper_derivation.flight_leg_angle(p_th1)
 show("11", sp.Symbol(r"\theta_{1td}"), theta1_td)
-A_f, B_f = dv.flight_matrices(theta1_td)
+A_f, B_f = hopper_derivation.flight_matrices(theta1_td)
 show("11", sp.Symbol("A_f"), A_f)
 show("11", sp.Symbol("B_f"), B_f)
 R_lu = -J2 / (J1 + J2 + m1 * m2 / (m1 + m2) * (l1 / 2) ** 2)  # (11) as printed
 printed_Af = sp.eye(5)
-printed_Af[0, 1], printed_Af[4, 4] = dv.t_f, -1
+printed_Af[0, 1], printed_Af[4, 4] = hopper_derivation.t_f, -1
 assert A_f == printed_Af and (B_f - sp.Matrix([R_lu, 0, 1, 0, 0])).applyfunc(sp.simplify) == sp.zeros(5, 1)
 print("(11) as printed, R_l/u included")
 
@@ -355,7 +358,7 @@ print("(11) as printed, R_l/u included")
 # $\dot\theta_1^+$ from the angular momentum about the toe, $\dot d^+$ the radial COM velocity (5), as a matrix on $x_f^+$:
 
 # %%
-G_fs = dv.touchdown_transition()
+G_fs = hopper_derivation.touchdown_transition()
 show("12", sp.Symbol(r"\Gamma_{f \to s}"), G_fs)
 I_s_e, I_f_e = hopper_dynamics.I_s, hopper_dynamics.I_f
 T24 = (m1 * (l0 + l1 / 2) * sp.cos(th1) + m2 * ((l0 + l1) * sp.cos(th1))) / I_s_e  # first printed pair
@@ -379,7 +382,7 @@ a_sym = sp.Matrix(2, 2, lambda i, j: sp.Symbol(f"a_{{{i + 1}{j + 1}}}"))
 b_sym = sp.Matrix([sp.Symbol("b_1"), sp.Symbol("b_2")])
 A_s_g = sp.Matrix(sp.BlockDiagMatrix(a_sym, sp.diag(1, -1)))
 B_s_g = sp.Matrix([b_sym, sp.Matrix([1, 0])])
-Abar, B1bar, B2bar = dv.poincare_matrices(A_s_g, B_s_g, A_f, B_f, G_sf, G_fs)
+Abar, B1bar, B2bar = hopper_derivation.poincare_matrices(A_s_g, B_s_g, A_f, B_f, G_sf, G_fs)
 show("13", sp.Symbol(r"\bar{A}"), Abar.applyfunc(sp.factor))
 show("13", sp.Symbol(r"\bar{B}_1"), B1bar)
 show("13", sp.Symbol(r"\bar{B}_2"), B2bar.applyfunc(sp.factor))
@@ -485,16 +488,26 @@ for gait, r in T2.items():
 # %%
 import matplotlib.pyplot as plt
 
-RUNS = {}
 cfg_short = {**cfg, "simulation": {**cfg["simulation"], "hops": 8}}  # 8 of the pipeline's 30 hops: the time budget
-for gait in hopper_gaits.GAITS:  # the core of the pipeline's rule hopper_gait (its sigma_s sensitivity is left to it)
+
+
+def gait_run(gait):
+    """The core of the pipeline's rule hopper_gait (its sigma_s sensitivity is left to it)."""
     Ks_g, Kf_g, _, cs_g = hopper_analysis.published_gait(cfg, gait)
     inv_g = T2[gait]["inverse"]
     params = hopper_analysis.full_params(cfg, Ks_g, Kf_g, np.array(inv_g["c_f"]), cs_g, inv_g["dd0"])
     run = hopper_analysis.full_gait(cfg_short, params, hopper_analysis.section_z(inv_g["x"], inv_g["dy"]))
-    RUNS[gait] = dict(run, params=params, empirical_rate=hopper_analysis.empirical_rate(run["err"]),
-                      summary=hopper_analysis.gait_summary(run))
-    r, summ = RUNS[gait], RUNS[gait]["summary"]
+    return dict(params=params, z_star=run["z_star"], rho=run["rho"], traj=run["traj"],
+                empirical_rate=hopper_analysis.empirical_rate(run["err"]), summary=hopper_analysis.gait_summary(run))
+
+
+# the runs take a minute or two: kept in the derived-model cache (core/cache.py), keyed on gaitlab's sources,
+# this notebook's inputs and the version of gait_run above (bump it when gait_run changes)
+runs_key = cache.source_key("notebooks/hopper.py:gait_run v1", "gaitlab.hopper",
+                            extra=json.dumps([cfg_short, T2], sort_keys=True, default=str))
+RUNS = cache.cached("hopper-notebook-gaits", runs_key, lambda: {gait: gait_run(gait) for gait in hopper_gaits.GAITS})
+for gait, r in RUNS.items():
+    summ, inv_g = r["summary"], T2[gait]["inverse"]
     print(f"{gait:8s} z* = {np.round(r['z_star'], 4)}  rho(J full) = {r['rho']:.3f}  rho(A_fix) = {inv_g['rho_Abar']:.3f}"
           f"  measured rate = {r['empirical_rate']:.3f}  xd = {summ['mean_dx']:.3f} m/s  th2 lo/td = "
           f"{summ['th2_lo']:.3f}/{summ['th2_td']:.3f}")
@@ -502,7 +515,7 @@ for gait in hopper_gaits.GAITS:  # the core of the pipeline's rule hopper_gait (
 
 # %%
 fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True, constrained_layout=True)
-names = RUNS["hold"]["hopper"].names
+names = [state.name for state in model.states]
 for ax, gait in zip(axes.flat, hopper_gaits.GAITS):
     tr = RUNS[gait]["traj"]
     for state, label in (("th1", r"$\theta_1$"), ("th2", r"$\theta_2$")):
@@ -523,7 +536,7 @@ plt.show()
 
 for gait in hopper_gaits.GAITS:
     r = RUNS[gait]
-    fh = r["hopper"]
+    fh = FullHopper(r["params"])
     pv = dict(zip(fh.model.p, fh.p))
     E_ref = float(controller.design_energy().subs(pv))
     tr = r["traj"]  # the perturbed run above

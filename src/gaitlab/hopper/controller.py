@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import derivation
+from . import derivation as hopper_derivation
 from . import dynamics as hopper_dynamics
 
 # discrete variables of the controller
@@ -59,7 +59,7 @@ def joint_acceleration(t):
 def stance_duration(dd_td):
     """t_s of the approximate radial motion (9), d = -A sin(w t - phi) + B from d(0) = l0,
     d'(0) = dd_td: t_s = (pi + 2 phi) / w, as :mod:`derivation` derives it (one derivation)."""
-    return derivation.stance_time(hopper_dynamics.stance()).subs(hopper_dynamics.dd, dd_td)
+    return hopper_derivation.stance_time(hopper_dynamics.stance()).subs(hopper_dynamics.dd, dd_td)
 
 
 def design_energy():

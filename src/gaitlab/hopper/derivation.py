@@ -15,12 +15,12 @@ l_com); :data:`ABBREVIATIONS` gives their definitions.
 """
 from __future__ import annotations
 
-from functools import cache
+import functools
 
 import numpy as np
 import sympy as sp
 
-from ..core import cache as derived_cache
+from ..core import cache
 from . import dynamics as hopper_dynamics
 
 th1, th2, dth1, dth2 = hopper_dynamics.th1, hopper_dynamics.th2, hopper_dynamics.dth1, hopper_dynamics.dth2
@@ -302,12 +302,12 @@ def _symbolic_maps() -> dict:
             "radial": [in_parameters(e, st) for e in (omega, phi, A_amp, t_s)]}
 
 
-@cache
+@functools.cache
 def numeric_maps() -> dict:
     """The maps (9)-(12) lambdified: As(plant, dd_td, sigma_s), Af(t_f), Bf(plant), Gsf(plant, th1),
     Gfs(plant, th1), derived once per change of gaitlab's sources (disk cache) and lambdified here."""
-    key = derived_cache.source_key(f"{__name__}.numeric_maps", __name__)
-    sym = derived_cache.cached(f"{__name__}.numeric_maps", key, _symbolic_maps)
+    key = cache.source_key(f"{__name__}.numeric_maps", __name__)
+    sym = cache.cached(f"{__name__}.numeric_maps", key, _symbolic_maps)
 
     def fn(args, expr):
         f = sp.lambdify(args, expr, modules="numpy", cse=True)

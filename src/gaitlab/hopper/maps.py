@@ -18,7 +18,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from . import derivation
+from . import derivation as hopper_derivation
 
 #: index names of the Poincare-section state x_f^-
 SECTION = ["th1", "dth1", "th2", "dx", "dy"]
@@ -43,11 +43,11 @@ class Plant:
 
     @property
     def values(self) -> tuple[float, ...]:
-        """The parameters in the order of :data:`derivation.PLANT`."""
+        """The parameters in the order of :data:`hopper_derivation.PLANT`."""
         return tuple(getattr(self, f.name) for f in fields(self))
 
     def _abbreviation(self, name: str) -> float:
-        return float(derivation.numeric_maps()["abbreviations"][name](*self.values))
+        return float(hopper_derivation.numeric_maps()["abbreviations"][name](*self.values))
 
     @property
     def M(self) -> float:
@@ -67,13 +67,13 @@ class Plant:
 
     @property
     def R(self) -> float:  # R_{l/u} of (11)
-        return float(derivation.numeric_maps()["Bf"](*self.values)[0, 0])
+        return float(hopper_derivation.numeric_maps()["Bf"](*self.values)[0, 0])
 
 
 def radial_motion(pl: Plant, dd_td: float):
     """(omega, phi, A, t_s) of the approximate radial motion of (9)."""
     _check_compressing(dd_td)
-    return tuple(float(v) for v in derivation.numeric_maps()["radial"](*pl.values, dd_td))
+    return tuple(float(v) for v in hopper_derivation.numeric_maps()["radial"](*pl.values, dd_td))
 
 
 def _check_compressing(dd_td: float) -> None:
@@ -89,24 +89,24 @@ def stance_matrices(pl: Plant, dd_td: float, sigma_s: float = 1.0):
     _check_compressing(dd_td)
     if not 0 < sigma_s <= 1:
         raise ValueError(f"sigma_s = {sigma_s!r} must be in (0, 1]: the stance swing ends by lift-off")
-    num = derivation.numeric_maps()
+    num = hopper_derivation.numeric_maps()
     return num["As"](*pl.values, dd_td, sigma_s), num["Bs"](*pl.values, dd_td, sigma_s)
 
 
 def gamma_sf(pl: Plant, th1: float) -> np.ndarray:
     """Gamma_{s->f} (10), 5x4."""
-    return derivation.numeric_maps()["Gsf"](*pl.values, th1)
+    return hopper_derivation.numeric_maps()["Gsf"](*pl.values, th1)
 
 
 def flight_matrices(pl: Plant, t_f: float):
     """A_f, B_f of (11), 5x5 and 5x1."""
-    num = derivation.numeric_maps()
+    num = hopper_derivation.numeric_maps()
     return num["Af"](t_f), num["Bf"](*pl.values)
 
 
 def gamma_fs(pl: Plant, th1: float) -> np.ndarray:
     """Gamma_{f->s} (12), 4x5."""
-    return derivation.numeric_maps()["Gfs"](*pl.values, th1)
+    return hopper_derivation.numeric_maps()["Gfs"](*pl.values, th1)
 
 
 @dataclass(frozen=True)
