@@ -59,10 +59,10 @@ def show(tag, lhs, rhs):
 
 # %%
 st = hopper_dynamics.stance()
-print("T =", st.kinetic)
-print("V =", st.potential)
-display(sp.simplify(st.mass))
-display(st.rhs.applyfunc(sp.factor))
+show("2", sp.Symbol("T"), st.kinetic)
+show("2", sp.Symbol("V"), st.potential)
+show("2", sp.Symbol("M(q)"), sp.simplify(st.mass))
+show("2", sp.Symbol(r"M(q)\,\ddot{q}"), st.rhs.applyfunc(sp.factor))  # q = (theta_1, theta_2, d)
 
 # %% [markdown]
 # Term-by-term comparison with the appendix (2).  The OCR prints every acceleration and Coriolis
@@ -106,7 +106,8 @@ assert sp.simplify(dE - (hopper_dynamics.tau2 * hopper_dynamics.dth2 + hopper_dy
 fl = hopper_dynamics.flight()
 qf = fl.mass.LUsolve(fl.rhs)
 assert sp.simplify(hopper_dynamics.I_f * qf[0] + hopper_dynamics.J2 * qf[1]) == 0 and sp.simplify(qf[3] + hopper_dynamics.g) == 0
-print("I_f =", sp.simplify(hopper_dynamics.I_f), "   I_s - M r_c^2 - I_f =", sp.simplify(hopper_dynamics.I_s - hopper_dynamics.M * hopper_dynamics.r_c0**2 - hopper_dynamics.I_f))
+show("4", sp.Symbol("I_f"), sp.simplify(hopper_dynamics.I_f))
+assert sp.simplify(hopper_dynamics.I_s - hopper_dynamics.M * hopper_dynamics.r_c0**2 - hopper_dynamics.I_f) == 0  # I_f = I_s - M r_c^2
 
 # %% [markdown]
 # Touch-down is plastic at the toe; the spring transmits no impulse, so the radial velocity is kept,
@@ -116,9 +117,9 @@ print("I_f =", sp.simplify(hopper_dynamics.I_f), "   I_s - M r_c^2 - I_f =", sp.
 # printed "$I_f/I_g$" is $I_f/I_s$; the repeated normalized forms are garbled: errata `hopper.eq12_*`).
 
 # %%
-display(sp.simplify(hopper_dynamics.touchdown_dth1()))
-display(hopper_dynamics.touchdown_dd())
-print("lift-off COM velocity (3):", list(hopper_dynamics.liftoff_com_velocity()))
+show("5", sp.Symbol(r"\dot{\theta}_1^+"), sp.simplify(hopper_dynamics.touchdown_dth1()))
+show("5", sp.Symbol(r"\dot{d}^+"), hopper_dynamics.touchdown_dd())
+show("3", sp.Matrix([sp.Symbol(r"\dot{x}_{lo}"), sp.Symbol(r"\dot{y}_{lo}")]), hopper_dynamics.liftoff_com_velocity())
 
 # %% [markdown]
 # ## 3. The closed loop as one HybridModel
@@ -134,8 +135,8 @@ print("lift-off COM velocity (3):", list(hopper_dynamics.liftoff_com_velocity())
 model = hopper_model.build_model()
 print(model.modes)
 for ev in model.events:
-    print(f"{ev.name:10s} modes {ev.modes} -> {ev.next_mode}: indicator {ev.indicator}")
-print("upper-body reference (7):", controller.th2_reference(sp.Symbol("t"))[0])
+    display(Math(rf"\text{{{ev.name}, modes {ev.modes}}} \to {ev.next_mode}:\quad \text{{indicator }} {sp.latex(ev.indicator)}"))
+show("7", sp.Symbol(r"\theta_{2,ref}"), controller.th2_reference(sp.Symbol("t"))[0])
 
 # %% [markdown]
 # **The energy regulation (8).**  The paper compensates "the energy loss during stance phase", and
@@ -160,7 +161,9 @@ df = sp.diff(f_law, tt).subs(e_.diff(tt), -f_law * (-u_.diff(tt)) - P)  # e' = -
 assert sp.simplify(df + P / u_) == 0
 u_test = sp.Rational(1, 100)  # the model's c' = P/(l0 - d) (away from its floor at lift-off)
 assert sp.simplify(controller.correction_rate(P).subs(hopper_dynamics.d, hopper_dynamics.l0 - u_test) - P / u_test) == 0
-print("thrust of (8): f =", controller.thrust(), "with f_thrust = (E_ref - E)/(l0 - d) at the bottom and dc/dt = P/(l0 - d)")
+show("8", hopper_dynamics.f, controller.thrust())
+show("8", controller.f_thr, controller.bottom_thrust())
+show("8", sp.Symbol(r"\dot{c}"), sp.Symbol("P") / (l0 - d))
 
 # %% [markdown]
 # ## 4. Mapping matrices (9)-(13), derived from the model
@@ -238,7 +241,7 @@ show("9", sp.Symbol(r"\dot{\theta}_{1m}"), rate1)
 # %%
 Icom = hopper_derivation.r_c
 printed_rate = hopper_derivation.H_c / hopper_derivation.I_s - 2 * hopper_derivation.M_t * hopper_derivation.H_c / hopper_derivation.I_s * Icom * (d - l0) - J2 / hopper_derivation.I_s * hopper_dynamics.dth2
-print("printed rate - derived, I_com = r_c:      ", sp.factor(printed_rate - rate1))
+show("9", sp.Symbol(r"\dot{\theta}_{1m}^{printed} - \dot{\theta}_{1m}"), sp.factor(printed_rate - rate1))  # I_com = r_c
 assert sp.simplify(printed_rate.subs(Icom, hopper_derivation.r_c / hopper_derivation.I_s) - rate1) == 0  # with the missing 1/I_con restored
 theta1m = hopper_derivation.leg_angle(rate1)
 show("9", sp.Symbol(r"\theta_{1m}(t)"), theta1m)
@@ -367,7 +370,7 @@ printed_Gfs = sp.Matrix([[1, 0, 0, 0, 0], [0, I_f_e / I_s_e, 0, T24, -T25], [0, 
                          [0, 0, 0, sp.sin(th1), sp.cos(th1)]])  # the printed I_f / I_g read as I_f / I_s (erratum hopper.eq12_Ig)
 assert (G_fs - printed_Gfs).applyfunc(sp.simplify) == sp.zeros(4, 5)
 T24_normalized = m1 / M_sum * (l0 + l1 / 2) * sp.cos(th1) + m2 / M_sum * ((l0 + l1) * sp.cos(th1))  # the later print
-print("T24 (normalized print) / derived =", sp.simplify(T24_normalized / G_fs[1, 3]), " (erratum hopper.eq12_T24)")
+show("12", sp.Symbol(r"T_{24}^{normalized} / T_{24}"), sp.simplify(T24_normalized / G_fs[1, 3]))  # erratum hopper.eq12_T24
 assert sp.simplify(T24_normalized - G_fs[1, 3]) != 0
 printed_If = I_s_e - (m1 + m2) * hopper_dynamics.r_c0**2  # I_f = I_s - (m1 + m2)(x_con^2 + y_con^2)
 assert sp.simplify(printed_If - I_f_e) == 0
