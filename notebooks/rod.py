@@ -32,7 +32,6 @@ import sympy as sp
 from IPython.display import Math, display
 
 from gaitlab.core.claims import formulas_equal
-from gaitlab.core.notebook import at_repository_root
 from gaitlab.core.params import defaults as declared_defaults
 from gaitlab.rod import analysis as rod_analysis
 from gaitlab.rod import derivation as rod_derivation
@@ -43,7 +42,6 @@ from gaitlab.rod.derivation import (dtheta_k, dtheta_minus, phi, theta_k, theta_
                                     ydot_minus)
 from gaitlab.rod.model import e, gamma, l
 
-at_repository_root()  # the files read below are relative to the checkout's root, wherever the kernel started
 sp.init_printing()
 
 

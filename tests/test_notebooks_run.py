@@ -50,13 +50,3 @@ def test_repository_root_from_any_folder_below_it_and_a_clear_error_outside(tmp_
     assert repository_root(ROOT) == ROOT
     with pytest.raises(FileNotFoundError, match=f"{tmp_path}.*not inside a gaitlab checkout.*notebooks, src/gaitlab"):
         repository_root(tmp_path)
-
-
-def test_at_repository_root_changes_the_working_directory(monkeypatch):
-    import os
-
-    from gaitlab.core.notebook import at_repository_root
-
-    monkeypatch.chdir(ROOT / "notebooks")
-    assert at_repository_root() == ROOT
-    assert Path(os.getcwd()) == ROOT

@@ -8,9 +8,9 @@ an ``assert`` on an identity) fails the command.  Volatile metadata (execution
 timestamps, kernel versions) is removed so that the same inputs give the same
 bytes.  The HTML is self-contained and renders offline (:mod:`.notebook_html`).
 
-A notebook itself calls :func:`at_repository_root` first, so that it reads the
-same relative paths whether the pipeline, a reader in ``notebooks/`` or
-JupyterLab runs it.  (The executing machinery -- jupytext, nbclient, nbconvert --
+A notebook that reads the checkout's files finds them from :func:`repository_root`,
+so that it reads the same files whether the pipeline (from the root), a reader in
+``notebooks/`` or JupyterLab (whose kernel starts in the notebook's folder) runs it.  (The executing machinery -- jupytext, nbclient, nbconvert --
 is imported only by :func:`execute`: a notebook importing this module does not
 pay for it.)
 """
@@ -38,17 +38,6 @@ def repository_root(start: str | Path | None = None) -> Path:
             return folder
     raise FileNotFoundError(f"{here} is not inside a gaitlab checkout (no folder from it up holds "
                             f"{', '.join(ROOT_MARKERS)}): run the notebooks from the repository or its notebooks/")
-
-
-def at_repository_root() -> Path:
-    """Make the checkout's root the working directory, and return it.
-
-    Notebooks read the pipeline's files by paths relative to the root (``results/rod/config.yaml``);
-    the pipeline runs them there, a reader opens them from ``notebooks/`` (JupyterLab's kernel starts
-    in the notebook's folder).  One call in the first cell makes both read the same files."""
-    root = repository_root()
-    os.chdir(root)
-    return root
 
 
 def _text(text) -> str:
