@@ -96,14 +96,9 @@ rule hopper_claims_values:
         " --json {output.json} --verdicts {output.verdicts} > {log} 2>&1"
 
 
-NOTEBOOKS["hopper"] = dict(
-    notebook="notebooks/hopper.py",
-    config=model_config("hopper")["config"],
-    schema=model_config("hopper")["schema"],
-    claims="claims/hopper.yaml",
-    data=[*rules.hopper_table2.output, *rules.hopper_matrices.output, *HOPPER_GAITS, "results/hopper/basin.json"],
-    code=HOPPER_CODE,
-)
+# the notebook derives and computes what it shows itself (it runs before, or without, the pipeline):
+# it reads the model's package, config/hopper.yaml (in HOPPER_CODE) and the claims it compares with
+NOTEBOOKS["hopper"] = dict(notebook="notebooks/hopper.py", claims="claims/hopper.yaml", code=HOPPER_CODE)
 
 REPORT_SECTIONS["hopper"] = [rules.hopper_claims_values.output.verdicts]
 TARGETS["hopper"] = [

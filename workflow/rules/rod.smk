@@ -111,9 +111,8 @@ rule rod_claims_values:
         " --data {input.data} --json {output} > {log} 2>&1"
 
 
-for _nb in REGISTRY["rod"].notebooks:  # they read the merged config
-    NOTEBOOKS[_nb] = dict(notebook=f"notebooks/{_nb}.py", config=model_config("rod")["config"],
-                          schema=model_config("rod")["schema"], code=ROD_CODE)
+for _nb in REGISTRY["rod"].notebooks:
+    NOTEBOOKS[_nb] = dict(notebook=f"notebooks/{_nb}.py", code=ROD_CODE)  # the paper's defaults, from the package
 
 TARGETS["rod"] = [
     "results/rod/config.yaml",
