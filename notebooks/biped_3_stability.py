@@ -1,48 +1,103 @@
 # %% [markdown]
 # # Compass-gait biped — 3. Stability: transverse linearization and the return map
 #
-# Worksheets B.5 and B.6 and Chapter 6, redone with sympy and `gaitlab.biped`, and
-# checked against an independent method: the Jacobian of the full impact-to-impact
-# return map (finite differences; variational equations with the saltation matrix).
+# Worksheets B.5 and B.6 and Chapter 6, redone in sympy one step per cell with
+# `gaitlab.biped.derivation` (the steps the library uses), each result numbered as in the
+# thesis, and checked against an independent method: the Jacobian of the full
+# impact-to-impact return map (finite differences; variational equations with the saltation matrix).
 
 # %%
+import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
+from IPython.display import display
 
-from gaitlab.biped import reduced
+from gaitlab.biped import derivation, impact, reduced, transverse
 from gaitlab.biped import returnmap as biped_returnmap
-from gaitlab.biped import transverse
+from gaitlab.biped.equations import labelled
 from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.gaitrel import Relations
 from gaitlab.biped.search import Problem1, newton
 from gaitlab.models import spec
 
 sp.init_printing()
+theta, dtheta, ddtheta = reduced.theta, reduced.dtheta, reduced.ddtheta
+phi, dphi, ddphi = reduced.phi, reduced.dphi, reduced.ddphi
+y, dy = transverse.y, transverse.dy
 
 # %% [markdown]
-# ## (6.9)–(6.11): the weighted reduced dynamics
-# $\beta_0, \gamma_0$ are as printed; $\alpha_0 = p_1p_3 - p_2^2\cos^2(\theta-\phi)$: the printed (6.11)
-# lacks the square on $p_2$ (**erratum**; `aby_weighted.m` has it).
+# ## B.5 — (6.9)–(6.11): the weighted reduced dynamics
+# The weights $\mu_1, \mu_2$ (6.9) combine the two rows (4.4) into
+# $\alpha_0\ddot\theta + \beta_0\dot\theta^2 + \gamma_0 = 0$:
 
 # %%
-a0, b0, c0 = transverse.weighted_abg()
-pa0, pb0, pc0 = transverse.printed_weighted_abg()
-assert sp.simplify(b0 - pb0) == 0 and sp.simplify(c0 - pc0) == 0
-assert sp.simplify(a0 - (reduced.p1 * reduced.p3 - reduced.p2**2 * sp.cos(reduced.theta - reduced.phi)**2)) == 0
-sp.simplify(a0 - pa0)
+mu1, mu2 = transverse.weights()
+display(labelled("6.9", r"(\mu_1, \mu_2)", sp.Tuple(mu1, mu2)))
+rows = reduced.alpha_beta_gamma()
+a0, b0, c0 = (sp.simplify(e) for e in derivation.weighted_combination(rows, (mu1, mu2)))
+for name, e in ((r"\alpha_0", a0), (r"\beta_0", b0), (r"\gamma_0", c0)):
+    display(labelled("6.11", name, sp.factor(e)))
+assert (a0, b0, c0) == transverse.weighted_abg()
 
 # %% [markdown]
-# ## B.5: $g$ vanishes identically on $y = \dot y = 0$
-# The weights $\mu_1 = p_3$, $\mu_2 = p_2\cos(\theta-\phi)$ cancel $\ddot y$ exactly, so
-# $g(\theta,\dot\theta,0,0) \equiv 0$ and $g_I = 0$ in $A(t)$ (6.21); $h_I$ is the directional derivative (6.18).
+# $\beta_0, \gamma_0$ are as printed; $\alpha_0 = p_1p_3 - p_2^2\cos^2(\theta-\phi)$: the printed (6.11)
+# lacks the square on $p_2$ (**erratum** `biped.eq6_11`; `aby_weighted.m` has it).
+
+# %%
+pa0, pb0, pc0 = transverse.printed_weighted_abg()
+assert sp.simplify(b0 - pb0) == 0 and sp.simplify(c0 - pc0) == 0
+assert sp.simplify(a0 - (reduced.p1 * reduced.p3 - reduced.p2**2 * sp.cos(theta - phi)**2)) == 0
+display(labelled("6.11", r"\alpha_0 - \alpha_0^{\mathrm{printed}}", sp.factor(sp.simplify(a0 - pa0))))
+
+# %% [markdown]
+# ## B.5 — the error coordinates (6.3)–(6.8)
+# $q_1 = \theta$, $q_2 = y + \phi(\theta)$; (3.7) solved for $\ddot q$ and rewritten gives
+# $\ddot\theta = \hat g$ and $\ddot y = h$ (6.5), $\ddot y = \ddot q_2 - \phi''\dot\theta^2 - \phi'\ddot\theta$:
+
+# %%
+for lhs, rhs in transverse.ERROR_COORDINATES.items():
+    display(labelled("6.3\\text{–}6.4", lhs, rhs))
+dd1, dd2 = transverse.accelerations_in_error_coordinates()
+g_hat = dd1
+h = dd2 - ddphi * dtheta**2 - dphi * dd1
+assert (g_hat, h) == transverse.error_dynamics()
+g_613 = a0 * g_hat + b0 * dtheta**2 + c0  # (6.13)
+print("operations in g-hat, h, g:", sp.count_ops(g_hat), sp.count_ops(h), sp.count_ops(g_613))
+
+# %% [markdown]
+# **$g$ vanishes identically on $y = \dot y = 0$**: the weights cancel $\ddot y$ exactly, so
+# $g(\theta,\dot\theta,0,0) \equiv 0$ and $g_I = 0$ in $A(t)$ (6.21).
+
+# %%
+at0 = {y: 0, dy: 0}
+g_on_orbit = sp.simplify(g_613.subs(at0))
+display(labelled("6.13", r"g(\theta, \dot\theta, 0, 0)", g_on_orbit))
+assert g_on_orbit == 0
+
+# %% [markdown]
+# The linear parts $\partial g/\partial y$, $\partial g/\partial\dot y$, $\partial h/\partial y$, $\partial h/\partial\dot y$ at
+# $y = \dot y = 0$, and $h_I$ as the directional derivative (6.18):
 
 # %%
 co = transverse.linearization_coefficients()
-assert sp.simplify(co["g0"]) == 0
-sp.count_ops(co["h_I"]), sp.count_ops(co["h_y"])
+for key, var, expr in (("g_y", y, g_613), ("g_dy", dy, g_613), ("h_y", y, h), ("h_dy", dy, h)):
+    part = derivation.linear_part(expr, var, at0)
+    assert part == co[key]
+    print(f"{key}: {sp.count_ops(part)} operations")
+display(labelled("6.21", r"g_{\dot y}", sp.factor(sp.simplify(co["g_dy"]))))
 
 # %% [markdown]
-# $A(t)$ of (6.21) against the printed MATLAB entries `a11`, `a13` (Appendix C.4) at random points:
+# $A(t)$ of (6.21), with $\mu = 2\dot\theta/\alpha_0$ (6.19):
+
+# %%
+mu_s = sp.Symbol(r"\mu")
+A_sym = sp.Matrix([[-mu_s * sp.Symbol(r"\beta_0"), mu_s * sp.Symbol("g_y"), mu_s * sp.Symbol(r"g_{\dot y}")],
+                   [0, 0, 1],
+                   [sp.Symbol("h_I"), sp.Symbol("h_y"), sp.Symbol(r"h_{\dot y}")]])
+display(labelled("6.21", "A(t)", A_sym))
+
+# %% [markdown]
+# $A(t)$ against the printed MATLAB entries `a11`, `a13` (Appendix C.4) at random points:
 
 # %%
 rng = np.random.default_rng(2)
@@ -55,6 +110,21 @@ for _ in range(3):
     print(A.round(4))
 
 # %% [markdown]
+# ## B.6 — the discrete part: the Jacobian of the update law (6.22)–(6.23)
+# $F(x^-) = [P q^-;\ P_q(q^-)\dot q^-]$; its Jacobian against central finite differences of the impact map:
+
+# %%
+F_update = transverse.update_law(impact.impact_matrix_momentum())
+dF = derivation.update_jacobian(F_update, transverse.STATE)
+display(labelled("6.23", r"\partial F_{1:2} / \partial x", dF[:2, :]))
+num = dict(zip((getattr(transverse.biped_dynamics, n) for n in PARAM_NAMES), p_num))
+dF_num = sp.lambdify(transverse.STATE, dF.subs(num))
+x_test = np.array([-0.2, 0.2 - 2 * p_num[-1], -1.1, 0.3])
+fd = np.column_stack([(impact.impact_map_momentum(x_test + 1e-6 * e, p_num) - impact.impact_map_momentum(x_test - 1e-6 * e, p_num)) / 2e-6
+                      for e in np.eye(4)])
+assert np.max(np.abs(np.array(dF_num(*x_test), float) - fd)) < 1e-7
+
+# %% [markdown]
 # ## $\Xi$ (6.42) for the stable gait at 3°, and the return map's multipliers
 
 # %%
@@ -63,9 +133,9 @@ res = newton(Problem1(p3, 2), [0.20, -1.0], tol=1e-11)
 gait = Relations(p3).gait(res.x[0], res.x[1], res.gait["d"])
 Xi, info = transverse.xi_matrix(gait, p3)
 B = Biped(*p3)
-y = biped_returnmap.read(gait.x_plus)
-J_var, vinfo = biped_returnmap.jacobian_variational(B, y)
-J_fd = biped_returnmap.jacobian_fd(B, y)
+y0 = biped_returnmap.read(gait.x_plus)
+J_var, vinfo = biped_returnmap.jacobian_variational(B, y0)
+J_fd = biped_returnmap.jacobian_fd(B, y0)
 lam = {k: biped_returnmap.multipliers(M) for k, M in (("Xi", Xi), ("variational", J_var), ("finite differences", J_fd))}
 for k, v in lam.items():
     print(f"{k:20s}", np.round(v, 8))
@@ -73,7 +143,7 @@ assert np.max(np.abs(lam["Xi"] - lam["variational"])) < 1e-7
 assert np.max(np.abs(lam["finite differences"] - lam["variational"])) < 1e-7
 
 # %% [markdown]
-# The reduced dynamics reach $\theta = c$ at the same time as the full simulation's heel strike,
+# The reduced dynamics reach $\theta = \mathsf c$ at the same time as the full simulation's heel strike,
 # and the 4×4 monodromy (saltation included) has the extra multiplier 1 along the flow.
 
 # %%
@@ -85,7 +155,8 @@ assert np.min(np.abs(np.linalg.eigvals(vinfo["monodromy"]) - 1)) < 1e-8
 # ## B.6: the projections
 # $P^+$ of (6.36) equals the printed closed form (6.37) and does not depend on $n^+$ (since
 # $L(t)m(t) = 0$).  The printed $P^-$ of (6.37) is a different matrix from (6.35) but gives the same
-# $\Xi$ spectrum.  The worksheet's own `Pn`, with $m m^T$ in place of $m (n^-)^T$, does not:
+# $\Xi$ spectrum.  The worksheet's own `Pn`, with $m m^T$ in place of $m (n^-)^T$, does not
+# (**erratum** `biped.b6_projection`):
 
 # %%
 xm, xp = np.array(gait.x_minus), np.array(gait.x_plus)
@@ -97,5 +168,37 @@ Xi_maple, _ = transverse.xi_matrix(gait, p3, "maple")
 np.linalg.eigvals(Xi_maple)
 
 # %% [markdown]
-# So the stable gait's multipliers are $0.1316$ and $-0.1997 \pm 0.5445i$ by three computations;
-# the thesis prints $0.123$ and $0.127 \pm 0.586i$ (7.6), which none of them reproduces (see the report).
+# ## $A(t)$ along the stable gait, and the multipliers on the unit circle
+# Left: the entries of $A(t)$ (6.21) along one step of the full simulation (the orbit's $\phi'$,
+# $\phi''$, $\phi'''$ from (5.19)).  Right: the eigenvalues of $\Xi$ and of the return map's Jacobian
+# (they coincide) and the thesis' printed (7.6), $0.123$ and $0.127 \pm 0.586i$, which none of the
+# three computations reproduces (see the report).
+
+# %%
+step = B.step(gait.x_plus, dense=True)
+rel = Relations(p3)
+entries = []
+for x in step.x:
+    th, ph, dth = x[0], x[1], x[2]
+    dph = x[3] / dth
+    ddph = rel.f0(th, ph, dph, gait.E0)
+    dfth, dfph, dfdph, _ = rel.df0(th, ph, dph, gait.E0)
+    entries.append(transverse.A_entries(th, dth, B.f(x)[2], ph, dph, ddph, dfth + dfph * dph + dfdph * ddph, p3))
+entries = np.array(entries)
+printed_76 = np.array([0.123, 0.127 + 0.586j, 0.127 - 0.586j])  # (7.6) as printed, for comparison only
+
+fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
+for (i, j), label in (((0, 0), r"$a_{11}$"), ((0, 1), r"$a_{12}$"), ((0, 2), r"$a_{13}$"), ((2, 0), r"$a_{31}$"),
+                      ((2, 1), r"$a_{32}$"), ((2, 2), r"$a_{33}$")):
+    axes[0].plot(step.t, entries[:, i, j], label=label)
+axes[0].set(xlabel=r"$t$ (s)", ylabel=r"$A_{ij}(t)$", title=r"$A(t)$ along the gait (6.21)")
+axes[0].legend(fontsize=7, ncol=2)
+circle = np.exp(1j * np.linspace(0, 2 * np.pi, 200))
+axes[1].plot(circle.real, circle.imag, color="0.6", lw=0.8)
+axes[1].plot(lam["Xi"].real, lam["Xi"].imag, "o", ms=8, mfc="none", label=r"$\Xi$ (6.42)")
+axes[1].plot(lam["variational"].real, lam["variational"].imag, "+", ms=9, label="return map")
+axes[1].plot(printed_76.real, printed_76.imag, "x", ms=7, label="thesis (7.6)")
+axes[1].set(xlabel=r"$\mathrm{Re}\,\lambda$", ylabel=r"$\mathrm{Im}\,\lambda$", aspect="equal", title="multipliers")
+axes[1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1))
+fig.tight_layout()
+assert np.max(np.abs(lam["Xi"])) < 1  # the gait is asymptotically orbitally stable

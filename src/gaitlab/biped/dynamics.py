@@ -17,17 +17,21 @@ from __future__ import annotations
 
 import sympy as sp
 
+from . import derivation
+
 # generalized coordinates (3.7): q = [q1 (stance), q2 (swing)]
-q1, q2 = sp.symbols("q1 q2", real=True)
-dq1, dq2 = sp.symbols("dq1 dq2", real=True)
-ddq1, ddq2 = sp.symbols("ddq1 ddq2", real=True)
+# LaTeX names, so that every printed expression reads as the thesis' (the C and
+# FMU names come from the State/Parameter declarations, not from these)
+q1, q2 = sp.symbols("q_1 q_2", real=True)
+dq1, dq2 = sp.symbols(r"\dot{q}_1 \dot{q}_2", real=True)
+ddq1, ddq2 = sp.symbols(r"\ddot{q}_1 \ddot{q}_2", real=True)
 q = sp.Matrix([q1, q2])
 dq = sp.Matrix([dq1, dq2])
 ddq = sp.Matrix([ddq1, ddq2])
 
 # physical parameters (Table 1); m = m1 = m2
-m, mH, a, b, g = sp.symbols("m mH a b g", positive=True)
-psi = sp.Symbol("psi", positive=True)  # slope angle (rad)
+m, mH, a, b, g = sp.symbols("m m_H a b g", positive=True)
+psi = sp.Symbol(r"\psi", positive=True)  # slope angle (rad)
 m1 = m2 = m
 l = a + b
 
@@ -59,53 +63,55 @@ def points(qa=q1, qb=q2, origin=(0, 0)) -> dict[str, sp.Matrix]:
     }
 
 
-def velocity(pos: sp.Matrix, coords, rates) -> sp.Matrix:
-    """Time derivative of ``pos`` along ``rates`` of ``coords``."""
-    return pos.jacobian(sp.Matrix(coords)) * sp.Matrix(rates)
+MASSES = {"m1": m1, "hip": mH, "m2": m2}
+
+
+def mass_velocities(coords=(q1, q2), rates=(dq1, dq2), origin=(0, 0)) -> dict[str, sp.Matrix]:
+    """(3.15): the velocities of the three point masses, by the chain rule."""
+    pts = points(coords[0], coords[1], origin)
+    return {k: derivation.velocity(pts[k], coords, rates) for k in MASSES}
 
 
 def kinetic_energy(coords=(q1, q2), rates=(dq1, dq2), origin=(0, 0)) -> sp.Expr:
     """(3.5): translational kinetic energy of the three point masses."""
-    pts = points(coords[0], coords[1], origin)
-    masses = {"m1": m1, "hip": mH, "m2": m2}
-    return sum(mass * (velocity(pts[k], coords, rates).T * velocity(pts[k], coords, rates))[0] / 2
-               for k, mass in masses.items())
+    return derivation.kinetic_energy(mass_velocities(coords, rates, origin), MASSES)
 
 
 def potential_energy(qa=q1, qb=q2) -> sp.Expr:
     """(3.4): gravity, zero with both legs vertical (the constant of B.1's P0)."""
     pts = points(qa, qb)
-    pe = g * (m1 * pts["m1"][1] + mH * pts["hip"][1] + m2 * pts["m2"][1])
-    return sp.expand(pe - pe.subs({qa: 0, qb: 0}))
+    pe = derivation.potential_energy({k: pts[k][1] for k in MASSES}, MASSES, g)
+    return derivation.shift_to_zero(pe, {qa: 0, qb: 0})
+
+
+def mass_matrix() -> sp.Matrix:
+    """M(q) of (3.8): the Hessian of K in dq."""
+    return sp.simplify(derivation.mass_matrix_from_hessian(kinetic_energy(), dq))
+
+
+def coriolis_matrix(M: sp.Matrix | None = None) -> sp.Matrix:
+    """C(q, dq) of (3.9) from the Christoffel symbols of M."""
+    M = mass_matrix() if M is None else M
+    return derivation.coriolis_from_christoffel(M, q, dq).applyfunc(sp.simplify)
+
+
+def gravity_vector() -> sp.Matrix:
+    """G(q) of (3.10) = dP/dq."""
+    return sp.simplify(derivation.gravity_vector(potential_energy(), q))
 
 
 def euler_lagrange() -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
-    """M(q), C(q, dq), G(q) of (3.7) from the Lagrangian K - P by (3.6).
+    """M(q), C(q, dq), G(q) of (3.7): the three steps above, for the library.
 
     C is built from the Christoffel symbols of M, so that dM/dt - 2C is skew.
     """
-    K = kinetic_energy()
-    M = sp.simplify(sp.hessian(K, dq))
-    n = 2
-    C = sp.zeros(n, n)
-    for k in range(n):
-        for j in range(n):
-            C[k, j] = sp.simplify(sum(
-                (sp.diff(M[k, j], q[i]) + sp.diff(M[k, i], q[j]) - sp.diff(M[i, j], q[k])) * dq[i] / 2
-                for i in range(n)))
-    G = sp.simplify(sp.Matrix([sp.diff(potential_energy(), qi) for qi in q]))
-    return M, C, G
+    M = mass_matrix()
+    return M, coriolis_matrix(M), gravity_vector()
 
 
 def lagrange_residual() -> sp.Matrix:
     """d/dt dL/ddq - dL/dq written with ddq: the raw Euler-Lagrange equations (3.6)."""
-    L = kinetic_energy() - potential_energy()
-    res = []
-    for qi, dqi in zip(q, dq):
-        p = sp.diff(L, dqi)
-        dpdt = sum(sp.diff(p, s) * r for s, r in zip([*q, *dq], [*dq, *ddq]))
-        res.append(sp.expand(dpdt - sp.diff(L, qi)))
-    return sp.Matrix(res)
+    return derivation.lagrange_equations(kinetic_energy() - potential_energy(), q, dq, ddq)
 
 
 def printed_eom(p: dict[str, sp.Expr] = P_EOM) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:

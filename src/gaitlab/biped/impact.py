@@ -17,10 +17,11 @@ from functools import cache
 import numpy as np
 import sympy as sp
 
-from .dynamics import a, b, dq1, dq2, kinetic_energy, l, m1, m2, mH, points, psi, q1, q2
+from . import derivation
+from .dynamics import MASSES, a, b, dq1, dq2, l, m1, m2, mH, points, psi, q1, q2
 
 P = sp.Matrix([[0, 1], [1, 0]])  # leg relabelling (3.32)
-dq1p, dq2p = sp.symbols("dq1p dq2p", real=True)  # post-impact rates, old labels
+dq1p, dq2p = sp.symbols(r"\dot{q}_1^+ \dot{q}_2^+", real=True)  # post-impact rates, old labels
 
 # p6..p11 printed under (3.17)
 P_IMPACT = {
@@ -33,12 +34,33 @@ P_IMPACT = {
 }
 
 
-def _cross_z(r: sp.Matrix, v: sp.Matrix) -> sp.Expr:
-    return r[0] * v[1] - r[1] * v[0]
+def velocities_before() -> dict[str, sp.Matrix]:
+    """(3.15), left: the stance foot pinned, the masses' velocities from the flow."""
+    return {k: derivation.velocity(points()[k], [q1, q2], [dq1, dq2]) for k in MASSES}
 
 
-def _omega_cross(w, r: sp.Matrix) -> sp.Matrix:
-    return sp.Matrix([-w * r[1], w * r[0]])
+def velocities_after() -> dict[str, sp.Matrix]:
+    """(3.15), right, in the old labels: the old swing foot is the pivot, the old
+    swing leg rotates about it at dq2+, the old stance leg about the hip at dq1+."""
+    pts = points()
+    v_hip = derivation.rotation_velocity(dq2p, pts["hip"] - pts["swing_foot"])
+    return {
+        "hip": v_hip,
+        "m2": derivation.rotation_velocity(dq2p, pts["m2"] - pts["swing_foot"]),
+        "m1": v_hip + derivation.rotation_velocity(dq1p, pts["m1"] - pts["hip"]),
+    }
+
+
+def conserved_momenta(velocities: dict[str, sp.Matrix]) -> sp.Matrix:
+    """[L_biped about the impacting foot (3.13), L of the lifting leg about the hip (3.16)]."""
+    pts = points()
+    whole = derivation.angular_momentum(pts, velocities, MASSES, about=pts["swing_foot"])
+    leg = derivation.angular_momentum(pts, velocities, {"m1": m1}, about=pts["hip"])
+    return sp.Matrix([whole, leg])
+
+
+def _tidy(e: sp.Expr) -> sp.Expr:
+    return sp.factor(sp.trigsimp(sp.expand(e)))
 
 
 @cache
@@ -48,29 +70,8 @@ def momentum_matrices() -> tuple[sp.Matrix, sp.Matrix]:
     Q+ acts on the post-impact rates [dq1+, dq2+] in the old labels (before
     relabelling), Q- on the pre-impact rates.
     """
-    pts = points()
-    foot = pts["swing_foot"]
-    qv, rates = [q1, q2], [dq1, dq2]
-    # before: stance foot pinned, velocities from the flow
-    v_minus = {k: points()[k].jacobian(sp.Matrix(qv)) * sp.Matrix(rates) for k in ("m1", "hip", "m2")}
-    # after: the old swing foot is the pivot; old swing leg rotates at dq2p about it,
-    # old stance leg rotates at dq1p about the hip
-    v_hip = _omega_cross(dq2p, pts["hip"] - foot)
-    v_plus = {
-        "hip": v_hip,
-        "m2": _omega_cross(dq2p, pts["m2"] - foot),
-        "m1": v_hip + _omega_cross(dq1p, pts["m1"] - pts["hip"]),
-    }
-    mass = {"m1": m1, "hip": mH, "m2": m2}
-
-    def momenta(v):
-        whole = sum(_cross_z(pts[k] - foot, mass[k] * v[k]) for k in mass)
-        leg = _cross_z(pts["m1"] - pts["hip"], m1 * v["m1"])
-        return sp.Matrix([whole, leg])
-
-    Lp, Lm = momenta(v_plus), momenta(v_minus)
-    Qp = Lp.jacobian(sp.Matrix([dq1p, dq2p])).applyfunc(lambda e: sp.factor(sp.trigsimp(sp.expand(e))))
-    Qm = Lm.jacobian(sp.Matrix([dq1, dq2])).applyfunc(lambda e: sp.factor(sp.trigsimp(sp.expand(e))))
+    Qp = derivation.coefficient_matrix(conserved_momenta(velocities_after()), [dq1p, dq2p]).applyfunc(_tidy)
+    Qm = derivation.coefficient_matrix(conserved_momenta(velocities_before()), [dq1, dq2]).applyfunc(_tidy)
     return Qp, Qm
 
 
@@ -88,37 +89,37 @@ def printed_momentum_matrices(variant: str = "text") -> tuple[sp.Matrix, sp.Matr
 def impact_matrix_momentum() -> sp.Matrix:
     """P_q(q) of (3.33)-(3.34): dq+ = P Q+^-1 Q- dq-, relabelled."""
     Qp, Qm = momentum_matrices()
-    det = Qp[0, 0] * Qp[1, 1] - Qp[0, 1] * Qp[1, 0]
-    Qp_inv = sp.Matrix([[Qp[1, 1], -Qp[0, 1]], [-Qp[1, 0], Qp[0, 0]]]) / det
-    return P * Qp_inv * Qm
+    return derivation.impact_matrix(Qp, Qm, P)
 
 
-z1, z2, dz1, dz2 = sp.symbols("z1 z2 dz1 dz2", real=True)
+z1, z2 = sp.symbols("z_1 z_2", real=True)
+dz1, dz2 = sp.symbols(r"\dot{z}_1 \dot{z}_2", real=True)
+X_EXCESS = (q1, q2, z1, z2)  # (3.19)
+DX_EXCESS = (dq1, dq2, dz1, dz2)
+
+
+def excess_mass_matrix() -> sp.Matrix:
+    """M_x of (3.22): the Hessian of K in all four rates of x = [q1, q2, z1, z2]."""
+    pts = points(q1, q2, origin=(z1, z2))
+    K = derivation.kinetic_energy({k: derivation.velocity(pts[k], X_EXCESS, DX_EXCESS) for k in MASSES}, MASSES)
+    return sp.simplify(derivation.mass_matrix_from_hessian(K, DX_EXCESS))
+
+
+def excess_contact_jacobian() -> sp.Matrix:
+    """E = dUpsilon/dx of (3.25), Upsilon (3.23) the swing foot."""
+    return sp.simplify(derivation.contact_jacobian(points(q1, q2, origin=(z1, z2))["swing_foot"], X_EXCESS))
 
 
 @cache
 def excess_coordinates() -> tuple[sp.Matrix, sp.Matrix]:
     """M_x (3.22) and E = dUpsilon/dx (3.25) of the dynamics in x = [q1, q2, z1, z2] (3.19)."""
-    K = kinetic_energy(coords=(q1, q2), rates=(dq1, dq2), origin=(z1, z2))
-    # kinetic_energy differentiates along q only; redo it along all four coordinates
-    x = sp.Matrix([q1, q2, z1, z2])
-    dx = sp.Matrix([dq1, dq2, dz1, dz2])
-    pts = points(q1, q2, origin=(z1, z2))
-    mass = {"m1": m1, "hip": mH, "m2": m2}
-    K = sum(mm * ((pts[k].jacobian(x) * dx).T * (pts[k].jacobian(x) * dx))[0] / 2 for k, mm in mass.items())
-    Mx = sp.simplify(sp.hessian(K, dx))
-    upsilon = pts["swing_foot"]  # (3.23)
-    E = sp.simplify(upsilon.jacobian(x))
-    return Mx, E
+    return excess_mass_matrix(), excess_contact_jacobian()
 
 
 def impact_system() -> tuple[sp.Matrix, sp.Matrix]:
     """The linear system (3.27) with dz- = 0: ``A [dx+; F] = rhs`` (symbolic)."""
     Mx, E = excess_coordinates()
-    dxm = sp.Matrix([dq1, dq2, 0, 0])
-    A = sp.Matrix(sp.BlockMatrix([[Mx, -E.T], [E, sp.zeros(2, 2)]]))
-    rhs = sp.Matrix([*(Mx * dxm), 0, 0])
-    return A, rhs
+    return derivation.impact_system(Mx, E, sp.Matrix([dq1, dq2, 0, 0]))
 
 
 @cache

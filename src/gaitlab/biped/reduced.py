@@ -13,36 +13,36 @@ from __future__ import annotations
 
 import sympy as sp
 
+from . import derivation
 from . import dynamics as biped_dynamics
 from .impact import impact_matrix_momentum
 
-theta, dtheta, ddtheta = sp.symbols("theta dtheta ddtheta", real=True)
-phi, dphi, ddphi = sp.symbols("phi dphi ddphi", real=True)
-E0 = sp.Symbol("E0", real=True)
-ga, gb, gc, gd, ge, gf, gg, gh = sp.symbols("ga gb gc gd ge gf gg gh", real=True)
+theta, dtheta, ddtheta = sp.symbols(r"\theta \dot{\theta} \ddot{\theta}", real=True)
+phi, dphi, ddphi = sp.symbols(r"\phi \phi' \phi''", real=True)
+E0 = sp.Symbol("E_0", real=True)
+# sans-serif, so that the gait's a, b are not confused with the leg lengths a, b
+ga, gb, gc, gd, ge, gf, gg, gh = sp.symbols(" ".join(rf"\mathsf{{{k}}}" for k in "abcdefgh"), real=True)
 
 P = {**biped_dynamics.P_EOM}
 p1, p2, p3, p4, p5 = (P[k] for k in ("p1", "p2", "p3", "p4", "p5"))
 
 
+#: (4.3): ddq2 = phi'' dtheta^2 + phi' ddtheta, dq2 = phi' dtheta, (4.2): q1 = theta, q2 = phi(theta)
+CONSTRAINT_ACCELERATIONS = {biped_dynamics.ddq1: ddtheta, biped_dynamics.ddq2: ddphi * dtheta**2 + dphi * ddtheta}
+CONSTRAINT_RATES = {biped_dynamics.dq1: dtheta, biped_dynamics.dq2: dphi * dtheta}
+CONSTRAINT_ANGLES = {biped_dynamics.q1: theta, biped_dynamics.q2: phi}
+
+
 def _on_constraint(expr):
-    return expr.subs({biped_dynamics.ddq1: ddtheta, biped_dynamics.ddq2: ddphi * dtheta**2 + dphi * ddtheta}).subs(
-        {biped_dynamics.dq1: dtheta, biped_dynamics.dq2: dphi * dtheta}).subs({biped_dynamics.q1: theta, biped_dynamics.q2: phi})
+    return derivation.on_constraint(expr, CONSTRAINT_ACCELERATIONS, CONSTRAINT_RATES, CONSTRAINT_ANGLES)
 
 
 def alpha_beta_gamma() -> tuple[tuple[sp.Expr, sp.Expr, sp.Expr], tuple[sp.Expr, sp.Expr, sp.Expr]]:
     """(4.4)-(4.6): coefficients of ddtheta, dtheta^2 and 1 in the two rows of (3.7)."""
     M, C, G = biped_dynamics.euler_lagrange()
     eom = M * biped_dynamics.ddq + C * biped_dynamics.dq + G
-    rows = []
-    for k in range(2):
-        e = sp.expand(_on_constraint(eom[k]))
-        al = e.coeff(ddtheta)
-        rest = sp.expand(e - al * ddtheta)
-        be = rest.coeff(dtheta, 2)
-        ga_ = sp.simplify(rest - be * dtheta**2)
-        rows.append((sp.simplify(al), sp.simplify(be), ga_))
-    return rows[0], rows[1]
+    rows = [derivation.reduced_coefficients(_on_constraint(eom[k]), ddtheta, dtheta) for k in range(2)]
+    return tuple(tuple(sp.simplify(c) for c in row) for row in rows)
 
 
 def printed_alpha_beta_gamma():
@@ -104,9 +104,7 @@ def f0_expression() -> sp.Expr:
     # (5.17) = (5.18), cross-multiplied; beta1, beta2 are linear in phi'', so is the equation
     Mth = sp.expand(2 * kinetic_on_constraint() / dtheta**2)
     pot = sp.expand(energy_on_constraint() - kinetic_on_constraint())
-    eq = sp.expand((a2 * g1 - a1 * g2) * Mth / 2 - (E0 - pot) * (a1 * b2 - a2 * b1))
-    k1, k0 = eq.coeff(ddphi, 1), eq.coeff(ddphi, 0)
-    return -k0 / k1
+    return derivation.linear_root((a2 * g1 - a1 * g2) * Mth / 2 - (E0 - pot) * (a1 * b2 - a2 * b1), ddphi)
 
 
 def printed_f0() -> sp.Expr:
@@ -165,8 +163,7 @@ def quadratic_in_d() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     rel = gait_relations()
     e_ab = energy_at(ga, gb, rel[ge], rel[gf])
     e_cd = energy_at(rel[gc], gd, rel[gg], rel[gh])
-    poly = sp.expand(e_cd - e_ab)
-    return poly.coeff(gd, 2), poly.coeff(gd, 1), poly.coeff(gd, 0)
+    return derivation.polynomial_coefficients(e_cd - e_ab, gd, 2)
 
 
 def printed_quadratic() -> tuple[sp.Expr, sp.Expr, sp.Expr]:

@@ -22,6 +22,7 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
+from . import derivation
 from . import dynamics as biped_dynamics
 from . import reduced
 from .gaitrel import Gait
@@ -30,16 +31,21 @@ from .impact import impact_matrix_momentum
 
 theta, dtheta, ddtheta = reduced.theta, reduced.dtheta, reduced.ddtheta
 phi, dphi, ddphi, E0 = reduced.phi, reduced.dphi, reduced.ddphi, reduced.E0
-y, dy = sp.symbols("y dy", real=True)
+y, dy = sp.symbols(r"y \dot{y}", real=True)
 PARAMS = (biped_dynamics.m, biped_dynamics.mH, biped_dynamics.a, biped_dynamics.b, biped_dynamics.g, biped_dynamics.psi)
 p1, p2, p3, p4, p5 = reduced.p1, reduced.p2, reduced.p3, reduced.p4, reduced.p5
+dddphi = sp.Symbol(r"\phi'''", real=True)
 
 
 def weighted_abg() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """alpha0, beta0, gamma0 of (6.11) from the weights (6.9)."""
     (a1, b1, g1), (a2, b2, g2) = reduced.alpha_beta_gamma()
-    mu1, mu2 = p3, p2 * sp.cos(theta - phi)
-    return tuple(sp.simplify(mu1 * u + mu2 * v) for u, v in ((a1, a2), (b1, b2), (g1, g2)))
+    return tuple(sp.simplify(e) for e in derivation.weighted_combination(((a1, b1, g1), (a2, b2, g2)), weights()))
+
+
+def weights() -> tuple[sp.Expr, sp.Expr]:
+    """mu1, mu2 of (6.9): they cancel ddy from the weighted sum of the two rows."""
+    return p3, p2 * sp.cos(theta - phi)
 
 
 def printed_weighted_abg() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
@@ -48,17 +54,21 @@ def printed_weighted_abg() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     return (p1 * p3 - p2 * c**2, p2 * s * (p2 * c - p3 * dphi**2), p2 * p5 * c * sp.sin(phi) - p3 * p4 * sp.sin(theta))
 
 
+#: (6.3)-(6.4): q1 = theta, q2 = y + phi(theta), dq2 = dy + phi' dtheta
+ERROR_COORDINATES = {biped_dynamics.q1: theta, biped_dynamics.q2: y + phi,
+                     biped_dynamics.dq1: dtheta, biped_dynamics.dq2: dy + dphi * dtheta}
+
+
+def accelerations_in_error_coordinates() -> sp.Matrix:
+    """ddq = M^-1 (-C dq - G) of (3.7), written in (theta, y) (6.3)-(6.4)."""
+    M, C, G = biped_dynamics.euler_lagrange()
+    return derivation.solve_accelerations(M.subs(ERROR_COORDINATES), (-(C * biped_dynamics.dq + G)).subs(ERROR_COORDINATES))
+
+
 def error_dynamics() -> tuple[sp.Expr, sp.Expr]:
     """ghat and h of (6.6)-(6.8) as functions of (theta, dtheta, y, dy, phi, dphi, ddphi)."""
-    M, C, G = biped_dynamics.euler_lagrange()
-    sub = {biped_dynamics.q1: theta, biped_dynamics.q2: y + phi, biped_dynamics.dq1: dtheta, biped_dynamics.dq2: dy + dphi * dtheta}
-    Ms, rhs = M.subs(sub), (-(C * biped_dynamics.dq + G)).subs(sub)
-    det = Ms[0, 0] * Ms[1, 1] - Ms[0, 1] * Ms[1, 0]
-    dd1 = (Ms[1, 1] * rhs[0] - Ms[0, 1] * rhs[1]) / det
-    dd2 = (-Ms[1, 0] * rhs[0] + Ms[0, 0] * rhs[1]) / det
-    ghat = dd1
-    h = dd2 - ddphi * dtheta**2 - dphi * dd1  # (6.5)
-    return ghat, h
+    dd1, dd2 = accelerations_in_error_coordinates()
+    return dd1, dd2 - ddphi * dtheta**2 - dphi * dd1  # (6.5): ddy = ddq2 - phi'' dtheta^2 - phi' ddtheta
 
 
 @cache
@@ -69,8 +79,6 @@ def linearization_coefficients() -> dict[str, sp.Expr]:
     ghat, h = error_dynamics()
     g_ = a0 * ghat + b0 * dtheta**2 + c0  # (6.13)
     at0 = {y: 0, dy: 0}
-    dddphi = sp.Symbol("dddphi", real=True)
-
     def d_theta_total(e):  # d/dtheta along the orbit's phi(theta)
         return sp.diff(e, theta) + sp.diff(e, phi) * dphi + sp.diff(e, dphi) * ddphi + sp.diff(e, ddphi) * dddphi
     h0 = h.subs(at0)
@@ -78,10 +86,18 @@ def linearization_coefficients() -> dict[str, sp.Expr]:
     return {
         "alpha0": a0, "beta0": b0, "gamma0": c0,
         "g0": g_.subs(at0),
-        "g_y": sp.diff(g_, y).subs(at0), "g_dy": sp.diff(g_, dy).subs(at0),
+        "g_y": derivation.linear_part(g_, y, at0), "g_dy": derivation.linear_part(g_, dy, at0),
         "h_I": (-d_theta_total(h0) * ddtheta + sp.diff(h0, dtheta) * dtheta) / den,  # (6.18) for h
-        "h_y": sp.diff(h, y).subs(at0), "h_dy": sp.diff(h, dy).subs(at0),
+        "h_y": derivation.linear_part(h, y, at0), "h_dy": derivation.linear_part(h, dy, at0),
     }
+
+
+STATE = (biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.dq1, biped_dynamics.dq2)
+
+
+def update_law(Pq: sp.Matrix) -> sp.Matrix:
+    """(6.22): x+ = F(x-) = [P q-, P_q(q-) dq-], the relabelling and the impact map."""
+    return sp.Matrix([*(PERM * biped_dynamics.q), *(Pq * biped_dynamics.dq)])
 
 
 @cache
@@ -89,24 +105,18 @@ def _dF_printed():
     """dF (6.23) built from the printed (3.17)/(3.34) Q- (the erratum), for the comparison only."""
     from .impact import printed_momentum_matrices
     Qp, Qm = printed_momentum_matrices("text")
-    qn = sp.Matrix([biped_dynamics.q1, biped_dynamics.q2]); dqn = sp.Matrix([biped_dynamics.dq1, biped_dynamics.dq2])
-    F = sp.Matrix([*(PERM * qn), *(PERM * Qp.inv() * Qm * dqn)])
-    xv = sp.Matrix([biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.dq1, biped_dynamics.dq2])
-    return sp.lambdify((*xv, *PARAMS), F.jacobian(xv).tolist(), modules="math", cse=True)
+    dF = derivation.update_jacobian(update_law(derivation.impact_matrix(Qp, Qm, PERM)), STATE)
+    return sp.lambdify((*STATE, *PARAMS), dF.tolist(), modules="math", cse=True)
 
 
 @cache
 def _compiled():
     co = linearization_coefficients()
-    dddphi = sp.Symbol("dddphi", real=True)
     args = (theta, dtheta, ddtheta, phi, dphi, ddphi, dddphi, *PARAMS)
     names = ["alpha0", "beta0", "gamma0", "g_y", "g_dy", "h_I", "h_y", "h_dy"]
     coeffs = sp.lambdify(args, [co[k] for k in names], modules="math", cse=True)
-    # update law (6.22)-(6.23)
-    qn = sp.Matrix([biped_dynamics.q1, biped_dynamics.q2]); dqn = sp.Matrix([biped_dynamics.dq1, biped_dynamics.dq2])
-    F = sp.Matrix([*(PERM * qn), *(impact_matrix_momentum() * dqn)])
-    xv = sp.Matrix([biped_dynamics.q1, biped_dynamics.q2, biped_dynamics.dq1, biped_dynamics.dq2])
-    dF = sp.lambdify((*xv, *PARAMS), F.jacobian(xv).tolist(), modules="math", cse=True)
+    dF = derivation.update_jacobian(update_law(impact_matrix_momentum()), STATE)
+    dF = sp.lambdify((*STATE, *PARAMS), dF.tolist(), modules="math", cse=True)
     return names, coeffs, dF
 
 
