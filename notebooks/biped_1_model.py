@@ -13,11 +13,13 @@
 # feet, $m_H$ at the hip, $l = a + b$.
 
 # %%
+# %matplotlib inline
 import numpy as np
 import sympy as sp
 from IPython.display import display
 
-from gaitlab.biped import derivation, impact
+from gaitlab.biped import impact
+from gaitlab.biped import derivation as biped_derivation
 from gaitlab.biped import dynamics as biped_dynamics
 from gaitlab.biped.equations import labelled
 from gaitlab.biped.fast import PARAM_NAMES
@@ -28,7 +30,10 @@ q, dq, ddq = biped_dynamics.q, biped_dynamics.dq, biped_dynamics.ddq
 masses = biped_dynamics.MASSES
 pts = biped_dynamics.points()
 for name, r in pts.items():
-    display(labelled("3.3", rf"r_{{\mathrm{{{name.replace('_', ' ')}}}}}", r))
+    display(labelled("3.3", rf"r_{{\text{{{name.replace('_', ' ')}}}}}", r))
+# the same points by B.1's homogeneous transformations (H01, H1h, H02, H2e)
+for name, r in biped_dynamics.printed_frame_origins().items():
+    assert sp.simplify(r - pts[name]) == sp.zeros(2, 1), name
 
 # %% [markdown]
 # ## B.1 — Euler–Lagrange: $M(q)\ddot q + C(q,\dot q)\dot q + G(q) = 0$ (3.7)
@@ -36,9 +41,9 @@ for name, r in pts.items():
 # **Velocities** of the point masses by the chain rule (B.1's `Do1x := diff(o1x, q1)·Dq1`):
 
 # %%
-vel = {k: derivation.velocity(pts[k], q, dq) for k in masses}
+vel = {k: biped_derivation.velocity(pts[k], q, dq) for k in masses}
 for k, v in vel.items():
-    display(labelled("3.15", rf"v_{{{k}}}", sp.simplify(v)))
+    display(labelled("3.15", rf"v_{{\mathrm{{{k}}}}}", sp.simplify(v)))
 
 # %% [markdown]
 # **Kinetic energy** $\mathcal K = \tfrac12 \sum_i m_i |v_i|^2$ and **potential energy**
@@ -46,10 +51,10 @@ for k, v in vel.items():
 # (B.1's `P0`):
 
 # %%
-K = sp.simplify(derivation.kinetic_energy(vel, masses))
+K = sp.simplify(biped_derivation.kinetic_energy(vel, masses))
 display(labelled("3.5", r"\mathcal{K}", K))
-P_raw = derivation.potential_energy({k: pts[k][1] for k in masses}, masses, biped_dynamics.g)
-P = derivation.shift_to_zero(P_raw, {q[0]: 0, q[1]: 0})
+P_raw = biped_derivation.potential_energy({k: pts[k][1] for k in masses}, masses, biped_dynamics.g)
+P = biped_derivation.shift_to_zero(P_raw, {q[0]: 0, q[1]: 0})
 display(labelled("3.4", r"\mathcal{P}", sp.simplify(P)))
 assert sp.simplify(K - biped_dynamics.kinetic_energy()) == 0 and sp.simplify(P - biped_dynamics.potential_energy()) == 0
 
@@ -57,7 +62,7 @@ assert sp.simplify(K - biped_dynamics.kinetic_energy()) == 0 and sp.simplify(P -
 # **Inertia matrix** as the Hessian of $\mathcal K$ in $\dot q$ (B.1's `m11 := diff(K0, Dq1, Dq1)`):
 
 # %%
-M = sp.simplify(derivation.mass_matrix_from_hessian(K, dq))
+M = sp.simplify(biped_derivation.mass_matrix_from_hessian(K, dq))
 display(labelled("3.8", "M(q)", M))
 
 # %% [markdown]
@@ -69,17 +74,17 @@ display(labelled("3.8", "M(q)", M))
 for i in range(2):
     for j in range(2):
         for k in range(2):
-            c = sp.simplify(derivation.christoffel_symbol(M, q, i, j, k))
+            c = sp.simplify(biped_derivation.christoffel_symbol(M, q, i, j, k))
             if c != 0:
                 display(labelled("3.9", f"c_{{{i + 1}{j + 1}{k + 1}}}", c))
-C = derivation.coriolis_from_christoffel(M, q, dq).applyfunc(sp.simplify)
+C = biped_derivation.coriolis_from_christoffel(M, q, dq).applyfunc(sp.simplify)
 display(labelled("3.9", r"C(q, \dot q)", C))
 
 # %% [markdown]
 # **Gravity vector** $G = \partial \mathcal P / \partial q$:
 
 # %%
-G = sp.simplify(derivation.gravity_vector(P, q))
+G = sp.simplify(biped_derivation.gravity_vector(P, q))
 display(labelled("3.10", "G(q)", G))
 
 # %% [markdown]
@@ -93,9 +98,9 @@ for name, got, printed in (("M", M, Mp), ("C", C, Cp), ("G", G, Gp)):
     difference = sp.simplify(got - printed)
     display(labelled("3.8\\text{–}3.10", rf"{name} - {name}_{{\mathrm{{printed}}}}", difference))
     assert difference == sp.zeros(*got.shape)
-lagrange = derivation.lagrange_equations(K - P, q, dq, ddq)
+lagrange = biped_derivation.lagrange_equations(K - P, q, dq, ddq)
 assert sp.simplify(lagrange - (M * ddq + C * dq + G)) == sp.zeros(2, 1)
-N = sp.simplify(derivation.time_derivative(M, q, dq) - 2 * C)
+N = sp.simplify(biped_derivation.time_derivative(M, q, dq) - 2 * C)
 display(labelled("", r"\dot M - 2C", N))
 assert sp.simplify(N + N.T) == sp.zeros(2, 2)
 for name, value in biped_dynamics.P_EOM.items():
@@ -125,7 +130,7 @@ assert sp.simplify(sp.expand_trig(H - 2 * sp.sin(s / 2) * sp.sin(d / 2))) == 0
 v_minus = impact.velocities_before()
 v_plus = impact.velocities_after()
 for k in masses:
-    display(labelled("3.15", rf"v_{{{k}}}^+", sp.simplify(v_plus[k])))
+    display(labelled("3.15", rf"v_{{\mathrm{{{k}}}}}^+", sp.simplify(v_plus[k])))
 
 # %% [markdown]
 # Conserved: the angular momentum of the whole walker about the impacting foot (3.13), and
@@ -133,8 +138,8 @@ for k in masses:
 # (the text above (3.16) says "swing leg"; (3.16) itself uses $m_1$: **erratum**, wording only):
 
 # %%
-L_minus = sp.Matrix([derivation.angular_momentum(pts, v_minus, masses, about=pts["swing_foot"]),
-                     derivation.angular_momentum(pts, v_minus, {"m1": masses["m1"]}, about=pts["hip"])])
+L_minus = sp.Matrix([biped_derivation.angular_momentum(pts, v_minus, masses, about=pts["swing_foot"]),
+                     biped_derivation.angular_momentum(pts, v_minus, {"m1": masses["m1"]}, about=pts["hip"])])
 L_plus = impact.conserved_momenta(v_plus)
 display(labelled("3.13", r"L_{\mathrm{Biped}}^{(0)+}", sp.simplify(L_plus[0])))
 display(labelled("3.16", r"L_{\mathrm{Swing}}^{(H)+}", sp.simplify(L_plus[1])))
@@ -145,9 +150,9 @@ assert sp.simplify(L_minus - impact.conserved_momenta(v_minus)) == sp.zeros(2, 1
 # Jacobians in the rates:
 
 # %%
-tidy = lambda e: sp.factor(sp.trigsimp(sp.expand(e)))  # noqa: E731
-Qp = derivation.coefficient_matrix(L_plus, [impact.dq1p, impact.dq2p]).applyfunc(tidy)
-Qm = derivation.coefficient_matrix(L_minus, dq).applyfunc(tidy)
+tidy = lambda e: sp.factor(sp.trigsimp(sp.expand(e)))  # as impact.momentum_matrices does
+Qp = biped_derivation.coefficient_matrix(L_plus, [impact.dq1p, impact.dq2p]).applyfunc(tidy)
+Qm = biped_derivation.coefficient_matrix(L_minus, dq).applyfunc(tidy)
 display(labelled("3.17", r"\mathcal{Q}_+", Qp))
 display(labelled("3.17", r"\mathcal{Q}_-", Qm))
 assert (Qp, Qm) == impact.momentum_matrices()
@@ -168,7 +173,7 @@ display(labelled("3.17", r"\mathcal{Q}_- - \mathcal{Q}_-^{\mathrm{printed}}", sp
 # The impact map (3.18) and the relabelling $P$ of (3.32): $\dot q^+ = P\,\mathcal Q_+^{-1}\mathcal Q_-\,\dot q^-$ (3.33).
 
 # %%
-Pq = derivation.impact_matrix(Qp, Qm, impact.P)
+Pq = biped_derivation.impact_matrix(Qp, Qm, impact.P)
 assert sp.simplify(Pq - impact.impact_matrix_momentum()) == sp.zeros(2, 2)
 display(labelled("3.33", "P_q(q)_{11}", sp.simplify(Pq[0, 0])))
 
@@ -179,18 +184,22 @@ display(labelled("3.33", "P_q(q)_{11}", sp.simplify(Pq[0, 0])))
 
 # %%
 pts_x = biped_dynamics.points(q[0], q[1], origin=(impact.z1, impact.z2))
-vel_x = {k: derivation.velocity(pts_x[k], impact.X_EXCESS, impact.DX_EXCESS) for k in masses}
-Mx = sp.simplify(derivation.mass_matrix_from_hessian(derivation.kinetic_energy(vel_x, masses), impact.DX_EXCESS))
+vel_x = {k: biped_derivation.velocity(pts_x[k], impact.X_EXCESS, impact.DX_EXCESS) for k in masses}
+Mx = sp.simplify(biped_derivation.mass_matrix_from_hessian(biped_derivation.kinetic_energy(vel_x, masses), impact.DX_EXCESS))
 display(labelled("3.22", "M_x", Mx))
-E = sp.simplify(derivation.contact_jacobian(pts_x["swing_foot"], impact.X_EXCESS))
+E = sp.simplify(biped_derivation.contact_jacobian(pts_x["swing_foot"], impact.X_EXCESS))
 display(labelled("3.25", r"E = \partial\Upsilon / \partial x", E))
 assert (Mx, E) == impact.excess_coordinates()
+Mx_printed, E_printed = impact.printed_excess_coordinates()
+display(labelled("3.22", r"M_x - M_x^{\mathrm{printed}}", sp.simplify(Mx - Mx_printed)))
+display(labelled("3.25", r"E - E^{\mathrm{printed}}", sp.simplify(E - E_printed)))
+assert sp.simplify(Mx - Mx_printed) == sp.zeros(4, 4) and sp.simplify(E - E_printed) == sp.zeros(2, 4)
 
 # %% [markdown]
 # The linear system (3.27) in $[\dot x^+; F]$, with the stance foot at rest before the impact ($\dot z^- = 0$):
 
 # %%
-A_imp, rhs_imp = derivation.impact_system(Mx, E, sp.Matrix([*dq, 0, 0]))
+A_imp, rhs_imp = biped_derivation.impact_system(Mx, E, sp.Matrix([*dq, 0, 0]))
 display(labelled("3.27", r"\begin{bmatrix} M_x & -E^T \\ E & 0 \end{bmatrix}", A_imp))
 
 # %% [markdown]
@@ -238,5 +247,5 @@ for e in traj.events:
     ax.axvline(e.t, color="0.8", lw=0.8, zorder=0)
 ax.set_xlabel(r"$t$ (s)")
 ax.set_ylabel("angle (rad)")
-ax.legend(loc="upper right", fontsize=8)
+ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=8)  # outside: over no data
 fig.tight_layout()

@@ -9,12 +9,14 @@
 # that they are not confused with the leg lengths $a, b$.
 
 # %%
+# %matplotlib inline
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
 from IPython.display import display
 
-from gaitlab.biped import derivation, reduced
+from gaitlab.biped import reduced
+from gaitlab.biped import derivation as biped_derivation
 from gaitlab.biped import dynamics as biped_dynamics
 from gaitlab.biped.equations import labelled
 from gaitlab.biped.fast import PARAM_NAMES, Biped
@@ -36,7 +38,7 @@ for sub in (reduced.CONSTRAINT_ANGLES, reduced.CONSTRAINT_RATES, reduced.CONSTRA
         display(labelled("4.2\\text{–}4.3", lhs, rhs))
 M, C, G = biped_dynamics.mass_matrix(), biped_dynamics.coriolis_matrix(), biped_dynamics.gravity_vector()
 eom = M * biped_dynamics.ddq + C * biped_dynamics.dq + G
-rows = [derivation.on_constraint(eom[k], reduced.CONSTRAINT_ACCELERATIONS, reduced.CONSTRAINT_RATES, reduced.CONSTRAINT_ANGLES)
+rows = [biped_derivation.on_constraint(eom[k], reduced.CONSTRAINT_ACCELERATIONS, reduced.CONSTRAINT_RATES, reduced.CONSTRAINT_ANGLES)
         for k in range(2)]
 display(labelled("4.4", "0", sp.collect(sp.expand(rows[0]), [ddtheta, dtheta])))
 
@@ -44,7 +46,7 @@ display(labelled("4.4", "0", sp.collect(sp.expand(rows[0]), [ddtheta, dtheta])))
 # The coefficients of $\ddot\theta$, $\dot\theta^2$ and $1$ in each row, against the printed (4.6):
 
 # %%
-abg = [tuple(sp.simplify(c) for c in derivation.reduced_coefficients(r, ddtheta, dtheta)) for r in rows]
+abg = [tuple(sp.simplify(c) for c in biped_derivation.reduced_coefficients(r, ddtheta, dtheta)) for r in rows]
 printed = reduced.printed_alpha_beta_gamma()
 for i, (row, row_printed) in enumerate(zip(abg, printed), start=1):
     for name, got, want in zip((r"\alpha", r"\beta", r"\gamma"), row, row_printed):
@@ -73,21 +75,23 @@ assert reduced.mu_family_residual() == 0
 # and cross-multiplying gives an equation linear in $\phi''$, solved for it:
 
 # %%
+p3 = spec("biped").parameter_values(PARAM_NAMES)  # Table 1, psi = 3 deg (biped/parameters.yaml)
+num = {getattr(biped_dynamics, name): v for name, v in zip(PARAM_NAMES, p3)}
 E_c = reduced.energy_on_constraint()
 P_c = sp.expand(E_c - K_c)
 display(labelled("5.10", r"E(\theta, \dot\theta)", sp.factor(K_c) + sp.simplify(P_c)))
 M_theta = sp.expand(2 * K_c / dtheta**2)
 eq_519 = (a2 * g1 - a1 * g2) * M_theta / 2 - (reduced.E0 - P_c) * (a1 * b2 - a2 * b1)
-f0 = derivation.linear_root(eq_519, ddphi)
-display(labelled("5.19", r"\phi'' = f_0(\theta, \phi, \phi', E_0)", f0))
+f0 = biped_derivation.linear_root(eq_519, ddphi)
+# the symbolic f0 runs to ~30 000 characters of LaTeX; shown here at Table 1's parameters, 4 digits
+display(labelled("5.19", r"\phi'' = f_0(\theta, \phi, \phi', E_0)", sp.N(f0.subs(num), 4)))
+print("operations in the symbolic f0:", sp.count_ops(f0))
 
 # %% [markdown]
 # The derived $f_0$ against both printed forms — the text of Sec. 5.2 and `f0.m` (C.3) — at random points
 # (simplify of the difference is too slow; the numbers are compared to $10^{-9}$ relative):
 
 # %%
-p3 = spec("biped").parameter_values(PARAM_NAMES)  # Table 1, psi = 3 deg (biped/parameters.yaml)
-num = {getattr(biped_dynamics, name): v for name, v in zip(PARAM_NAMES, p3)}
 args = (theta, phi, dphi, reduced.E0)
 f0_num = sp.lambdify(args, f0.subs(num))
 f0_lib = sp.lambdify(args, reduced.f0_expression().subs(num))
@@ -122,16 +126,21 @@ for k in (reduced.gf, reduced.gh):
 
 # %% [markdown]
 # Energy is conserved along the step, so $E(\mathsf c, \mathsf d) - E(\mathsf a, \mathsf b) = 0$ (5.12); with the
-# relations substituted it is a quadratic in $\mathsf d$ (5.13), whose coefficients are compared with
-# `solving_E0_for_d.m` (C.3):
+# relations substituted it is a quadratic in $\mathsf d$ (5.13).  Here at $\mathsf a = 0.21$, $\mathsf b = -1.1$ and
+# Table 1's parameters (the fully symbolic expansion takes half a minute), its coefficients compared with
+# `solving_E0_for_d.m` (C.3) and with the library's numeric `Relations.quadratic`:
 
 # %%
-A, B, C = reduced.quadratic_in_d()
+pt_q = {reduced.ga: 0.21, reduced.gb: -1.1, **num}
+rel_q = {k: v.subs(pt_q) for k, v in rel.items()}
+E_ab = reduced.energy_at(reduced.ga, reduced.gb, rel_q[reduced.ge], rel_q[reduced.gf]).subs(pt_q)
+E_cd = reduced.energy_at(rel_q[reduced.gc], reduced.gd, rel_q[reduced.gg], rel_q[reduced.gh]).subs(pt_q)
+display(labelled("5.12", r"E(\mathsf c, \mathsf d) - E(\mathsf a, \mathsf b)", sp.N(sp.expand(E_cd - E_ab), 8)))
+A, B, C = biped_derivation.polynomial_coefficients(E_cd - E_ab, reduced.gd, 2)
 A_p, B_p, C_p = reduced.printed_quadratic()
 An, Bn, Cn = Relations(p3).quadratic(0.21, -1.1)
-pt_q = {reduced.ga: 0.21, reduced.gb: -1.1, **num}
 for name, got, printed_, lib in (("A", A, A_p, An), ("B", B, B_p, Bn), ("C", C, C_p, Cn)):
-    gv, pv = float(got.subs(pt_q)), float(printed_.subs(pt_q))
+    gv, pv = float(got), float(printed_.subs(pt_q))
     display(labelled("5.13", f"{name}(0.21, -1.1)", sp.Float(gv, 10)))
     assert abs(gv - pv) < 1e-10 * max(1, abs(gv)) and abs(gv - lib) < 1e-10 * max(1, abs(gv))
 
@@ -152,7 +161,7 @@ gait
 # finds the same gait.
 
 # %%
-step = Biped(*p3).step(gait.x_plus, dense=True)
+step = Biped(*p3).step(gait.x_plus, dense=True, max_step=0.01)  # dense: for the plots below
 assert np.max(np.abs(step.x_plus - np.array(gait.x_plus))) < 1e-9
 p2 = newton(Problem2(p3), [0.20, -1.0, -1.4, 0.73], tol=1e-10)
 assert np.allclose(p2.x[:3], [gait.a, gait.b, gait.d], atol=1e-8)
@@ -176,14 +185,14 @@ fig, axes = plt.subplots(1, 3, figsize=(11, 3.2))
 axes[0].plot(step.t, q_step[:, 0], label=r"$q_1$")
 axes[0].plot(step.t, q_step[:, 1], label=r"$q_2$")
 axes[0].set(xlabel=r"$t$ (s)", ylabel="angle (rad)", title="one step")
-axes[0].legend(fontsize=8)
+axes[0].legend(fontsize=8, loc="best")
 th_grid = np.linspace(gait.c, gait.a, 200)
 axes[1].plot(th_grid, phi_sol.sol(th_grid)[0], color="0.3", label=r"$\phi(\theta)$ from (5.19)")
-axes[1].plot(q_step[::8, 0], q_step[::8, 1], "o", ms=3, mfc="none", label="simulation")
+axes[1].plot(q_step[::3, 0], q_step[::3, 1], "o", ms=3, mfc="none", label="simulation (3.7)")
 axes[1].set(xlabel=r"$\theta = q_1$ (rad)", ylabel=r"$q_2$ (rad)", title="the constraint")
-axes[1].legend(fontsize=8)
+axes[1].legend(fontsize=8, loc="lower left")
 axes[2].plot(q_step[:, 0], q_step[:, 2], label="stance")
 axes[2].plot(q_step[:, 1], q_step[:, 3], label="swing")
-axes[2].set(xlabel=r"$q$ (rad)", ylabel=r"$\dot q$ (rad/s)", title="limit cycle")
-axes[2].legend(fontsize=8)
+axes[2].set(xlabel=r"$q$ (rad)", ylabel=r"$\dot q$ (rad/s)", title="one step, phase plane")
+axes[2].legend(fontsize=8, loc="best")
 fig.tight_layout()

@@ -7,12 +7,14 @@
 # impact-to-impact return map (finite differences; variational equations with the saltation matrix).
 
 # %%
+# %matplotlib inline
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
 from IPython.display import display
 
-from gaitlab.biped import derivation, impact, reduced, transverse
+from gaitlab.biped import impact, reduced, transverse
+from gaitlab.biped import derivation as biped_derivation
 from gaitlab.biped import returnmap as biped_returnmap
 from gaitlab.biped.equations import labelled
 from gaitlab.biped.fast import PARAM_NAMES, Biped
@@ -34,7 +36,7 @@ y, dy = transverse.y, transverse.dy
 mu1, mu2 = transverse.weights()
 display(labelled("6.9", r"(\mu_1, \mu_2)", sp.Tuple(mu1, mu2)))
 rows = reduced.alpha_beta_gamma()
-a0, b0, c0 = (sp.simplify(e) for e in derivation.weighted_combination(rows, (mu1, mu2)))
+a0, b0, c0 = (sp.simplify(e) for e in biped_derivation.weighted_combination(rows, (mu1, mu2)))
 for name, e in ((r"\alpha_0", a0), (r"\beta_0", b0), (r"\gamma_0", c0)):
     display(labelled("6.11", name, sp.factor(e)))
 assert (a0, b0, c0) == transverse.weighted_abg()
@@ -81,20 +83,30 @@ assert g_on_orbit == 0
 # %%
 co = transverse.linearization_coefficients()
 for key, var, expr in (("g_y", y, g_613), ("g_dy", dy, g_613), ("h_y", y, h), ("h_dy", dy, h)):
-    part = derivation.linear_part(expr, var, at0)
+    part = biped_derivation.linear_part(expr, var, at0)
     assert part == co[key]
     print(f"{key}: {sp.count_ops(part)} operations")
 display(labelled("6.21", r"g_{\dot y}", sp.factor(sp.simplify(co["g_dy"]))))
+h_0 = h.subs(at0)
+h_I = biped_derivation.normal_coefficient(biped_derivation.total_derivative(h_0, theta, transverse.ALONG_ORBIT),
+                                          sp.diff(h_0, dtheta), dtheta, ddtheta)
+assert h_I == co["h_I"]
+display(labelled("6.18", "h_I", r"\frac{-\frac{d h}{d\theta}\ddot\theta + \frac{\partial h}{\partial\dot\theta}\dot\theta}"
+                                r"{2(\dot\theta^2 + \ddot\theta^2)}\Big|_{y = \dot y = 0}"))
+print("operations in h_I:", sp.count_ops(h_I))
 
 # %% [markdown]
-# $A(t)$ of (6.21), with $\mu = 2\dot\theta/\alpha_0$ (6.19):
+# $A(t)$ as printed in (6.21); with $g_I = 0$ (6.14) its first entry is $-2\dot\theta\beta_0/\alpha_0$, the form
+# `transverse.A_entries` evaluates:
 
 # %%
-mu_s = sp.Symbol(r"\mu")
-A_sym = sp.Matrix([[-mu_s * sp.Symbol(r"\beta_0"), mu_s * sp.Symbol("g_y"), mu_s * sp.Symbol(r"g_{\dot y}")],
-                   [0, 0, 1],
-                   [sp.Symbol("h_I"), sp.Symbol("h_y"), sp.Symbol(r"h_{\dot y}")]])
-display(labelled("6.21", "A(t)", A_sym))
+sym = {name: sp.Symbol(name) for name in ("g_I", "g_y", r"g_{\dot y}", "h_I", "h_y", r"h_{\dot y}", r"\alpha_0", r"\beta_0")}
+two_dth_over_a0 = 2 * dtheta / sym[r"\alpha_0"]
+A_printed = sp.Matrix([[two_dth_over_a0 * (sym["g_I"] - sym[r"\beta_0"]), two_dth_over_a0 * sym["g_y"], two_dth_over_a0 * sym[r"g_{\dot y}"]],
+                       [0, 0, 1],
+                       [sym["h_I"], sym["h_y"], sym[r"h_{\dot y}"]]])
+display(labelled("6.21", "A(t)", A_printed))
+display(labelled("6.21", r"A(t)\big|_{g_I = 0}", A_printed.subs(sym["g_I"], 0)))
 
 # %% [markdown]
 # $A(t)$ against the printed MATLAB entries `a11`, `a13` (Appendix C.4) at random points:
@@ -115,8 +127,9 @@ for _ in range(3):
 
 # %%
 F_update = transverse.update_law(impact.impact_matrix_momentum())
-dF = derivation.update_jacobian(F_update, transverse.STATE)
+dF = biped_derivation.update_jacobian(F_update, transverse.STATE)
 display(labelled("6.23", r"\partial F_{1:2} / \partial x", dF[:2, :]))
+print("operations in the rows of dF for the rates:", sp.count_ops(dF[2:, :]))
 num = dict(zip((getattr(transverse.biped_dynamics, n) for n in PARAM_NAMES), p_num))
 dF_num = sp.lambdify(transverse.STATE, dF.subs(num))
 x_test = np.array([-0.2, 0.2 - 2 * p_num[-1], -1.1, 0.3])
@@ -175,7 +188,7 @@ np.linalg.eigvals(Xi_maple)
 # three computations reproduces (see the report).
 
 # %%
-step = B.step(gait.x_plus, dense=True)
+step = B.step(gait.x_plus, dense=True, max_step=0.01)
 rel = Relations(p3)
 entries = []
 for x in step.x:
@@ -192,7 +205,7 @@ for (i, j), label in (((0, 0), r"$a_{11}$"), ((0, 1), r"$a_{12}$"), ((0, 2), r"$
                       ((2, 1), r"$a_{32}$"), ((2, 2), r"$a_{33}$")):
     axes[0].plot(step.t, entries[:, i, j], label=label)
 axes[0].set(xlabel=r"$t$ (s)", ylabel=r"$A_{ij}(t)$", title=r"$A(t)$ along the gait (6.21)")
-axes[0].legend(fontsize=7, ncol=2)
+axes[0].legend(fontsize=7, ncol=2, loc="best")
 circle = np.exp(1j * np.linspace(0, 2 * np.pi, 200))
 axes[1].plot(circle.real, circle.imag, color="0.6", lw=0.8)
 axes[1].plot(lam["Xi"].real, lam["Xi"].imag, "o", ms=8, mfc="none", label=r"$\Xi$ (6.42)")

@@ -7,7 +7,8 @@ import pytest
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from gaitlab.biped import derivation, impact, reduced, transverse
+from gaitlab.biped import impact, reduced, transverse
+from gaitlab.biped import derivation as biped_derivation
 from gaitlab.biped import dynamics as biped_dynamics
 from gaitlab.biped.fast import PARAM_NAMES
 from gaitlab.models import spec
@@ -26,51 +27,65 @@ def _states(n, seed):
 def test_velocity_and_kinetic_energy_of_a_pendulum_by_hand():
     th, w, ell, mass = sp.symbols("theta omega ell mass", positive=True)
     bob = sp.Matrix([ell * sp.sin(th), -ell * sp.cos(th)])
-    v = derivation.velocity(bob, [th], [w])
+    v = biped_derivation.velocity(bob, [th], [w])
     assert sp.simplify(v - ell * w * sp.Matrix([sp.cos(th), sp.sin(th)])) == sp.zeros(2, 1)
-    K = derivation.kinetic_energy({"bob": v}, {"bob": mass})
+    K = biped_derivation.kinetic_energy({"bob": v}, {"bob": mass})
     assert sp.simplify(K - mass * ell**2 * w**2 / 2) == 0
-    assert sp.simplify(derivation.mass_matrix_from_hessian(K, [w]) - sp.Matrix([[mass * ell**2]])) == sp.zeros(1, 1)
-    P = derivation.shift_to_zero(derivation.potential_energy({"bob": bob[1]}, {"bob": mass}, sp.Symbol("g")), {th: 0})
+    assert sp.simplify(biped_derivation.mass_matrix_from_hessian(K, [w]) - sp.Matrix([[mass * ell**2]])) == sp.zeros(1, 1)
+    P = biped_derivation.shift_to_zero(biped_derivation.potential_energy({"bob": bob[1]}, {"bob": mass}, sp.Symbol("g")), {th: 0})
     assert sp.simplify(P - mass * sp.Symbol("g") * ell * (1 - sp.cos(th))) == 0
 
 
 def test_planar_cross_product_and_rotation_by_hand():
     r, v = sp.Matrix([2, 3]), sp.Matrix([5, 7])
-    assert derivation.cross_z(r, v) == 2 * 7 - 3 * 5
+    assert biped_derivation.cross_z(r, v) == 2 * 7 - 3 * 5
     w = sp.Symbol("w")
-    u = derivation.rotation_velocity(w, r)
+    u = biped_derivation.rotation_velocity(w, r)
     assert (u.T * r)[0] == 0  # perpendicular to the arm
     assert sp.expand((u.T * u)[0] - w**2 * (r.T * r)[0]) == 0  # |v| = |w| |r|
-    assert derivation.cross_z(r, u) == w * (r.T * r)[0]  # counter-clockwise for w > 0
+    assert biped_derivation.cross_z(r, u) == w * (r.T * r)[0]  # counter-clockwise for w > 0
 
 
 def test_inverse_coefficient_matrix_and_polynomial_steps_by_hand():
     A = sp.Matrix([[sp.Symbol("p"), 2], [3, sp.Symbol("s")]])
-    assert sp.simplify(derivation.inverse_2x2(A) * A) == sp.eye(2)
+    assert sp.simplify(biped_derivation.inverse_2x2(A) * A) == sp.eye(2)
     x1, x2, u = sp.symbols("x1 x2 u")
-    Q = derivation.coefficient_matrix(sp.Matrix([2 * x1 + u * x2, 7 * x2]), [x1, x2])
+    Q = biped_derivation.coefficient_matrix(sp.Matrix([2 * x1 + u * x2, 7 * x2]), [x1, x2])
     assert Q == sp.Matrix([[2, u], [0, 7]])
-    assert derivation.polynomial_coefficients(3 * u**2 - u + 4, u, 2) == (3, -1, 4)
-    assert derivation.linear_root(2 * u - 6, u) == 3
+    assert biped_derivation.polynomial_coefficients(3 * u**2 - u + 4, u, 2) == (3, -1, 4)
+    assert biped_derivation.linear_root(2 * u - 6, u) == 3
     with pytest.raises(ValueError, match="not linear"):
-        derivation.linear_root(u**2 - 1, u)
+        biped_derivation.linear_root(u**2 - 1, u)
 
 
 def test_reduced_coefficients_and_linear_part_by_hand():
     th, dth, ddth, y = sp.symbols("th dth ddth y")
     row = 3 * ddth + 5 * sp.sin(th) * dth**2 + sp.cos(th)
-    assert derivation.reduced_coefficients(row, ddth, dth) == (3, 5 * sp.sin(th), sp.cos(th))
-    assert derivation.linear_part(y**2 * th + 4 * y * th, y, {y: 0}) == 4 * th
-    assert derivation.weighted_combination(((1, 2, 3), (10, 20, 30)), (2, -1)) == (-8, -16, -24)
+    assert biped_derivation.reduced_coefficients(row, ddth, dth) == (3, 5 * sp.sin(th), sp.cos(th))
+    assert biped_derivation.linear_part(y**2 * th + 4 * y * th, y, {y: 0}) == 4 * th
+    assert biped_derivation.weighted_combination(((1, 2, 3), (10, 20, 30)), (2, -1)) == (-8, -16, -24)
+
+
+def test_total_derivative_and_normal_coefficient_by_hand():
+    th, ph, dph, dth, ddth = sp.symbols("th ph dph dth ddth")
+    # d/dth of th * ph^2 with ph(th) and ph' = dph: ph^2 + 2 th ph dph
+    assert sp.expand(biped_derivation.total_derivative(th * ph**2, th, {ph: dph}) - (ph**2 + 2 * th * ph * dph)) == 0
+    # (6.18) for X = I itself gives 1: grad I = (-2 ddth, 2 dth) by (6.19)
+    assert sp.simplify(biped_derivation.normal_coefficient(-2 * ddth, 2 * dth, dth, ddth) - 1) == 0
 
 
 def test_time_derivative_is_the_chain_rule():
     q, r, acc = sp.symbols("q r acc")
-    assert sp.expand(derivation.time_derivative(sp.sin(q) * r, [q, r], [r, acc]) - (sp.cos(q) * r**2 + sp.sin(q) * acc)) == 0
+    assert sp.expand(biped_derivation.time_derivative(sp.sin(q) * r, [q, r], [r, acc]) - (sp.cos(q) * r**2 + sp.sin(q) * acc)) == 0
 
 
 # ------------------------------------------------------------ B.1: invariants of the biped's M, C, G
+def test_points_agree_with_the_homogeneous_transformations_of_B1():
+    pts = biped_dynamics.points()
+    for name, r in biped_dynamics.printed_frame_origins().items():
+        assert sp.simplify(r - pts[name]) == sp.zeros(2, 1), name
+
+
 def test_mass_matrix_is_symmetric_positive_definite_and_gives_back_K():
     M = biped_dynamics.mass_matrix()
     assert M == M.T
@@ -90,10 +105,10 @@ def test_christoffel_symbols_are_symmetric_and_dM_minus_2C_is_skew():
     for i in range(2):
         for j in range(2):
             for k in range(2):
-                assert sp.simplify(derivation.christoffel_symbol(M, biped_dynamics.q, i, j, k)
-                                   - derivation.christoffel_symbol(M, biped_dynamics.q, j, i, k)) == 0
+                assert sp.simplify(biped_derivation.christoffel_symbol(M, biped_dynamics.q, i, j, k)
+                                   - biped_derivation.christoffel_symbol(M, biped_dynamics.q, j, i, k)) == 0
     C = biped_dynamics.coriolis_matrix(M)
-    N = sp.simplify(derivation.time_derivative(M, biped_dynamics.q, biped_dynamics.dq) - 2 * C)
+    N = sp.simplify(biped_derivation.time_derivative(M, biped_dynamics.q, biped_dynamics.dq) - 2 * C)
     assert sp.simplify(N + N.T) == sp.zeros(2, 2)
 
 
@@ -106,7 +121,7 @@ def test_lagrange_equations_equal_the_M_C_G_form_and_G_is_the_printed_3_10():
 
 def test_energy_is_conserved_in_swing():
     M, C, G = biped_dynamics.euler_lagrange()
-    acc = sp.lambdify((q1, q2, dq1, dq2), list(derivation.solve_accelerations(M, -C * biped_dynamics.dq - G).subs(SUBS)))
+    acc = sp.lambdify((q1, q2, dq1, dq2), list(biped_derivation.solve_accelerations(M, -C * biped_dynamics.dq - G).subs(SUBS)))
     energy = sp.lambdify((q1, q2, dq1, dq2), biped_dynamics.energy().subs(SUBS))
     for x0 in _states(3, seed=4):
         sol = solve_ivp(lambda _t, x: [x[2], x[3], *acc(*x)], (0, 1.0), x0, rtol=1e-12, atol=1e-12, method="DOP853")
@@ -130,10 +145,10 @@ def test_impact_map_conserves_angular_momentum_about_the_contact_point():
     chain rule about the new stance foot, and L about that foot must be unchanged."""
     pts = biped_dynamics.points()
     vel = biped_dynamics.mass_velocities()
-    L_before = derivation.angular_momentum(pts, vel, biped_dynamics.MASSES, about=pts["swing_foot"])
+    L_before = biped_derivation.angular_momentum(pts, vel, biped_dynamics.MASSES, about=pts["swing_foot"])
     # after: the same expressions in the new labels, about the new stance foot (the origin);
     # m1 = m2, so which leg's mass is called m1 does not change the sum
-    L_after = derivation.angular_momentum(pts, vel, biped_dynamics.MASSES, about=pts["stance_foot"])
+    L_after = biped_derivation.angular_momentum(pts, vel, biped_dynamics.MASSES, about=pts["stance_foot"])
     Lb = sp.lambdify((q1, q2, dq1, dq2), L_before.subs(SUBS))
     La = sp.lambdify((q1, q2, dq1, dq2), L_after.subs(SUBS))
     energy = sp.lambdify((q1, q2, dq1, dq2), biped_dynamics.kinetic_energy().subs(SUBS))
@@ -157,7 +172,7 @@ def test_impact_system_has_the_foot_at_rest_after_the_impact():
 
 def test_update_jacobian_matches_finite_differences():
     dF = sp.lambdify((q1, q2, dq1, dq2),
-                     derivation.update_jacobian(transverse.update_law(impact.impact_matrix_momentum()), transverse.STATE).subs(SUBS))
+                     biped_derivation.update_jacobian(transverse.update_law(impact.impact_matrix_momentum()), transverse.STATE).subs(SUBS))
     for x in _impact_states(3, seed=7):
         h = 1e-6
         fd = np.column_stack([(impact.impact_map_momentum(x + h * e, P_NUM) - impact.impact_map_momentum(x - h * e, P_NUM)) / (2 * h)
@@ -176,7 +191,7 @@ def test_on_constraint_turns_the_eom_rows_into_alpha_beta_gamma():
 def test_weights_6_9_cancel_the_swing_acceleration():
     """mu1 (row 1) + mu2 (row 2) has no ddq2: its coefficient mu1 M12 + mu2 M22 vanishes."""
     M = biped_dynamics.mass_matrix().subs(reduced.CONSTRAINT_ANGLES)
-    combined = derivation.weighted_combination(((M[0, 0], M[0, 1]), (M[1, 0], M[1, 1])), transverse.weights())
+    combined = biped_derivation.weighted_combination(((M[0, 0], M[0, 1]), (M[1, 0], M[1, 1])), transverse.weights())
     assert sp.simplify(combined[1]) == 0
     assert sp.simplify(combined[0] - transverse.weighted_abg()[0]) == 0
 

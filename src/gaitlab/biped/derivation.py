@@ -164,6 +164,16 @@ def linear_part(expr: sp.Expr, var: sp.Symbol, at: Mapping) -> sp.Expr:
     return sp.diff(expr, var).subs(at)
 
 
+def total_derivative(expr: sp.Expr, var: sp.Symbol, chain: Mapping[sp.Symbol, sp.Expr]) -> sp.Expr:
+    """d expr / d var when the symbols of ``chain`` depend on var (chain: symbol -> its derivative)."""
+    return sp.diff(expr, var) + sum(sp.diff(expr, s) * ds for s, ds in chain.items())
+
+
+def normal_coefficient(d_theta: sp.Expr, d_dtheta: sp.Expr, dtheta: sp.Expr, ddtheta: sp.Expr) -> sp.Expr:
+    """(6.18): the coefficient of Delta I, (grad X . n) / (grad I . n), with grad I from (6.19)."""
+    return (-d_theta * ddtheta + d_dtheta * dtheta) / (2 * (dtheta**2 + ddtheta**2))
+
+
 def update_jacobian(update: sp.Matrix, state: Sequence) -> sp.Matrix:
     """dF of (6.23): the Jacobian of the update law x+ = F(x-) (6.22)."""
     return update.jacobian(sp.Matrix(state))

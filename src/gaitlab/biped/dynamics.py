@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import derivation
+from . import derivation as biped_derivation
 
 # generalized coordinates (3.7): q = [q1 (stance), q2 (swing)]
 # LaTeX names, so that every printed expression reads as the thesis' (the C and
@@ -69,35 +69,35 @@ MASSES = {"m1": m1, "hip": mH, "m2": m2}
 def mass_velocities(coords=(q1, q2), rates=(dq1, dq2), origin=(0, 0)) -> dict[str, sp.Matrix]:
     """(3.15): the velocities of the three point masses, by the chain rule."""
     pts = points(coords[0], coords[1], origin)
-    return {k: derivation.velocity(pts[k], coords, rates) for k in MASSES}
+    return {k: biped_derivation.velocity(pts[k], coords, rates) for k in MASSES}
 
 
 def kinetic_energy(coords=(q1, q2), rates=(dq1, dq2), origin=(0, 0)) -> sp.Expr:
     """(3.5): translational kinetic energy of the three point masses."""
-    return derivation.kinetic_energy(mass_velocities(coords, rates, origin), MASSES)
+    return biped_derivation.kinetic_energy(mass_velocities(coords, rates, origin), MASSES)
 
 
 def potential_energy(qa=q1, qb=q2) -> sp.Expr:
     """(3.4): gravity, zero with both legs vertical (the constant of B.1's P0)."""
     pts = points(qa, qb)
-    pe = derivation.potential_energy({k: pts[k][1] for k in MASSES}, MASSES, g)
-    return derivation.shift_to_zero(pe, {qa: 0, qb: 0})
+    pe = biped_derivation.potential_energy({k: pts[k][1] for k in MASSES}, MASSES, g)
+    return biped_derivation.shift_to_zero(pe, {qa: 0, qb: 0})
 
 
 def mass_matrix() -> sp.Matrix:
     """M(q) of (3.8): the Hessian of K in dq."""
-    return sp.simplify(derivation.mass_matrix_from_hessian(kinetic_energy(), dq))
+    return sp.simplify(biped_derivation.mass_matrix_from_hessian(kinetic_energy(), dq))
 
 
 def coriolis_matrix(M: sp.Matrix | None = None) -> sp.Matrix:
     """C(q, dq) of (3.9) from the Christoffel symbols of M."""
     M = mass_matrix() if M is None else M
-    return derivation.coriolis_from_christoffel(M, q, dq).applyfunc(sp.simplify)
+    return biped_derivation.coriolis_from_christoffel(M, q, dq).applyfunc(sp.simplify)
 
 
 def gravity_vector() -> sp.Matrix:
     """G(q) of (3.10) = dP/dq."""
-    return sp.simplify(derivation.gravity_vector(potential_energy(), q))
+    return sp.simplify(biped_derivation.gravity_vector(potential_energy(), q))
 
 
 def euler_lagrange() -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
@@ -111,7 +111,21 @@ def euler_lagrange() -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
 
 def lagrange_residual() -> sp.Matrix:
     """d/dt dL/ddq - dL/dq written with ddq: the raw Euler-Lagrange equations (3.6)."""
-    return derivation.lagrange_equations(kinetic_energy() - potential_energy(), q, dq, ddq)
+    return biped_derivation.lagrange_equations(kinetic_energy() - potential_energy(), q, dq, ddq)
+
+
+def printed_frame_origins() -> dict[str, sp.Matrix]:
+    """(3.3) as B.1 computes it: the frame origins from the worksheet's homogeneous
+    transformations H01, H1h, H02, H2e (an independent route to :func:`points`)."""
+    c, s_ = sp.cos, sp.sin
+    H01 = sp.Matrix([[c(-q1), s_(-q1), 0, s_(-q1) * b], [-s_(-q1), c(-q1), 0, c(-q1) * b], [0, 0, 1, 0], [0, 0, 0, 1]])
+    H1h = sp.Matrix([[1, 0, 0, 0], [0, 1, 0, a], [0, 0, 1, 0], [0, 0, 0, 1]])
+    H02 = sp.Matrix([[c(q2), -s_(q2), 0, l * s_(-q1) + a * s_(q2)], [s_(q2), c(q2), 0, l * c(-q1) - a * c(q2)],
+                     [0, 0, 1, 0], [0, 0, 0, 1]])
+    H2e = sp.Matrix([[1, 0, 0, 0], [0, 1, 0, -b], [0, 0, 1, 0], [0, 0, 0, 1]])
+    origin = sp.Matrix([0, 0, 0, 1])
+    frames = {"m1": H01, "hip": H01 * H1h, "m2": H02, "swing_foot": H02 * H2e}
+    return {k: (H * origin)[:2, 0] for k, H in frames.items()}
 
 
 def printed_eom(p: dict[str, sp.Expr] = P_EOM) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:

@@ -11,7 +11,7 @@ import sympy as sp
 
 
 def labelled(tag: str, lhs, rhs, relation: str = "="):
-    """``lhs = rhs`` with the equation number ``tag`` (e.g. "3.5"); lhs may be a LaTeX string."""
+    """``lhs = rhs`` with the equation number ``tag`` (e.g. "3.5"); either side may be a LaTeX string."""
     from IPython.display import Math  # only the notebooks display: IPython is theirs, not the library's
-    left = lhs if isinstance(lhs, str) else sp.latex(lhs)
-    return Math(rf"{left} {relation} {sp.latex(rhs)} \tag{{{tag}}}")
+    left, right = (side if isinstance(side, str) else sp.latex(side) for side in (lhs, rhs))
+    return Math(rf"{left} {relation} {right} \tag{{{tag}}}" if tag else rf"{left} {relation} {right}")

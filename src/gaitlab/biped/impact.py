@@ -17,11 +17,11 @@ from functools import cache
 import numpy as np
 import sympy as sp
 
-from . import derivation
+from . import derivation as biped_derivation
 from .dynamics import MASSES, a, b, dq1, dq2, l, m1, m2, mH, points, psi, q1, q2
 
 P = sp.Matrix([[0, 1], [1, 0]])  # leg relabelling (3.32)
-dq1p, dq2p = sp.symbols(r"\dot{q}_1^+ \dot{q}_2^+", real=True)  # post-impact rates, old labels
+dq1p, dq2p = sp.symbols(r"{\dot{q}_1^+} {\dot{q}_2^+}", real=True)  # post-impact rates, old labels
 
 # p6..p11 printed under (3.17)
 P_IMPACT = {
@@ -36,26 +36,26 @@ P_IMPACT = {
 
 def velocities_before() -> dict[str, sp.Matrix]:
     """(3.15), left: the stance foot pinned, the masses' velocities from the flow."""
-    return {k: derivation.velocity(points()[k], [q1, q2], [dq1, dq2]) for k in MASSES}
+    return {k: biped_derivation.velocity(points()[k], [q1, q2], [dq1, dq2]) for k in MASSES}
 
 
 def velocities_after() -> dict[str, sp.Matrix]:
     """(3.15), right, in the old labels: the old swing foot is the pivot, the old
     swing leg rotates about it at dq2+, the old stance leg about the hip at dq1+."""
     pts = points()
-    v_hip = derivation.rotation_velocity(dq2p, pts["hip"] - pts["swing_foot"])
+    v_hip = biped_derivation.rotation_velocity(dq2p, pts["hip"] - pts["swing_foot"])
     return {
         "hip": v_hip,
-        "m2": derivation.rotation_velocity(dq2p, pts["m2"] - pts["swing_foot"]),
-        "m1": v_hip + derivation.rotation_velocity(dq1p, pts["m1"] - pts["hip"]),
+        "m2": biped_derivation.rotation_velocity(dq2p, pts["m2"] - pts["swing_foot"]),
+        "m1": v_hip + biped_derivation.rotation_velocity(dq1p, pts["m1"] - pts["hip"]),
     }
 
 
 def conserved_momenta(velocities: dict[str, sp.Matrix]) -> sp.Matrix:
     """[L_biped about the impacting foot (3.13), L of the lifting leg about the hip (3.16)]."""
     pts = points()
-    whole = derivation.angular_momentum(pts, velocities, MASSES, about=pts["swing_foot"])
-    leg = derivation.angular_momentum(pts, velocities, {"m1": m1}, about=pts["hip"])
+    whole = biped_derivation.angular_momentum(pts, velocities, MASSES, about=pts["swing_foot"])
+    leg = biped_derivation.angular_momentum(pts, velocities, {"m1": m1}, about=pts["hip"])
     return sp.Matrix([whole, leg])
 
 
@@ -70,8 +70,8 @@ def momentum_matrices() -> tuple[sp.Matrix, sp.Matrix]:
     Q+ acts on the post-impact rates [dq1+, dq2+] in the old labels (before
     relabelling), Q- on the pre-impact rates.
     """
-    Qp = derivation.coefficient_matrix(conserved_momenta(velocities_after()), [dq1p, dq2p]).applyfunc(_tidy)
-    Qm = derivation.coefficient_matrix(conserved_momenta(velocities_before()), [dq1, dq2]).applyfunc(_tidy)
+    Qp = biped_derivation.coefficient_matrix(conserved_momenta(velocities_after()), [dq1p, dq2p]).applyfunc(_tidy)
+    Qm = biped_derivation.coefficient_matrix(conserved_momenta(velocities_before()), [dq1, dq2]).applyfunc(_tidy)
     return Qp, Qm
 
 
@@ -89,7 +89,7 @@ def printed_momentum_matrices(variant: str = "text") -> tuple[sp.Matrix, sp.Matr
 def impact_matrix_momentum() -> sp.Matrix:
     """P_q(q) of (3.33)-(3.34): dq+ = P Q+^-1 Q- dq-, relabelled."""
     Qp, Qm = momentum_matrices()
-    return derivation.impact_matrix(Qp, Qm, P)
+    return biped_derivation.impact_matrix(Qp, Qm, P)
 
 
 z1, z2 = sp.symbols("z_1 z_2", real=True)
@@ -101,13 +101,13 @@ DX_EXCESS = (dq1, dq2, dz1, dz2)
 def excess_mass_matrix() -> sp.Matrix:
     """M_x of (3.22): the Hessian of K in all four rates of x = [q1, q2, z1, z2]."""
     pts = points(q1, q2, origin=(z1, z2))
-    K = derivation.kinetic_energy({k: derivation.velocity(pts[k], X_EXCESS, DX_EXCESS) for k in MASSES}, MASSES)
-    return sp.simplify(derivation.mass_matrix_from_hessian(K, DX_EXCESS))
+    K = biped_derivation.kinetic_energy({k: biped_derivation.velocity(pts[k], X_EXCESS, DX_EXCESS) for k in MASSES}, MASSES)
+    return sp.simplify(biped_derivation.mass_matrix_from_hessian(K, DX_EXCESS))
 
 
 def excess_contact_jacobian() -> sp.Matrix:
     """E = dUpsilon/dx of (3.25), Upsilon (3.23) the swing foot."""
-    return sp.simplify(derivation.contact_jacobian(points(q1, q2, origin=(z1, z2))["swing_foot"], X_EXCESS))
+    return sp.simplify(biped_derivation.contact_jacobian(points(q1, q2, origin=(z1, z2))["swing_foot"], X_EXCESS))
 
 
 @cache
@@ -116,10 +116,23 @@ def excess_coordinates() -> tuple[sp.Matrix, sp.Matrix]:
     return excess_mass_matrix(), excess_contact_jacobian()
 
 
+def printed_excess_coordinates() -> tuple[sp.Matrix, sp.Matrix]:
+    """M_x (3.22) and E (3.25) as printed (m1 = m2 = m)."""
+    c1, s1, c2, s2 = sp.cos(q1), sp.sin(q1), sp.cos(q2), sp.sin(q2)
+    k = mH * l + m1 * b + m2 * l
+    Mx = sp.Matrix([
+        [mH * l**2 + m1 * b**2 + m2 * l**2, -m2 * a * l * sp.cos(q1 - q2), -c1 * k, -s1 * k],
+        [-m2 * a * l * sp.cos(q1 - q2), m2 * a**2, m2 * a * c2, m2 * a * s2],
+        [-c1 * k, m2 * a * c2, m1 + m2 + mH, 0],
+        [-s1 * k, m2 * a * s2, 0, m1 + m2 + mH]])
+    E = sp.Matrix([[-l * c1, l * c2, 1, 0], [-l * s1, l * s2, 0, 1]])
+    return Mx, E
+
+
 def impact_system() -> tuple[sp.Matrix, sp.Matrix]:
     """The linear system (3.27) with dz- = 0: ``A [dx+; F] = rhs`` (symbolic)."""
     Mx, E = excess_coordinates()
-    return derivation.impact_system(Mx, E, sp.Matrix([dq1, dq2, 0, 0]))
+    return biped_derivation.impact_system(Mx, E, sp.Matrix([dq1, dq2, 0, 0]))
 
 
 @cache

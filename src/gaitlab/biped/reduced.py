@@ -11,14 +11,17 @@ with the leg lengths a, b they are ``ga, gb, ..., gh`` here.
 """
 from __future__ import annotations
 
+from functools import cache
+
 import sympy as sp
 
-from . import derivation
+from . import derivation as biped_derivation
 from . import dynamics as biped_dynamics
 from .impact import impact_matrix_momentum
 
 theta, dtheta, ddtheta = sp.symbols(r"\theta \dot{\theta} \ddot{\theta}", real=True)
-phi, dphi, ddphi = sp.symbols(r"\phi \phi' \phi''", real=True)
+# braced, so that a power prints as {\phi'}^{2}, never as a double superscript
+phi, dphi, ddphi = sp.symbols(r"\phi {\phi'} {\phi''}", real=True)
 E0 = sp.Symbol("E_0", real=True)
 # sans-serif, so that the gait's a, b are not confused with the leg lengths a, b
 ga, gb, gc, gd, ge, gf, gg, gh = sp.symbols(" ".join(rf"\mathsf{{{k}}}" for k in "abcdefgh"), real=True)
@@ -34,14 +37,15 @@ CONSTRAINT_ANGLES = {biped_dynamics.q1: theta, biped_dynamics.q2: phi}
 
 
 def _on_constraint(expr):
-    return derivation.on_constraint(expr, CONSTRAINT_ACCELERATIONS, CONSTRAINT_RATES, CONSTRAINT_ANGLES)
+    return biped_derivation.on_constraint(expr, CONSTRAINT_ACCELERATIONS, CONSTRAINT_RATES, CONSTRAINT_ANGLES)
 
 
+@cache  # every relation below starts from these; tuples, so the cached value cannot be altered
 def alpha_beta_gamma() -> tuple[tuple[sp.Expr, sp.Expr, sp.Expr], tuple[sp.Expr, sp.Expr, sp.Expr]]:
     """(4.4)-(4.6): coefficients of ddtheta, dtheta^2 and 1 in the two rows of (3.7)."""
     M, C, G = biped_dynamics.euler_lagrange()
     eom = M * biped_dynamics.ddq + C * biped_dynamics.dq + G
-    rows = [derivation.reduced_coefficients(_on_constraint(eom[k]), ddtheta, dtheta) for k in range(2)]
+    rows = [biped_derivation.reduced_coefficients(_on_constraint(eom[k]), ddtheta, dtheta) for k in range(2)]
     return tuple(tuple(sp.simplify(c) for c in row) for row in rows)
 
 
@@ -104,7 +108,7 @@ def f0_expression() -> sp.Expr:
     # (5.17) = (5.18), cross-multiplied; beta1, beta2 are linear in phi'', so is the equation
     Mth = sp.expand(2 * kinetic_on_constraint() / dtheta**2)
     pot = sp.expand(energy_on_constraint() - kinetic_on_constraint())
-    return derivation.linear_root((a2 * g1 - a1 * g2) * Mth / 2 - (E0 - pot) * (a1 * b2 - a2 * b1), ddphi)
+    return biped_derivation.linear_root((a2 * g1 - a1 * g2) * Mth / 2 - (E0 - pot) * (a1 * b2 - a2 * b1), ddphi)
 
 
 def printed_f0() -> sp.Expr:
@@ -163,7 +167,7 @@ def quadratic_in_d() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     rel = gait_relations()
     e_ab = energy_at(ga, gb, rel[ge], rel[gf])
     e_cd = energy_at(rel[gc], gd, rel[gg], rel[gh])
-    return derivation.polynomial_coefficients(e_cd - e_ab, gd, 2)
+    return biped_derivation.polynomial_coefficients(e_cd - e_ab, gd, 2)
 
 
 def printed_quadratic() -> tuple[sp.Expr, sp.Expr, sp.Expr]:

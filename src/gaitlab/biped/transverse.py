@@ -22,7 +22,7 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from . import derivation
+from . import derivation as biped_derivation
 from . import dynamics as biped_dynamics
 from . import reduced
 from .gaitrel import Gait
@@ -34,13 +34,14 @@ phi, dphi, ddphi, E0 = reduced.phi, reduced.dphi, reduced.ddphi, reduced.E0
 y, dy = sp.symbols(r"y \dot{y}", real=True)
 PARAMS = (biped_dynamics.m, biped_dynamics.mH, biped_dynamics.a, biped_dynamics.b, biped_dynamics.g, biped_dynamics.psi)
 p1, p2, p3, p4, p5 = reduced.p1, reduced.p2, reduced.p3, reduced.p4, reduced.p5
-dddphi = sp.Symbol(r"\phi'''", real=True)
+dddphi = sp.Symbol(r"{\phi'''}", real=True)
 
 
+@cache
 def weighted_abg() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """alpha0, beta0, gamma0 of (6.11) from the weights (6.9)."""
     (a1, b1, g1), (a2, b2, g2) = reduced.alpha_beta_gamma()
-    return tuple(sp.simplify(e) for e in derivation.weighted_combination(((a1, b1, g1), (a2, b2, g2)), weights()))
+    return tuple(sp.simplify(e) for e in biped_derivation.weighted_combination(((a1, b1, g1), (a2, b2, g2)), weights()))
 
 
 def weights() -> tuple[sp.Expr, sp.Expr]:
@@ -62,13 +63,17 @@ ERROR_COORDINATES = {biped_dynamics.q1: theta, biped_dynamics.q2: y + phi,
 def accelerations_in_error_coordinates() -> sp.Matrix:
     """ddq = M^-1 (-C dq - G) of (3.7), written in (theta, y) (6.3)-(6.4)."""
     M, C, G = biped_dynamics.euler_lagrange()
-    return derivation.solve_accelerations(M.subs(ERROR_COORDINATES), (-(C * biped_dynamics.dq + G)).subs(ERROR_COORDINATES))
+    return biped_derivation.solve_accelerations(M.subs(ERROR_COORDINATES), (-(C * biped_dynamics.dq + G)).subs(ERROR_COORDINATES))
 
 
 def error_dynamics() -> tuple[sp.Expr, sp.Expr]:
     """ghat and h of (6.6)-(6.8) as functions of (theta, dtheta, y, dy, phi, dphi, ddphi)."""
     dd1, dd2 = accelerations_in_error_coordinates()
     return dd1, dd2 - ddphi * dtheta**2 - dphi * dd1  # (6.5): ddy = ddq2 - phi'' dtheta^2 - phi' ddtheta
+
+
+#: phi, phi', phi'' depend on theta along the orbit: their theta-derivatives
+ALONG_ORBIT = {phi: dphi, dphi: ddphi, ddphi: dddphi}
 
 
 @cache
@@ -79,16 +84,14 @@ def linearization_coefficients() -> dict[str, sp.Expr]:
     ghat, h = error_dynamics()
     g_ = a0 * ghat + b0 * dtheta**2 + c0  # (6.13)
     at0 = {y: 0, dy: 0}
-    def d_theta_total(e):  # d/dtheta along the orbit's phi(theta)
-        return sp.diff(e, theta) + sp.diff(e, phi) * dphi + sp.diff(e, dphi) * ddphi + sp.diff(e, ddphi) * dddphi
     h0 = h.subs(at0)
-    den = 2 * (dtheta**2 + ddtheta**2)
     return {
         "alpha0": a0, "beta0": b0, "gamma0": c0,
         "g0": g_.subs(at0),
-        "g_y": derivation.linear_part(g_, y, at0), "g_dy": derivation.linear_part(g_, dy, at0),
-        "h_I": (-d_theta_total(h0) * ddtheta + sp.diff(h0, dtheta) * dtheta) / den,  # (6.18) for h
-        "h_y": derivation.linear_part(h, y, at0), "h_dy": derivation.linear_part(h, dy, at0),
+        "g_y": biped_derivation.linear_part(g_, y, at0), "g_dy": biped_derivation.linear_part(g_, dy, at0),
+        "h_I": biped_derivation.normal_coefficient(biped_derivation.total_derivative(h0, theta, ALONG_ORBIT),
+                                                   sp.diff(h0, dtheta), dtheta, ddtheta),  # (6.18) for h
+        "h_y": biped_derivation.linear_part(h, y, at0), "h_dy": biped_derivation.linear_part(h, dy, at0),
     }
 
 
@@ -105,7 +108,7 @@ def _dF_printed():
     """dF (6.23) built from the printed (3.17)/(3.34) Q- (the erratum), for the comparison only."""
     from .impact import printed_momentum_matrices
     Qp, Qm = printed_momentum_matrices("text")
-    dF = derivation.update_jacobian(update_law(derivation.impact_matrix(Qp, Qm, PERM)), STATE)
+    dF = biped_derivation.update_jacobian(update_law(biped_derivation.impact_matrix(Qp, Qm, PERM)), STATE)
     return sp.lambdify((*STATE, *PARAMS), dF.tolist(), modules="math", cse=True)
 
 
@@ -115,7 +118,7 @@ def _compiled():
     args = (theta, dtheta, ddtheta, phi, dphi, ddphi, dddphi, *PARAMS)
     names = ["alpha0", "beta0", "gamma0", "g_y", "g_dy", "h_I", "h_y", "h_dy"]
     coeffs = sp.lambdify(args, [co[k] for k in names], modules="math", cse=True)
-    dF = derivation.update_jacobian(update_law(impact_matrix_momentum()), STATE)
+    dF = biped_derivation.update_jacobian(update_law(impact_matrix_momentum()), STATE)
     dF = sp.lambdify((*STATE, *PARAMS), dF.tolist(), modules="math", cse=True)
     return names, coeffs, dF
 
