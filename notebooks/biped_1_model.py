@@ -131,6 +131,10 @@ v_minus = impact.velocities_before()
 v_plus = impact.velocities_after()
 for k in masses:
     display(labelled("3.15", rf"v_{{\mathrm{{{k}}}}}^+", sp.simplify(v_plus[k])))
+v_minus_printed, v_plus_printed = impact.printed_impact_velocities()
+for k in masses:  # against the printed (3.15)
+    assert sp.simplify(v_minus[k] - v_minus_printed[k]) == sp.zeros(2, 1)
+    assert sp.simplify(v_plus[k] - v_plus_printed[k]) == sp.zeros(2, 1)
 
 # %% [markdown]
 # Conserved: the angular momentum of the whole walker about the impacting foot (3.13), and

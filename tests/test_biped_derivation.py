@@ -160,6 +160,14 @@ def test_impact_map_conserves_angular_momentum_about_the_contact_point():
         assert np.max(np.abs(xe - xp)) < 1e-12
 
 
+def test_impact_velocities_are_the_printed_3_15():
+    minus, plus = impact.velocities_before(), impact.velocities_after()
+    minus_printed, plus_printed = impact.printed_impact_velocities()
+    for k in biped_dynamics.MASSES:
+        assert sp.simplify(minus[k] - minus_printed[k]) == sp.zeros(2, 1), k
+        assert sp.simplify(plus[k] - plus_printed[k]) == sp.zeros(2, 1), k
+
+
 def test_impact_system_has_the_foot_at_rest_after_the_impact():
     A, rhs = impact.impact_system()
     fa = sp.lambdify((q1, q2, dq1, dq2), A.subs(SUBS))

@@ -51,6 +51,19 @@ def velocities_after() -> dict[str, sp.Matrix]:
     }
 
 
+def printed_impact_velocities() -> tuple[dict[str, sp.Matrix], dict[str, sp.Matrix]]:
+    """(3.15) as printed, v- and v+ in the old labels (the z-axis cross products written out)."""
+    def w_cross(w, rx, ry):  # [0, 0, w] x [rx, ry, 0], planar part
+        return sp.Matrix([-w * ry, w * rx])
+    vH_m = w_cross(dq1, l * sp.sin(-q1), l * sp.cos(-q1))
+    vH_p = w_cross(dq2p, -l * sp.sin(q2), l * sp.cos(q2))
+    minus = {"hip": vH_m, "m1": w_cross(dq1, b * sp.sin(-q1), b * sp.cos(-q1)),
+             "m2": vH_m + w_cross(dq2, a * sp.sin(q2), -a * sp.cos(q2))}
+    plus = {"hip": vH_p, "m1": vH_p + w_cross(dq1p, -a * sp.sin(-q1), -a * sp.cos(-q1)),
+            "m2": w_cross(dq2p, -b * sp.sin(q2), b * sp.cos(q2))}
+    return minus, plus
+
+
 def conserved_momenta(velocities: dict[str, sp.Matrix]) -> sp.Matrix:
     """[L_biped about the impacting foot (3.13), L of the lifting leg about the hip (3.16)]."""
     pts = points()

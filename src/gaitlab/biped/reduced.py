@@ -7,7 +7,10 @@ are evaluated pointwise; :func:`phi_function` gives the same with a sympy
 Function where derivatives along theta are needed.
 
 Gait parameters (5.1)-(5.2) use the thesis' letters a..h; to avoid clashing
-with the leg lengths a, b they are ``ga, gb, ..., gh`` here.
+with the leg lengths a, b they are ``ga, gb, ..., gh`` here, printed as
+sans-serif a..h.  Every symbol carries its LaTeX name (theta-dot, phi', E_0).
+The substitutions and coefficient extractions are the steps of
+:mod:`gaitlab.biped.derivation`.
 """
 from __future__ import annotations
 
