@@ -63,6 +63,9 @@ assert tuple(abg) == reduced.alpha_beta_gamma()
 # %%
 K_c = reduced.kinetic_on_constraint()
 display(labelled("4.22", r"\mathcal K", sp.factor(K_c)))
+K_c_printed = reduced.printed_kinetic_on_constraint()
+display(labelled("4.22", r"\mathcal K - \mathcal K_{\mathrm{printed}}", sp.simplify(K_c - K_c_printed)))
+assert sp.simplify(K_c - K_c_printed) == 0
 mu = sp.simplify((2 * K_c / dtheta**2 - a1) / a2)
 display(labelled("4.24", r"\mu", mu))
 assert sp.simplify(mu - dphi) == 0 and sp.simplify(mu - reduced.mu_from_kinetic_energy()) == 0
@@ -80,7 +83,11 @@ num = {getattr(biped_dynamics, name): v for name, v in zip(PARAM_NAMES, p3)}
 E_c = reduced.energy_on_constraint()
 P_c = sp.expand(E_c - K_c)
 display(labelled("5.10", r"E(\theta, \dot\theta)", sp.factor(K_c) + sp.simplify(P_c)))
+display(labelled("5.10", r"E - E_{\mathrm{printed}}", sp.simplify(E_c - reduced.printed_energy_on_constraint())))
+assert sp.simplify(E_c - reduced.printed_energy_on_constraint()) == 0
 M_theta = sp.expand(2 * K_c / dtheta**2)
+display(labelled("5.17", r"\dot\theta_*^2", r"\frac{\alpha_2\gamma_1 - \alpha_1\gamma_2}{\alpha_1\beta_2 - \alpha_2\beta_1}"))
+display(labelled("5.18", r"\dot\theta_*^2", r"\frac{E_0 - \mathcal P}{M_\theta / 2}, \quad M_\theta = 2\mathcal K/\dot\theta^2"))
 eq_519 = (a2 * g1 - a1 * g2) * M_theta / 2 - (reduced.E0 - P_c) * (a1 * b2 - a2 * b1)
 f0 = biped_derivation.linear_root(eq_519, ddphi)
 # the symbolic f0 runs to ~30 000 characters of LaTeX; shown here at Table 1's parameters, 4 digits

@@ -196,6 +196,11 @@ def test_on_constraint_turns_the_eom_rows_into_alpha_beta_gamma():
         assert sp.simplify(got - want) == 0
 
 
+def test_kinetic_and_total_energy_on_the_constraint_are_the_printed_4_22_and_5_10():
+    assert sp.simplify(reduced.kinetic_on_constraint() - reduced.printed_kinetic_on_constraint()) == 0
+    assert sp.simplify(reduced.energy_on_constraint() - reduced.printed_energy_on_constraint()) == 0
+
+
 def test_weights_6_9_cancel_the_swing_acceleration():
     """mu1 (row 1) + mu2 (row 2) has no ddq2: its coefficient mu1 M12 + mu2 M22 vanishes."""
     M = biped_dynamics.mass_matrix().subs(reduced.CONSTRAINT_ANGLES)

@@ -69,6 +69,16 @@ def energy_on_constraint() -> sp.Expr:
     return sp.expand(_on_constraint(biped_dynamics.energy()))
 
 
+def printed_kinetic_on_constraint() -> sp.Expr:
+    """(4.22) as printed: (p1/2 - p2 cos(theta - phi) phi' + p3/2 phi'^2) dtheta^2."""
+    return (p1 / 2 - p2 * sp.cos(theta - phi) * dphi + p3 / 2 * dphi**2) * dtheta**2
+
+
+def printed_energy_on_constraint() -> sp.Expr:
+    """(5.10) as printed: (4.22) + p4 [cos(theta) - 1] + p5 [1 - cos(phi)]."""
+    return printed_kinetic_on_constraint() + p4 * (sp.cos(theta) - 1) + p5 * (1 - sp.cos(phi))
+
+
 def mu_from_kinetic_energy() -> sp.Expr:
     """(4.23): mu = (2K/dtheta^2 - alpha1)/alpha2; (4.24) says it equals phi'."""
     (a1, _, _), (a2, _, _) = alpha_beta_gamma()
