@@ -9,26 +9,96 @@ A :class:`Section` of a :class:`~gaitlab.core.hybrid.HybridModel` says
 * how y is read out of the event record that closes the return.
 
 :class:`ReturnMap` turns a section, parameters and an engine ("python" or "c",
-:mod:`gaitlab.core.engine`) into P(y), its finite-difference Jacobian
-(:mod:`gaitlab.core.fd`) and its fixed points (:mod:`gaitlab.core.solve`).
+:mod:`gaitlab.core.engine`) into P(y) and its n-th iterate, their Jacobian (central
+differences, :mod:`gaitlab.core.fd`, with either engine; or, on the C engine, the
+variational equations with the saltation matrices) and fixed points
+(:mod:`gaitlab.core.solve`).
+
+:func:`crossings` is the Poincare map of N starts at once, state to state: the C
+engine does it in one call (:meth:`gaitlab.fmi.capi.CModel.poincare`), the Python
+reference event by event; both return :class:`Crossings`.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-from collections.abc import Callable
+from dataclasses import dataclass, replace
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
 from . import fd, solve
 from .engine import engine as get_engine
 from .hybrid import HybridModel
-from .simulate import DEFAULTS, EventRecord, Trajectory
+from .simulate import DEFAULTS, EventRecord, Trajectory, start_discretes
 from .status import Status
 
 #: y, p -> (x0, d0 or None for the model's start values, mode0 or None for its start mode)
 Embed = Callable[[np.ndarray, np.ndarray], tuple]
 #: closing event record, p -> y
 Read = Callable[[EventRecord, np.ndarray], np.ndarray]
+
+
+@dataclass
+class Crossings:
+    """The k-th section crossing of N runs (row i: run i), the result of :func:`crossings` on both engines."""
+
+    t: np.ndarray  # (N,) the crossing's time (the run's end time where it stopped before)
+    x_plus: np.ndarray  # (N, nx) the states just after the crossing
+    x_minus: np.ndarray  # (N, nx) the states just before it
+    d_plus: np.ndarray  # (N, nd) the discretes just after it
+    mode: np.ndarray  # (N,) the mode after it
+    status: list  # N Status: MAX_EVENTS (crossed), TERMINAL, NO_EVENT, SOLVER_FAILED
+    jacobian: np.ndarray | None = None  # (N, nz, nz), nz = nx + nd: d(x+, d+)/d(x0, d0) (C engine only)
+    jacobian_minus: np.ndarray | None = None  # (N, nz, nz): d(x-, d-)/d(x0, d0)
+    dt_dz: np.ndarray | None = None  # (N, nz): the crossing time's gradient
+    n_rhs: int = 0
+    message: str = ""
+
+
+def crossings(eng, x0, p, events: Sequence[str], k: int = 1, d0=None, mode0: int | None = None, t0: float = 0.0,
+              max_interval: float | None = None, t_end: float = DEFAULTS["t_end"], rtol: float = DEFAULTS["rtol"],
+              atol: float = DEFAULTS["atol"], jacobian: bool = False) -> Crossings:
+    """The state at the ``k``-th firing of one of ``events`` from each start (x0: (nx,) or (N, nx); p one
+    vector or (N, np)), on engine ``eng`` (:func:`gaitlab.core.engine.engine`).  The C engine runs the
+    batch in one call; the Python reference (the cross-check) runs each start event by event and has
+    no variational Jacobian."""
+    kw = dict(k=k, d0=d0, mode0=mode0, t0=t0, max_interval=max_interval, t_end=t_end, rtol=rtol, atol=atol)
+    if eng.engine == "c":
+        return eng.poincare(x0, p, events, jacobian=jacobian, **kw)
+    if jacobian:
+        raise ValueError("the Python reference has no variational Jacobian: use engine 'c' (finite differences of "
+                         "the Python map are its cross-check)")
+    model = eng.model
+    for e in events:
+        model.event_index(e)  # a KeyError names an unknown event before any work
+    xs = np.atleast_2d(np.asarray(x0, float))
+    ps = np.atleast_2d(np.asarray(model.parameter_vector(p) if p is None or isinstance(p, dict) else p, float))
+    ds = None if d0 is None else np.atleast_2d(np.asarray(d0, float))
+    n = max(len(xs), len(ps), 1 if ds is None else len(ds))
+    rows = [_cross_one(eng, xs[i % len(xs)], ps[i % len(ps)], None if ds is None else ds[i % len(ds)], events, **kw)
+            for i in range(n)]
+    return Crossings(*(np.array([r[j] for r in rows]) for j in range(5)), status=[r[5] for r in rows],
+                     n_rhs=sum(r[6] for r in rows))
+
+
+def _cross_one(eng, x, p, d, events, k, d0, mode0, t0, max_interval, t_end, rtol, atol):
+    """One start of :func:`crossings` on the Python reference, one event per run (as the C loop)."""
+    model = eng.model
+    d = start_discretes(model, d, t0)
+    mode = model.start_mode if mode0 is None else int(mode0)
+    t, found, n_rhs, xm = t0, 0, 0, x
+    while found < k:
+        tr = eng.simulate(x, p, d0=d, mode0=mode, t0=t, t_end=t_end, max_events=1, max_interval=max_interval,
+                          rtol=rtol, atol=atol)
+        n_rhs += tr.n_rhs
+        x, d, mode, t = tr.x_final, tr.d_final, tr.mode_final, tr.t_final
+        if tr.status != Status.MAX_EVENTS:
+            st = Status.NO_EVENT if tr.status == Status.OK else tr.status
+            return t, x, x, d, mode, st, n_rhs
+        ev = tr.events[-1]
+        if ev.name in events:
+            found += 1
+            xm = ev.x_minus
+    return t, x, xm, d, mode, Status.MAX_EVENTS, n_rhs
 
 
 class SectionMissed(RuntimeError):

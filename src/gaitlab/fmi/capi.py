@@ -11,23 +11,38 @@ switches engine with one argument (:func:`gaitlab.core.engine.engine`).  The
 trajectory holds the start, each event's states before and after, and the end:
 the C solver records no dense output.
 
+Batches (:meth:`CModel.simulate_batch`, :meth:`CModel.poincare`) run N starts and/or N
+parameter vectors in one C call with no Python between steps or events; the Poincare
+map optionally carries the variational equations with the saltation matrix at every
+event (``jacobian=True``), differentiated symbolically from the same HybridModel
+(:func:`gaitlab.fmi.codegen.generate_jacobian_source`).  Its result,
+:class:`~gaitlab.core.section.Crossings`, is the one the Python reference's
+:func:`~gaitlab.core.section.crossings` returns.
+
 The shared library is built once per model definition into ``build/fmi/lib``
-(its file name carries a hash of the generated and shared C sources).
+(its file name carries a hash of the generated and shared C sources and of the
+generator): the FMUs' C layer plus ``gl_batch.c`` and the generated ``gl_jacobian.c``.
 """
 from __future__ import annotations
 
 import ctypes
 import hashlib
+import os
+import shutil
+import tempfile
+from dataclasses import dataclass
 from pathlib import Path
 from collections.abc import Mapping, Sequence
 
 import numpy as np
 
 from ..core.hybrid import HybridModel
+from ..core.section import Crossings
 from ..core.simulate import DEFAULTS, EventRecord, Trajectory, check_stop, start_discretes
-from ..core.status import Status, status
-from .build import C_DIR, SHARED, build_library
-from .codegen import generate_header, generate_source
+from ..core.status import C_CODES, Status, status
+from . import codegen
+from .build import C_DIR, SHARED, compile_shared
+from .codegen import generate_header, generate_jacobian_source, generate_source, smooth_flow
 
 _dbl = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
 _int = np.ctypeslib.ndpointer(dtype=np.int32, flags="C_CONTIGUOUS")
@@ -37,11 +52,64 @@ _int = np.ctypeslib.ndpointer(dtype=np.int32, flags="C_CONTIGUOUS")
 CHUNK = 4096
 
 
+#: the C API library's sources beyond the FMUs' shared layer (build.SHARED)
+CAPI_SOURCES = ("gl_jacobian.h", "gl_batch.c")
+#: the batch calls' status codes: gl_simulate's, plus no event (3) and a failed run (-1)
+BATCH_CODES = {**C_CODES, 3: Status.NO_EVENT, -1: Status.SOLVER_FAILED}
+
+
 def library_path(model: HybridModel, root: Path = Path("build/fmi/lib"), sanitize: bool = False) -> Path:
+    # the generator's own text stands for gl_jacobian.c, which is slow to generate and a
+    # function of the model (in gl_model.c's text) and of codegen.py only
     h = hashlib.sha1((generate_header(model) + generate_source(model)).encode())
-    for name in SHARED:
+    h.update(Path(codegen.__file__).read_bytes())
+    for name in (*SHARED, *CAPI_SOURCES):
         h.update((C_DIR / name).read_bytes())
     return root / f"libgl_{model.name}_{h.hexdigest()[:12]}{'_asan' if sanitize else ''}.so"
+
+
+def build_library(model: HybridModel, out: Path, sanitize: bool = False) -> Path:
+    """The C API of ``model`` (gl_simulate, the batches, the variational equations) as a shared library."""
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        src = Path(tmp)
+        (src / "gl_model.h").write_text(generate_header(model))
+        (src / "gl_model.c").write_text(generate_source(model))
+        (src / "gl_jacobian.c").write_text(generate_jacobian_source(model))
+        for name in (*SHARED, *CAPI_SOURCES):
+            shutil.copyfile(C_DIR / name, src / name)
+        tmp_out = out.with_name(f".{out.name}.{os.getpid()}.tmp")  # atomic: parallel builders
+        compile_shared([src / n for n in ("gl_model.c", "gl_solver.c", "gl_simulate.c", "gl_batch.c", "gl_jacobian.c")],
+                       [src], tmp_out, sanitize)
+        tmp_out.replace(out)
+    return out
+
+
+def _rows(a, width: int, what: str) -> np.ndarray:
+    """``a`` as a C-contiguous (n, width) array (a single vector is one row)."""
+    a = np.ascontiguousarray(np.atleast_2d(np.asarray(a, dtype=float)))
+    if a.ndim != 2 or a.shape[1] != width:
+        raise ValueError(f"{what} has shape {np.shape(a)}; expected ({width},) or (n, {width})")
+    return a
+
+
+@dataclass
+class Batch:
+    """N runs of :meth:`CModel.simulate_batch`: event k of run i at [i, k] (NaN / -1 past ``n_events[i]``)."""
+
+    t: np.ndarray  # (N, K) event times
+    index: np.ndarray  # (N, K) event indices
+    x_minus: np.ndarray  # (N, K, nx)
+    x_plus: np.ndarray  # (N, K, nx)
+    d_plus: np.ndarray  # (N, K, nd)
+    n_events: np.ndarray  # (N,)
+    x_final: np.ndarray  # (N, nx)
+    d_final: np.ndarray  # (N, nd)
+    mode_final: np.ndarray  # (N,)
+    t_final: np.ndarray  # (N,)
+    status: list  # N Status
+    stats: np.ndarray  # (N, 3): accepted steps, rejected steps, right-hand sides
 
 
 class CModel:
@@ -55,6 +123,7 @@ class CModel:
         if not path.exists():
             build_library(model, path)
         self.lib = ctypes.CDLL(str(path.resolve()))
+        self._declare_batches()
         f = self.lib.gl_simulate
         f.restype = ctypes.c_long
         f.argtypes = [_dbl, _dbl, ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_double, ctypes.c_long, ctypes.c_double, ctypes.c_double,
@@ -140,3 +209,108 @@ class CModel:
         return Trajectory(t=np.array(ts), x=np.array(xs), mode=np.array(ms), events=events, status=st,
                           x_final=x, d_final=d, mode_final=mode, t_final=tt, n_rhs=int(stats[2]),
                           stats={"steps": int(stats[0]), "rejected": int(stats[1])})
+
+    # --- batches ------------------------------------------------------------------------------
+
+    def _declare_batches(self) -> None:
+        L, D, I, V = ctypes.c_long, ctypes.c_double, ctypes.c_int, ctypes.c_void_p
+        self.lib.gl_simulate_batch.restype = L
+        self.lib.gl_simulate_batch.argtypes = [L, V, L, V, L, V, L, I, D, D, L, D, D, V, V, V, V, V, V, V, V, V, V, V,
+                                               V, ctypes.c_char_p, ctypes.c_size_t]
+        self.lib.gl_poincare_batch.restype = L
+        self.lib.gl_poincare_batch.argtypes = [L, V, L, V, L, V, L, I, D, V, I, L, D, D, D, D, V, V, V, V, V, V, V, V,
+                                               V, V, ctypes.c_char_p, ctypes.c_size_t]
+
+    def _starts(self, x0, p, d0):
+        """The batch's starts as C arrays with strides (0: one vector shared by every run)."""
+        model = self.model
+        if p is None or isinstance(p, Mapping):
+            p = model.parameter_vector(p)
+        ps = _rows(p, len(model.parameters), "p")
+        xs = _rows(x0, self.nx, "x0")
+        ds = None if d0 is None else _rows(d0, self.nd, "d0")
+        rows = {len(a) for a in (ps, xs, ds) if a is not None and len(a) > 1}
+        if len(rows) > 1:
+            raise ValueError(f"x0, p and d0 have different numbers of runs {sorted(rows)}")
+        n = rows.pop() if rows else 1
+        strides = [0 if len(a) == 1 else a.shape[1] for a in (ps, xs)] + [0 if ds is None or len(ds) == 1 else self.nd]
+        return n, ps, xs, ds, strides
+
+    @staticmethod
+    def _ptr(a):
+        return None if a is None else a.ctypes.data
+
+    def _check(self, rc, msg, what: str) -> None:
+        if rc == -2:
+            raise ValueError(msg.value.decode())
+        if rc == -1:
+            raise ValueError(f"{what}: {msg.value.decode()}")
+
+    def simulate_batch(self, x0, p=None, d0=None, mode0: int | None = None, t0: float = 0.0,
+                       t_end: float = DEFAULTS["t_end"], max_events: int = 1, rtol: float = DEFAULTS["rtol"],
+                       atol: float = DEFAULTS["atol"]) -> Batch:
+        """N runs of :meth:`simulate` in one C call (x0: (nx,) or (N, nx); p: (np,), (N, np) or a mapping;
+        d0: None, (nd,) or (N, nd)), each to ``t_end``, ``max_events`` (>= 1) events or a terminal event."""
+        check_stop(t_end, max_events, None)
+        if max_events is None or int(max_events) < 1:
+            raise ValueError(f"max_events = {max_events!r} must be an integer >= 1 (it sizes the event buffers)")
+        n, ps, xs, ds, (sp_, sx, sd) = self._starts(x0, p, d0)
+        nx, nd, K = self.nx, self.nd, int(max_events)
+        ev_t, ev_i = np.full((n, K), np.nan), np.full((n, K), -1, dtype=np.int32)
+        xm, xp, dp = np.full((n, K, nx), np.nan), np.full((n, K, nx), np.nan), np.full((n, K, max(nd, 1)), np.nan)
+        n_ev, xf, df = np.zeros(n, dtype=np.int64), np.zeros((n, nx)), np.zeros((n, max(nd, 1)))
+        mode_f, t_f, st = np.zeros(n, dtype=np.int32), np.zeros(n), np.zeros(n, dtype=np.int32)
+        stats, msg = np.zeros((n, 3), dtype=np.int64), ctypes.create_string_buffer(512)
+        P = self._ptr
+        rc = self.lib.gl_simulate_batch(n, P(ps), sp_, P(xs), sx, P(ds), sd, -1 if mode0 is None else int(mode0),
+                                        t0, t_end, K, rtol, atol, P(ev_t), P(ev_i), P(xm), P(xp), P(dp), P(n_ev),
+                                        P(xf), P(df), P(mode_f), P(t_f), P(st), P(stats), msg, len(msg))
+        self._check(rc, msg, "gl_simulate_batch")
+        return Batch(ev_t, ev_i, xm, xp, dp[:, :, :nd], n_ev, xf, df[:, :nd], mode_f, t_f,
+                     [BATCH_CODES[int(c)] for c in st], stats)
+
+    def jacobian_restriction(self) -> str | None:
+        """Why the variational Jacobian is refused for this model (None: it is available)."""
+        rough = [m for m in sorted(self.model.modes) if not smooth_flow(self.model, m)]
+        if not rough:
+            return None
+        return (f"model {self.model.name}: the flow of modes {rough} is not smooth (a Piecewise, Min or Max switches "
+                f"it inside the mode without an event), so the variational equations would miss a saltation; "
+                f"use finite differences of the return map for its Jacobian")
+
+    def poincare(self, x0, p=None, events: Sequence[str] = (), k: int = 1, d0=None, mode0: int | None = None,
+                 t0: float = 0.0, max_interval: float | None = None, t_end: float = DEFAULTS["t_end"],
+                 rtol: float = DEFAULTS["rtol"], atol: float = DEFAULTS["atol"], jacobian: bool = False) -> Crossings:
+        """The Poincare map of N starts in one C call: the state at the ``k``-th firing of an event named in
+        ``events`` (the section), each within ``max_interval`` of the previous event.  ``jacobian``: also
+        d(x+, d+)/d(x0, d0) there by the variational equations and the saltation matrices (a
+        :class:`ValueError` for a model whose flows are not smooth: :meth:`jacobian_restriction`)."""
+        model = self.model
+        idx = np.array([model.event_index(e) for e in events], dtype=np.int32)  # KeyError names an unknown event
+        if len(idx) == 0:
+            raise ValueError(f"events = {list(events)!r}: name at least one event of {[e.name for e in model.events]}")
+        if int(k) != k or k < 1:
+            raise ValueError(f"k = {k!r} must be an integer >= 1")
+        if not np.isfinite(t_end) and max_interval is None:
+            raise ValueError("poincare needs a finite t_end or max_interval")
+        if max_interval is not None and not max_interval > 0:
+            raise ValueError(f"max_interval = {max_interval!r} must be > 0")
+        if jacobian and self.jacobian_restriction():
+            raise ValueError(self.jacobian_restriction())
+        n, ps, xs, ds, (sp_, sx, sd) = self._starts(x0, p, d0)
+        nx, nd, nz = self.nx, self.nd, self.nx + self.nd
+        t_o, x_o, xm_o = np.full(n, np.nan), np.full((n, nx), np.nan), np.full((n, nx), np.nan)
+        d_o, mode_o, st = np.full((n, max(nd, 1)), np.nan), np.zeros(n, dtype=np.int32), np.zeros(n, dtype=np.int32)
+        jac = np.full((n, nz, nz), np.nan) if jacobian else None
+        jac_m = np.full((n, nz, nz), np.nan) if jacobian else None
+        dt = np.full((n, nz), np.nan) if jacobian else None
+        stats, msg = np.zeros((n, 3), dtype=np.int64), ctypes.create_string_buffer(512)
+        P = self._ptr
+        rc = self.lib.gl_poincare_batch(n, P(ps), sp_, P(xs), sx, P(ds), sd, -1 if mode0 is None else int(mode0), t0,
+                                        P(idx), len(idx), int(k), -1.0 if max_interval is None else float(max_interval),
+                                        t_end, rtol, atol, P(t_o), P(x_o), P(xm_o), P(d_o), P(mode_o), P(st), P(jac),
+                                        P(jac_m), P(dt), P(stats), msg, len(msg))
+        self._check(rc, msg, "gl_poincare_batch")
+        return Crossings(t=t_o, x_plus=x_o, x_minus=xm_o, d_plus=d_o[:, :nd], mode=mode_o,
+                         status=[BATCH_CODES[int(c)] for c in st], jacobian=jac, jacobian_minus=jac_m, dt_dz=dt,
+                         n_rhs=int(stats[:, 2].sum()), message=msg.value.decode())

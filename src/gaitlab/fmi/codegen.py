@@ -230,3 +230,104 @@ def generate_source(model: HybridModel) -> str:
              _reset_function(model), "\n",
              _vector_function(model, "gl_outputs", "y_", [o.expr for o in model.outputs])]
     return "".join(parts)
+
+
+# --- derivatives for the variational equations (the C API's Jacobians, not the FMUs) -------------
+
+def _smooth_diff(expr: sp.Expr, var: sp.Symbol) -> sp.Expr:
+    """d expr / d var with the kinks of Max, Min and Abs as Piecewise branches (C has no Heaviside).
+
+    An event is located where one branch is strictly active, so the branch's derivative is the
+    one that applies there; at the kink itself either side is taken (measure zero)."""
+    expr = sp.sympify(expr).replace(lambda e: isinstance(e, (sp.Max, sp.Min, sp.Abs)),
+                                    lambda e: e.rewrite(sp.Piecewise))
+    d = sp.diff(expr, var)
+    return d.replace(lambda e: isinstance(e, sp.Heaviside), lambda e: sp.Piecewise((1, e.args[0] > 0), (0, True)))\
+            .replace(lambda e: isinstance(e, sp.sign), lambda e: sp.Piecewise((1, e.args[0] > 0), (-1, e.args[0] < 0),
+                                                                               (0, True)))
+
+
+def _jac_inputs(model: HybridModel) -> list[sp.Symbol]:
+    """The variables the Jacobians differentiate by: x, then d, then t."""
+    from ..core.hybrid import t as time
+    return [*model.x, *model.d, time]
+
+
+#: functions whose kinks or jumps make a flow non-smooth
+_NON_SMOOTH = (sp.Piecewise, sp.Max, sp.Min, sp.Abs, sp.Heaviside, sp.sign, sp.floor, sp.ceiling)
+
+
+def smooth_flow(model: HybridModel, mode: int) -> bool:
+    """Whether the flow of ``mode`` is smooth in (t, x, d).  A flow with a Piecewise (or Min, Max,
+    Abs...) switches inside the mode without an event, e.g. the hopper's swing reference ends at
+    t - t_phase = T_phase: its variational equations would need a saltation there that no event
+    marks, so the C API refuses the Jacobian in such a mode (gl_flow_jac returns -2)."""
+    flow = model.flows[mode]
+    exprs = list(flow.rhs) + (list(flow.mass) if flow.mass is not None else [])
+    return not any(sp.sympify(e).has(*_NON_SMOOTH) for e in exprs)
+
+
+def _flow_jacobian_function(model: HybridModel) -> str:
+    """gl_flow_jac: J = d(rhs)/d(x, d) - sum_k d(mass[:, k])/d(x, d) f_k (row-major nx x (nx + nd)),
+    i.e. mass * d(f)/d(x, d) for f = mass^-1 rhs at the given f; writes the mass too.  Returns
+    whether there is a mass matrix (0, 1), -1 for a bad mode, -2 for a non-smooth flow."""
+    nx = len(model.states)
+    zs = _jac_inputs(model)[:-1]
+    fsym = [sp.Symbol(f"glf{k}_", real=True) for k in range(nx)]
+    body = [f"int gl_flow_jac(int mode_, {_INPUTS}, const double *f_, double *jac_, double *mass_)\n{{\n",
+            _unused("t", "x_", "d_", "p_", "f_", "jac_", "mass_"), "    switch (mode_) {\n"]
+    for i, m in enumerate(sorted(model.modes)):
+        flow = model.flows[m]
+        if not smooth_flow(model, m):
+            body.append(f"    case {i}: /* mode {m}: {model.modes[m]}: not smooth (see codegen.smooth_flow) */\n"
+                        "        return -2;\n")
+            continue
+        exprs, targets = [], []
+        for r in range(nx):
+            for c, z in enumerate(zs):
+                e = _smooth_diff(flow.rhs[r], z)
+                if flow.mass is not None:
+                    e -= sum(_smooth_diff(flow.mass[r, k], z) * fsym[k] for k in range(nx))
+                targets.append(f"jac_[{r * len(zs) + c}]")
+                exprs.append(e)
+        if flow.mass is not None:
+            targets += [f"mass_[{r * nx + c}]" for r in range(nx) for c in range(nx)]
+            exprs += [flow.mass[r, c] for r in range(nx) for c in range(nx)]
+        block = _block(model, targets, exprs, indent="        ")
+        # the flow's f enters as f_[k]: one local per component it uses
+        fl = [f"{s.name} = f_[{k}]" for k, s in enumerate(fsym) if any(s.name in line for line in block.splitlines())]
+        body.append(f"    case {i}: {{ /* mode {m}: {model.modes[m]} */\n")
+        if fl:
+            body.append(f"        const double {', '.join(fl)};\n")
+        body.append(block + f"        return {int(flow.mass is not None)};\n    }}\n")
+    body.append("    default:\n        return -1;\n    }\n}\n")
+    return "".join(body)
+
+
+def _event_jacobian_functions(model: HybridModel) -> str:
+    """gl_indicator_grad (d z_ev / d(x, d, t)) and gl_reset_jac (d(x+, d+) / d(x, d, t), row-major)."""
+    zs = _jac_inputs(model)
+    grad = [f"void gl_indicator_grad(int ev_, {_INPUTS}, double *g_)\n{{\n",
+            _unused("t", "x_", "d_", "p_", "g_"), "    switch (ev_) {\n"]
+    rjac = [f"void gl_reset_jac(int ev_, {_INPUTS}, double *jac_)\n{{\n",
+            _unused("t", "x_", "d_", "p_", "jac_"), "    switch (ev_) {\n"]
+    for i, ev in enumerate(model.events):
+        g = [_smooth_diff(ev.indicator, z) for z in zs]
+        grad.append(f"    case {i}: {{ /* {ev.name} */\n"
+                    + _block(model, [f"g_[{c}]" for c in range(len(zs))], g, indent="        ") + "        break;\n    }\n")
+        post = [ev.reset.get(s, s) for s in (*model.x, *model.d)]
+        exprs = [_smooth_diff(e, z) for e in post for z in zs]
+        rjac.append(f"    case {i}: {{ /* {ev.name} */\n"
+                    + _block(model, [f"jac_[{k}]" for k in range(len(exprs))], exprs, indent="        ")
+                    + "        break;\n    }\n")
+    tail = "    default:\n        break;\n    }\n}\n"
+    return "".join(grad) + tail + "\n" + "".join(rjac) + tail
+
+
+def generate_jacobian_source(model: HybridModel) -> str:
+    """``gl_jacobian.c``: the derivatives the variational equations and the saltation matrices need,
+    differentiated symbolically from the same HybridModel as gl_model.c (see gl_jacobian.h).
+    Compiled into the C API library only: the FMUs do not need them."""
+    return (f"/* generated by gaitlab.fmi.codegen from the HybridModel {model.name!r}; do not edit. */\n"
+            "#include \"gl_math.h\"\n#include \"gl_model.h\"\n#include \"gl_jacobian.h\"\n\n"
+            + _flow_jacobian_function(model) + "\n" + _event_jacobian_functions(model))

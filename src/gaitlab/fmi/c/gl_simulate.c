@@ -44,32 +44,12 @@ long gl_simulate(const double *p, const double *x0, const double *d0, int mode0,
     char local[256];
     if (!msg) { msg = local; msglen = sizeof local; }
     msg[0] = 0;
-    if (!p || !x0 || !(t_end >= t0) || !(rtol > 0.0) || !(atol > 0.0)) {
-        snprintf(msg, msglen, "gl_simulate: null p or x0, t_end < t0, or non-positive tolerance");
+    if (!(t_end >= t0)) {
+        snprintf(msg, msglen, "gl_simulate: t_end = %.17g < t0 = %.17g", t_end, t0);
         return -1;
     }
-    gl_init(&s);
-    for (int i = 0; i < GL_NP; i++) {
-        if (!gl_param_in_range(i, p[i])) {
-            snprintf(msg, msglen, "parameter %s = %.17g is outside its valid range", gl_params[i].name, p[i]);
-            return -2;
-        }
-        s.p[i] = p[i];
-    }
-    memcpy(s.x, x0, GL_NX * sizeof(double));
-    if (d0 && GL_ND > 0) memcpy(s.d, d0, GL_ND * sizeof(double));
-    for (int i = 0; i < GL_ND && !d0; i++)  /* the start value of a timer is the start time */
-        if (gl_d_at_start_time[i]) s.d[i] = t0;
-    if (mode0 >= 0) {
-        int found = -1;
-        for (int m = 0; m < GL_NMODES; m++) if (gl_mode_values[m] == mode0) found = m;
-        if (found < 0) { snprintf(msg, msglen, "mode %d is not a mode of %s", mode0, GL_MODEL_NAME); return -1; }
-        s.mode = found;
-    }
-    s.t = t0;
-    s.rtol = rtol;
-    s.atol = atol;
-    gl_update_indicators(&s);
+    int rc = gl_start(&s, p, x0, d0, mode0, t0, rtol, atol, msg, msglen);
+    if (rc) return rc;
     int st = gl_advance(&s, t_end, max_events, record, &r, msg, msglen);
     if (st == GL_ERROR) return -1;
     if (x_final) memcpy(x_final, s.x, GL_NX * sizeof(double));

@@ -47,7 +47,9 @@ void gl_init(gl_state *s)
     s->hmax = GL_MAX_STEP;  /* the model's max_step: no pair of zero crossings is stepped over */
 }
 
-int gl_solve_dense(int n, double *a, double *b)
+int gl_solve_dense(int n, double *a, double *b) { return gl_solve_dense_multi(n, a, b, 1); }
+
+int gl_solve_dense_multi(int n, double *a, double *b, int nc)
 {
     for (int k = 0; k < n; k++) {
         int piv = k;
@@ -58,20 +60,23 @@ int gl_solve_dense(int n, double *a, double *b)
             for (int c = 0; c < n; c++) {
                 double tmp = a[k * n + c]; a[k * n + c] = a[piv * n + c]; a[piv * n + c] = tmp;
             }
-            double tmp = b[k]; b[k] = b[piv]; b[piv] = tmp;
+            for (int j = 0; j < nc; j++) {
+                double tmp = b[k * nc + j]; b[k * nc + j] = b[piv * nc + j]; b[piv * nc + j] = tmp;
+            }
         }
         for (int r = k + 1; r < n; r++) {
             double f = a[r * n + k] / a[k * n + k];
             if (f == 0.0) continue;
             for (int c = k; c < n; c++) a[r * n + c] -= f * a[k * n + c];
-            b[r] -= f * b[k];
+            for (int j = 0; j < nc; j++) b[r * nc + j] -= f * b[k * nc + j];
         }
     }
-    for (int k = n - 1; k >= 0; k--) {
-        double sum = b[k];
-        for (int c = k + 1; c < n; c++) sum -= a[k * n + c] * b[c];
-        b[k] = sum / a[k * n + k];
-    }
+    for (int k = n - 1; k >= 0; k--)
+        for (int j = 0; j < nc; j++) {
+            double sum = b[k * nc + j];
+            for (int c = k + 1; c < n; c++) sum -= a[k * n + c] * b[c * nc + j];
+            b[k * nc + j] = sum / a[k * n + k];
+        }
     return 0;
 }
 
@@ -141,24 +146,61 @@ int gl_fire(gl_state *s, int ev, gl_event_fn cb, void *user)
     return s->terminated ? GL_TERMINAL : GL_OK;
 }
 
+/* the tableau's rows as arrays, for the tangent's stages (x's are written out above) */
+static const double A_ROW[6][5] = {{0}, {A21}, {A31, A32}, {A41, A42, A43}, {A51, A52, A53, A54},
+                                   {A61, A62, A63, A64, A65}};
+static const double B_ROW[6] = {A71, 0.0, A73, A74, A75, A76};
+
+/* stage i of the tangent at the stage point (t, y) with dy/dt = fy: kz_i = rhs(t, y, Z + h sum a_ij kz_j) */
+static int tangent_stage(gl_tangent *tg, const gl_state *s, int i, double t, const double *y, const double *fy,
+                         double h, char *msg, size_t msglen)
+{
+    if (!tg) return 0;
+    const int n = tg->n;
+    for (int q = 0; q < n; q++) {
+        double acc = 0.0;
+        for (int j = 0; j < i; j++) acc += A_ROW[i][j] * tg->kz[j * n + q];
+        tg->zs[q] = tg->Z[q] + h * acc;
+    }
+    return tg->rhs(tg, s, t, y, fy, tg->zs, tg->kz + i * n, msg, msglen);
+}
+
+static void tangent_end(gl_tangent *tg, double h)
+{
+    if (!tg) return;
+    for (int q = 0; q < tg->n; q++) {
+        double acc = 0.0;
+        for (int j = 0; j < 6; j++) acc += B_ROW[j] * tg->kz[j * tg->n + q];
+        tg->Zn[q] = tg->Z[q] + h * acc;
+    }
+}
+
 /* one DOPRI5 step of size h from (t, x) with k[0] = f(t, x); writes the
- * solution xn, k[1..6] (k[6] = f(t + h, xn)) and returns the scaled error */
-static int rk_step(const gl_state *s, double t, const double *x, double h, double k[7][GL_NX1],
+ * solution xn, k[1..6] (k[6] = f(t + h, xn)) and returns the scaled error;
+ * with a tangent, also its value at t + h in tg->Zn */
+static int rk_step(const gl_state *s, gl_tangent *tg, double t, const double *x, double h, double k[7][GL_NX1],
                    double *xn, double *err, char *msg, size_t msglen)
 {
     double y[GL_NX1];
     const int n = GL_NX;
+    if (tangent_stage(tg, s, 0, t, x, k[0], h, msg, msglen)) return -1;
     for (int i = 0; i < n; i++) y[i] = x[i] + h * A21 * k[0][i];
     if (gl_derivatives(s, t + C2 * h, y, k[1], msg, msglen)) return -1;
+    if (tangent_stage(tg, s, 1, t + C2 * h, y, k[1], h, msg, msglen)) return -1;
     for (int i = 0; i < n; i++) y[i] = x[i] + h * (A31 * k[0][i] + A32 * k[1][i]);
     if (gl_derivatives(s, t + C3 * h, y, k[2], msg, msglen)) return -1;
+    if (tangent_stage(tg, s, 2, t + C3 * h, y, k[2], h, msg, msglen)) return -1;
     for (int i = 0; i < n; i++) y[i] = x[i] + h * (A41 * k[0][i] + A42 * k[1][i] + A43 * k[2][i]);
     if (gl_derivatives(s, t + C4 * h, y, k[3], msg, msglen)) return -1;
+    if (tangent_stage(tg, s, 3, t + C4 * h, y, k[3], h, msg, msglen)) return -1;
     for (int i = 0; i < n; i++) y[i] = x[i] + h * (A51 * k[0][i] + A52 * k[1][i] + A53 * k[2][i] + A54 * k[3][i]);
     if (gl_derivatives(s, t + C5 * h, y, k[4], msg, msglen)) return -1;
+    if (tangent_stage(tg, s, 4, t + C5 * h, y, k[4], h, msg, msglen)) return -1;
     for (int i = 0; i < n; i++)
         y[i] = x[i] + h * (A61 * k[0][i] + A62 * k[1][i] + A63 * k[2][i] + A64 * k[3][i] + A65 * k[4][i]);
     if (gl_derivatives(s, t + h, y, k[5], msg, msglen)) return -1;
+    if (tangent_stage(tg, s, 5, t + h, y, k[5], h, msg, msglen)) return -1;
+    tangent_end(tg, h);
     for (int i = 0; i < n; i++)
         xn[i] = x[i] + h * (A71 * k[0][i] + A73 * k[2][i] + A74 * k[3][i] + A75 * k[4][i] + A76 * k[5][i]);
     if (gl_derivatives(s, t + h, xn, k[6], msg, msglen)) return -1;
@@ -247,6 +289,12 @@ static double initial_step(const gl_state *s, const double *f, double span)
 
 int gl_advance(gl_state *s, double t_end, long max_events, gl_event_fn cb, void *user, char *msg, size_t msglen)
 {
+    return gl_advance_tangent(s, NULL, t_end, max_events, cb, user, msg, msglen);
+}
+
+int gl_advance_tangent(gl_state *s, gl_tangent *tg, double t_end, long max_events, gl_event_fn cb, void *user,
+                       char *msg, size_t msglen)
+{
     double k[7][GL_NX1], xn[GL_NX1], zn[GL_NEV1];
     int have_k0 = 0;
     long events_here = 0;
@@ -267,7 +315,7 @@ int gl_advance(gl_state *s, double t_end, long max_events, gl_event_fn cb, void 
         int last = 0;
         if (s->t + h >= t_end || t_end - (s->t + h) < 1e-12 * fmax(1.0, fabs(t_end))) { h = t_end - s->t; last = 1; }
         double err;
-        if (rk_step(s, s->t, s->x, h, k, xn, &err, msg, msglen)) return GL_ERROR;
+        if (rk_step(s, tg, s->t, s->x, h, k, xn, &err, msg, msglen)) return GL_ERROR;
         s->n_rhs += 6;
         double fac = err > 0.0 ? 0.9 * pow(err, -0.2) : 5.0;
         if (err > 1.0) {
@@ -299,6 +347,7 @@ int gl_advance(gl_state *s, double t_end, long max_events, gl_event_fn cb, void 
         if (ev < 0) {
             s->t = last ? t_end : s->t + h;
             memcpy(s->x, xn, sizeof xn);
+            if (tg) memcpy(tg->Z, tg->Zn, tg->n * sizeof(double));
             memcpy(s->z, zn, sizeof zn);
             for (int i = 0; i < GL_NEV; i++) s->armed[i] = zn[i] > 0.0;
             memcpy(k[0], k[6], sizeof k[0]);
@@ -311,8 +360,9 @@ int gl_advance(gl_state *s, double t_end, long max_events, gl_event_fn cb, void 
         /* the event: re-integrate exactly to its time (more accurate than the interpolant) */
         double he = th_ev * h, xe[GL_NX1], err_e;
         if (he > 0.0) {
-            if (rk_step(s, s->t, s->x, he, k, xe, &err_e, msg, msglen)) return GL_ERROR;
+            if (rk_step(s, tg, s->t, s->x, he, k, xe, &err_e, msg, msglen)) return GL_ERROR;
             s->n_rhs += 6;
+            if (tg) memcpy(tg->Z, tg->Zn, tg->n * sizeof(double));
         } else {
             memcpy(xe, s->x, sizeof xe);
         }
@@ -326,4 +376,54 @@ int gl_advance(gl_state *s, double t_end, long max_events, gl_event_fn cb, void 
         if (max_events >= 0 && events_here >= max_events) return GL_MAX_EVENTS;
     }
     return GL_OK;
+}
+
+int gl_advance_crossings(gl_state *s, gl_tangent *tg, const unsigned char *section, long k, double max_interval,
+                         double t_end, gl_event_fn cb, void *user, char *msg, size_t msglen)
+{
+    long found = 0;
+    double t_last = s->t;
+    while (found < k) {  /* one event per call: each interval ends its own time after the last event */
+        double end = max_interval > 0.0 ? fmin(t_end, t_last + max_interval) : t_end;
+        if (!(s->t < end)) return GL_NO_EVENT;
+        int st = gl_advance_tangent(s, tg, end, 1, cb, user, msg, msglen);
+        if (st == GL_ERROR || st == GL_TERMINAL) return st;
+        if (st == GL_OK) return GL_NO_EVENT;
+        t_last = s->t;
+        if (!section || section[s->last_event]) found++;
+    }
+    return GL_MAX_EVENTS;
+}
+
+int gl_start(gl_state *s, const double *p, const double *x0, const double *d0, int mode0, double t0, double rtol,
+             double atol, char *msg, size_t msglen)
+{
+    if (!p || !x0 || !(rtol > 0.0) || !(atol > 0.0) || !isfinite(t0)) {
+        snprintf(msg, msglen, "null p or x0, a non-finite start time or a non-positive tolerance");
+        return -1;
+    }
+    gl_init(s);
+    for (int i = 0; i < GL_NP; i++) {
+        if (!gl_param_in_range(i, p[i])) {
+            snprintf(msg, msglen, "parameter %s = %.17g is outside its valid range %s", gl_params[i].name, p[i],
+                     gl_params[i].range);
+            return -2;
+        }
+        s->p[i] = p[i];
+    }
+    memcpy(s->x, x0, GL_NX * sizeof(double));
+    if (d0 && GL_ND > 0) memcpy(s->d, d0, GL_ND * sizeof(double));
+    for (int i = 0; i < GL_ND && !d0; i++)  /* the start value of a timer is the start time */
+        if (gl_d_at_start_time[i]) s->d[i] = t0;
+    if (mode0 >= 0) {
+        int found = -1;
+        for (int m = 0; m < GL_NMODES; m++) if (gl_mode_values[m] == mode0) found = m;
+        if (found < 0) { snprintf(msg, msglen, "mode %d is not a mode of %s", mode0, GL_MODEL_NAME); return -1; }
+        s->mode = found;
+    }
+    s->t = t0;
+    s->rtol = rtol;
+    s->atol = atol;
+    gl_update_indicators(s);
+    return 0;
 }
