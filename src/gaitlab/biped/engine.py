@@ -6,10 +6,14 @@ reads the engine's result (the shared :class:`~gaitlab.core.simulate.Trajectory`
 of both engines).  ``tests/test_robust_engine.py``
 cross-checks it against the Python reference (:class:`gaitlab.biped.fast.Biped`).
 
-On top of :func:`walk`: the compiled return map on the post-impact section
-(coordinates y = (q1, dq1, dq2), as in :mod:`.returnmap`), its Jacobian by
-central finite differences with Richardson extrapolation (:mod:`gaitlab.core.fd`), and
-the shared Newton (:func:`gaitlab.core.solve.fixed_point`) for period-n orbits.
+The return map on the post-impact section (coordinates y = (q1, dq1, dq2), as in
+:mod:`.returnmap`) is THE return map of every model, :class:`gaitlab.core.section.ReturnMap`,
+on the compiled engine: :class:`ReturnMap` only fixes the biped's section and the sweeps'
+tolerance.  Its Jacobian is the C engine's variational equations with the saltation
+matrix at the heel strike (``tests/test_capi_batch.py`` checks it against central
+differences of the Python reference); with a step ``h`` it is central differences with
+Richardson extrapolation instead (:mod:`gaitlab.core.fd`).  Period-n orbits come from the
+shared Newton (:func:`gaitlab.core.solve.fixed_point`) with that Jacobian.
 """
 from __future__ import annotations
 
@@ -20,8 +24,9 @@ from functools import cache
 import numpy as np
 
 from ..core import fd, solve
+from ..core import section as core_section
 from .model import MAX_STEP_TIME, build_model
-from .returnmap import embed, read
+from .returnmap import E_EMBED, R_READ, embed, read
 
 #: integrator tolerances of the sweeps (the Python reference uses 1e-12; see the engine test)
 RTOL = ATOL = 1e-10
@@ -74,21 +79,43 @@ def walk(p: np.ndarray | Mapping[str, float], x0, n_steps: int, rtol: float = RT
     return Walk(np.diff(t), r.event_states("x_plus")[strikes], outcome)
 
 
-class ReturnMap:
+def heel_strike_section(psi: float) -> core_section.Section:
+    """The post-impact section y = (q1, dq1, dq2) with its exact (linear) embedding and read-out Jacobians."""
+    nd = len(model().discretes)
+
+    def start(y, _p):
+        return embed(y, psi), None, None
+
+    def read_out(ev, _p):
+        return read(ev.x_plus)
+    return core_section.Section(
+        events=("heel_strike",), coords=("q1", "dq1", "dq2"), embed=start, read=read_out,
+        max_interval=MAX_STEP_TIME,  # the stall event's own horizon: no strike within it is no return
+        embed_jacobian=lambda _y, _p: np.vstack([E_EMBED, np.zeros((nd, 3))]),  # d0: start values, not y's
+        read_jacobian=lambda _ev, _p: np.hstack([R_READ, np.zeros((3, nd))]))
+
+
+class ReturnMap(core_section.ReturnMap):
     """The compiled impact-to-impact map P(y) at parameters ``p`` (parameter-vector order of the model)."""
 
     def __init__(self, p, rtol: float = RTOL):
-        self.p, self.rtol = np.asarray(p, float), float(rtol)
-        self.psi = float(self.p[parameter_names().index("psi")])
+        p = np.asarray(p, float)
+        self.rtol = float(rtol)
+        self.psi = float(p[parameter_names().index("psi")])
+        super().__init__(model(), heel_strike_section(self.psi), p, engine="c", rtol=self.rtol, atol=self.rtol)
 
     def __call__(self, y, n: int = 1) -> np.ndarray:
+        """P^n(y) in one walk of n strikes; a RuntimeError if the walker does not make them."""
         w = walk(self.p, embed(y, self.psi), n, rtol=self.rtol, atol=self.rtol)
         if w.outcome != "walking":
             raise RuntimeError(f"no {n} steps from y = {list(map(float, y))}: {w.outcome}")
         return read(w.x_plus[-1])
 
-    def jacobian(self, y, n: int = 1, h: float = 1e-4) -> np.ndarray:
-        """D(P^n) by central differences at h and h/2, Richardson-extrapolated (truncation O(h^4))."""
+    def jacobian(self, y, n: int = 1, h: float | None = None) -> np.ndarray:
+        """D(P^n) by the variational equations (``h`` None), or by central differences at h and h/2,
+        Richardson-extrapolated (truncation O(h^4); the cross-check)."""
+        if h is None:
+            return self.jacobian_variational(y, n)
         return fd.richardson(lambda v: self(v, n), y, h)
 
     def orbit(self, y0, n: int = 1, tol: float = 1e-11, max_iter: int = 25) -> tuple[np.ndarray, float]:

@@ -101,6 +101,16 @@ def _cross_one(eng, x, p, d, events, k, d0, mode0, t0, max_interval, t_end, rtol
     return t, x, xm, d, mode, Status.MAX_EVENTS, n_rhs
 
 
+#: the end of a variational return on a section without max_interval (a model's own terminal event,
+#: e.g. the biped's stall, normally ends a return that does not cross the section far sooner)
+MAX_RETURN_TIME = 1e3
+
+
+def _z(x0, d0, model: HybridModel) -> np.ndarray:
+    """(x, d) of an embedding (d None: the start values)."""
+    return np.concatenate([np.asarray(x0, float), start_discretes(model, d0, 0.0)])
+
+
 class SectionMissed(RuntimeError):
     """The run from y did not return to the section (a fall, no event, an irregular return)."""
 
@@ -118,6 +128,16 @@ class Section:
     read: Read
     events_per_return: int = 1  # events of one return (the hopper: apex, touch-down, bottom, lift-off)
     max_interval: float | None = None  # the longest time between two events (past it: NO_EVENT)
+    #: d(x0, d0)/dy of the embedding, (nx + nd) x len(coords); None: central differences of ``embed``
+    embed_jacobian: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None
+    #: dy/d(x+, d+) of the read-out, len(coords) x (nx + nd), for a read-out of the post-event values only;
+    #: None: central differences of ``read`` in the values before and after the closing event
+    read_jacobian: Callable[[EventRecord, np.ndarray], np.ndarray] | None = None
+
+
+#: step of the central differences of an embedding or read-out (algebraic, no simulation: their
+#: error is rounding, about 1e-16 / STEP times the function's scale, or STEP^2 times its curvature)
+ALGEBRAIC_STEP = 1e-6
 
 
 class ReturnMap:
@@ -156,6 +176,56 @@ class ReturnMap:
     def jacobian(self, y, h) -> np.ndarray:
         """Central differences of P at y (step h: a scalar or one per coordinate)."""
         return fd.central(self, y, h)
+
+    def iterate(self, y, n: int = 1) -> np.ndarray:
+        """P^n(y): n returns, each re-embedded from its section coordinates."""
+        for _ in range(int(n)):
+            y = self(y)
+        return np.asarray(y, dtype=float)
+
+    def jacobian_variational(self, y, n: int = 1) -> np.ndarray:
+        """D(P^n) at y by the C engine's variational equations with the saltation matrix at every event:
+        per return dy'/dy = dread/dz (d(x, d) at the closing event / d(x0, d0)) dembed/dy, multiplied
+        over the n returns (as :meth:`iterate` re-embeds each)."""
+        if self.engine_name != "c":
+            raise ValueError(f"the variational Jacobian needs engine 'c' (this map runs on {self.engine_name!r}); "
+                             "use jacobian(y, h) for central differences")
+        y = np.asarray(y, dtype=float)
+        J = np.eye(len(y))
+        for _ in range(int(n)):
+            Jk, y = self._one_variational(y)
+            J = Jk @ J
+        return J
+
+    def _one_variational(self, y) -> tuple[np.ndarray, np.ndarray]:
+        sec, model = self.section, self.model
+        x0, d0, mode0 = sec.embed(y, self.p)
+        d0 = start_discretes(model, d0, 0.0)
+        t_end = np.inf if sec.max_interval is not None else MAX_RETURN_TIME
+        cr = self.engine.poincare(x0, self.p, sec.events, k=1, d0=d0, mode0=mode0, max_interval=sec.max_interval,
+                                  t_end=t_end, jacobian=True, **self.tol)
+        self.n_rhs += cr.n_rhs
+        if cr.status[0] != Status.MAX_EVENTS:
+            raise SectionMissed(y, Trajectory(t=cr.t, x=cr.x_plus, mode=cr.mode, events=[], status=cr.status[0],
+                                              x_final=cr.x_plus[0], d_final=cr.d_plus[0], mode_final=int(cr.mode[0]),
+                                              t_final=float(cr.t[0]), message=cr.message), "no crossing")
+        nx = len(model.states)
+        ev = EventRecord(float(cr.t[0]), -1, sec.events[0], -1, int(cr.mode[0]), cr.x_minus[0], cr.x_plus[0],
+                         np.full(len(model.discretes), np.nan), cr.d_plus[0])
+        E = (sec.embed_jacobian(y, self.p) if sec.embed_jacobian is not None
+             else fd.central(lambda v: _z(*sec.embed(v, self.p)[:2], model), y, ALGEBRAIC_STEP))
+        y_next = np.asarray(sec.read(ev, self.p), dtype=float)
+        if sec.read_jacobian is not None:
+            DR = sec.read_jacobian(ev, self.p) @ cr.jacobian[0]
+        else:  # the read-out may use the values before the event (the hopper) and after it
+            z_plus, z_minus = np.concatenate([ev.x_plus, ev.d_plus]), np.concatenate([ev.x_minus, ev.d_plus])
+
+            def read_at(v):
+                return np.asarray(sec.read(replace(ev, x_plus=v[:nx], d_plus=v[nx:len(z_plus)],
+                                                   x_minus=v[len(z_plus):len(z_plus) + nx]), self.p), float)
+            Rz = fd.central(read_at, np.concatenate([z_plus, z_minus[:nx]]), ALGEBRAIC_STEP)
+            DR = Rz[:, :len(z_plus)] @ cr.jacobian[0] + Rz[:, len(z_plus):] @ cr.jacobian_minus[0][:nx]
+        return DR @ E, y_next
 
     def fixed_point(self, y0, h, tol: float = 1e-10, **kw) -> solve.SolveResult:
         """Newton on P(y) - y with the central-difference Jacobian; raises if it does not converge."""
