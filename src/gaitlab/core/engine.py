@@ -6,6 +6,11 @@ Both engines have the same ``simulate`` signature, defaults and result
 behind the FMUs (:class:`gaitlab.fmi.capi.CModel`, compiled on first use).  One
 instance per model and engine is kept: lambdifying or compiling a model is the
 expensive part, not the runs.
+
+The C engine adds batches with no Python between steps: ``simulate_batch`` (N starts
+and/or N parameter vectors) and ``poincare`` (the k-th section crossing of N starts,
+optionally with the variational Jacobian); :func:`gaitlab.core.section.crossings`
+runs the Poincare map on either engine with one result type.
 """
 from __future__ import annotations
 
