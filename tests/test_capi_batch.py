@@ -14,6 +14,8 @@ points near its fixed point), embedded into full starts.  Checked:
   states carry ~1e-11 of integration error, divided by the step ~1e-7: tolerance 1e-6
   times the Jacobian's scale), for the rod and the biped; the hopper's flows switch
   inside their modes (the swing reference ends at T_phase), so its Jacobian is refused;
+* a hand-checked time-based event (a timer and a time-dependent reset: the saltation's
+  dg/dt and dR/dt terms), in closed form;
 * two invariants: the map to the next event does not see a start moved along the
   flow (J f(x0) = 0, dt/dx0 . f(x0) = -1: autonomous flows), and Liouville's formula
   det(fixed-time monodromy) = exp(int tr df/dx dt) * det(saltation), with the trace
@@ -33,10 +35,12 @@ from gaitlab.biped import engine as biped_engine
 from gaitlab.biped.fast import _compiled
 from gaitlab.core import fd
 from gaitlab.core.engine import engine
+from gaitlab.core.hybrid import Discrete, Event, Flow, HybridModel, Parameter, State
 from gaitlab.core.hybrid import t as t_sym
 from gaitlab.core.section import ReturnMap, crossings
 from gaitlab.core.simulate import start_discretes
 from gaitlab.core.status import Status
+from gaitlab.fmi.capi import CModel
 from test_engines import MAPS, T_TOL, X_TOL
 
 #: Richardson step and tolerance (relative to the Jacobian's largest entry) of the Jacobian check
@@ -241,3 +245,30 @@ def test_bad_input_is_refused_before_any_work():
         c.poincare(x0, p, sec.events, k=0, max_interval=1.0)
     with pytest.raises(ValueError, match="finite t_end or max_interval"):
         c.poincare(x0, p, sec.events)
+
+
+def test_saltation_of_a_time_based_event_with_a_timer_and_a_time_dependent_reset():
+    """Hand-checked: x' = a x; an event T after the last (timer d: indicator d + T - t) resets
+    x -> c x + b t, d -> t.  From (x0, d0) at t0 = 0 the crossings are at tau_j = d0 + j T, and
+    x_1 = c e^(a tau_1) x0 + b tau_1, x_j = q x_(j-1) + b tau_j with q = c e^(a T): so
+    dx_k/dx0 = q^(k-1) c e^(a tau_1), dx_k/dd0 = q dx_(k-1)/dd0 + b from a c e^(a tau_1) x0 + b, and
+    dtau_k/d(x0, d0) = (0, 1): here dg/dx = 0, so the saltation lives on dg/dt and dR/dt alone."""
+    x, a, cc, b, T, d = sp.symbols("x a c b T t_tick", real=True)
+    model = HybridModel(
+        name="ticker", description="x' = a x, reset every T after the last reset", states=[State("x", x, start=1.0)],
+        parameters=[Parameter("a", a, default=0.3), Parameter("c", cc, default=0.8), Parameter("b", b, default=0.5),
+                    Parameter("T", T, default=0.7, min=0.1)],
+        discretes=[Discrete("t_tick", d)], flows={0: Flow(sp.Matrix([a * x]))},
+        events=[Event("tick", indicator=d + T - t_sym, reset={x: cc * x + b * t_sym, d: t_sym})])
+    pa, pc, pb, pT = p = [0.3, 0.8, 0.5, 0.7]
+    x0, d0, k = 1.2, 0.1, 3
+    r = CModel(model).poincare([x0], p, ("tick",), k=k, d0=[d0], max_interval=2.0, jacobian=True)
+    tau1, q = d0 + pT, pc * math.exp(pa * pT)
+    xk, dxk_dd0 = pc * math.exp(pa * tau1) * x0 + pb * tau1, pa * pc * math.exp(pa * tau1) * x0 + pb
+    for j in range(2, k + 1):
+        xk, dxk_dd0 = q * xk + pb * (tau1 + (j - 1) * pT), q * dxk_dd0 + pb
+    assert r.status == [Status.MAX_EVENTS] and abs(r.t[0] - (tau1 + (k - 1) * pT)) <= 1e-12
+    assert abs(r.x_plus[0, 0] - xk) <= 1e-9 * abs(xk)
+    expected = np.array([[q ** (k - 1) * pc * math.exp(pa * tau1), dxk_dd0], [0.0, 1.0]])
+    np.testing.assert_allclose(r.jacobian[0], expected, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(r.dt_dz[0], [0.0, 1.0], rtol=0, atol=1e-12)

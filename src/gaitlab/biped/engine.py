@@ -25,6 +25,7 @@ import numpy as np
 
 from ..core import fd, solve
 from ..core import section as core_section
+from ..core.engine import engine as get_engine
 from .model import MAX_STEP_TIME, build_model
 from .returnmap import E_EMBED, R_READ, embed, read
 
@@ -40,9 +41,8 @@ def model():
 
 @cache
 def _engine():
-    from ..fmi.capi import CModel
-    m = model()
-    return CModel(m), [e.name for e in m.events], [p.name for p in m.parameters]
+    m = model()  # the engine cache's CModel: the one the ReturnMap runs on too
+    return get_engine(m, "c"), [e.name for e in m.events], [p.name for p in m.parameters]
 
 
 def parameter_names() -> list[str]:
