@@ -13,6 +13,8 @@
 * Overhead: the same ``gl_simulate_batch`` call from Python (ctypes, array set-up and result
   wrapping included) against a small C driver, compiled here and linked to the same library, that
   makes the call with no Python in the process (target <= 10 %).  Both: best of ``--repeat``.
+* The return map's Jacobian: the C variational equations against Richardson central differences
+  of the same compiled map (the cross-check), wall time and largest difference.
 * The load average before and after: the machine is shared, and a busy one slows every engine
   (the ratios less than the absolute rates).
 """
@@ -27,8 +29,10 @@ from pathlib import Path
 
 import numpy as np
 
+from gaitlab.biped import engine as biped_engine
 from gaitlab.biped.fast import Biped
 from gaitlab.biped.model import stable_gait_start
+from gaitlab.biped.returnmap import read
 from gaitlab.core.engine import engine
 from gaitlab.fmi.build import C_DIR, CFLAGS
 from gaitlab.fmi.capi import library_path
@@ -174,6 +178,12 @@ def main() -> None:
     t_py, t_drv = overhead(cm, model, xs, p, ARGS.steps, tol_c, ARGS.repeat)
     print(f"batch call of {len(xs)} x {ARGS.steps} steps: from Python {t_py * 1e3:.3f} ms, from a C driver "
           f"{t_drv * 1e3:.3f} ms: overhead {100 * (t_py - t_drv) / t_drv:+.1f} %  (target <= 10 %)")
+    P = biped_engine.ReturnMap(p, rtol=1e-12)
+    y = read(xs[0])
+    t_v, t_fd = _best(lambda: P.jacobian(y), ARGS.repeat), _best(lambda: P.jacobian(y, h=3e-4), ARGS.repeat)
+    gap = np.max(np.abs(P.jacobian(y) - P.jacobian(y, h=3e-4)))
+    print(f"return-map Jacobian at rtol 1e-12: variational {t_v * 1e3:.2f} ms, Richardson differences "
+          f"{t_fd * 1e3:.2f} ms ({t_fd / t_v:.1f} x), largest difference {gap:.1e}")
     print(f"load average after: {os.getloadavg()}")
 
 
