@@ -24,7 +24,7 @@ from functools import cache
 import numpy as np
 
 from ..core import fd, solve
-from ..core import section as core_section
+from ..core import section
 from ..core.engine import engine as get_engine
 from .model import MAX_STEP_TIME, build_model
 from .returnmap import E_EMBED, R_READ, embed, read
@@ -79,7 +79,7 @@ def walk(p: np.ndarray | Mapping[str, float], x0, n_steps: int, rtol: float = RT
     return Walk(np.diff(t), r.event_states("x_plus")[strikes], outcome)
 
 
-def heel_strike_section(psi: float) -> core_section.Section:
+def heel_strike_section(psi: float) -> section.Section:
     """The post-impact section y = (q1, dq1, dq2) with its exact (linear) embedding and read-out Jacobians."""
     nd = len(model().discretes)
 
@@ -88,14 +88,14 @@ def heel_strike_section(psi: float) -> core_section.Section:
 
     def read_out(ev, _p):
         return read(ev.x_plus)
-    return core_section.Section(
+    return section.Section(
         events=("heel_strike",), coords=("q1", "dq1", "dq2"), embed=start, read=read_out,
         max_interval=MAX_STEP_TIME,  # the stall event's own horizon: no strike within it is no return
         embed_jacobian=lambda _y, _p: np.vstack([E_EMBED, np.zeros((nd, 3))]),  # d0: start values, not y's
         read_jacobian=lambda _ev, _p: np.hstack([R_READ, np.zeros((3, nd))]))
 
 
-class ReturnMap(core_section.ReturnMap):
+class ReturnMap(section.ReturnMap):
     """The compiled impact-to-impact map P(y) at parameters ``p`` (parameter-vector order of the model)."""
 
     def __init__(self, p, rtol: float = RTOL):
