@@ -8,6 +8,8 @@
 
 # %%
 # %matplotlib inline
+from pathlib import Path
+
 import matplotlib.pyplot as plt
 import numpy as np
 import sympy as sp
@@ -20,6 +22,7 @@ from gaitlab.biped.equations import labelled
 from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.gaitrel import Relations
 from gaitlab.biped.search import Problem1, newton
+from gaitlab.core.claims import load as load_claims
 from gaitlab.models import spec
 
 sp.init_printing()
@@ -198,7 +201,11 @@ for x in step.x:
     dfth, dfph, dfdph, _ = rel.df0(th, ph, dph, gait.E0)
     entries.append(transverse.A_entries(th, dth, B.f(x)[2], ph, dph, ddph, dfth + dfph * dph + dfdph * ddph, p3))
 entries = np.array(entries)
-printed_76 = np.array([0.123, 0.127 + 0.586j, 0.127 - 0.586j])  # (7.6) as printed, for comparison only
+# (7.6) as printed, for comparison only: read from the claims file, the one place published values live
+ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if spec("biped").claims_file(p).is_file())
+printed = {c["id"]: c.get("value") for c in load_claims(spec("biped").claims_file(ROOT))["claims"]}
+pair = complex(printed["biped.eq7_6_lambda2_re"], printed["biped.eq7_6_lambda2_im"])
+printed_76 = np.array([printed["biped.eq7_6_lambda1"], pair, pair.conjugate()])
 
 fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
 for (i, j), label in (((0, 0), r"$a_{11}$"), ((0, 1), r"$a_{12}$"), ((0, 2), r"$a_{13}$"), ((2, 0), r"$a_{31}$"),

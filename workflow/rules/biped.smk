@@ -110,7 +110,7 @@ rule biped_claims_values:
 
 
 for _nb in REGISTRY["biped"].notebooks:  # they read no result and no config but the model's
-    NOTEBOOKS[_nb] = dict(notebook=f"notebooks/{_nb}.py", code=BIPED_CODE)
+    NOTEBOOKS[_nb] = dict(notebook=f"notebooks/{_nb}.py", claims="claims/biped.yaml", code=BIPED_CODE)
 
 REPORT_SECTIONS["biped"] = expand("results/biped/{t}.md", t=BIPED_TABLES)
 TARGETS["biped"] = [
