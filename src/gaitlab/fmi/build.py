@@ -17,7 +17,7 @@ from pathlib import Path
 import fmpy
 
 from ..core.hybrid import HybridModel
-from .codegen import generate_header, generate_source
+from .codegen import generate_header, generate_jacobian_source, generate_source
 from .modeldescription import SOURCES, build_description_xml, fmi2_xml, fmi3_xml, model_identifier
 
 C_DIR = Path(__file__).parent / "c"
@@ -82,18 +82,25 @@ def build_fmu(model: HybridModel, fmi_version: int, out: Path, sanitize: bool = 
     return out
 
 
+#: the C API library's sources beyond the FMUs' shared layer (SHARED): the batches and the
+#: variational equations, which the FMUs do not need
+CAPI_SOURCES = ("gl_jacobian.h", "gl_batch.c")
+
+
 def build_library(model: HybridModel, out: Path, sanitize: bool = False) -> Path:
-    """The gl_simulate C API of ``model`` as a shared library (no FMI wrapper)."""
+    """The C API of ``model`` (gl_simulate, the batches, the variational equations) as a shared library."""
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         src = Path(tmp)
         (src / "gl_model.h").write_text(generate_header(model))
         (src / "gl_model.c").write_text(generate_source(model))
-        for name in SHARED:
+        (src / "gl_jacobian.c").write_text(generate_jacobian_source(model))
+        for name in (*SHARED, *CAPI_SOURCES):
             shutil.copyfile(C_DIR / name, src / name)
-        tmp_out = out.with_name(f".{out.name}.{os.getpid()}.tmp")
-        compile_shared([src / "gl_model.c", src / "gl_solver.c", src / "gl_simulate.c"], [src], tmp_out, sanitize)
+        tmp_out = out.with_name(f".{out.name}.{os.getpid()}.tmp")  # atomic: parallel builders
+        compile_shared([src / n for n in ("gl_model.c", "gl_solver.c", "gl_simulate.c", "gl_batch.c", "gl_jacobian.c")],
+                       [src], tmp_out, sanitize)
         tmp_out.replace(out)
     return out
 

@@ -27,9 +27,6 @@ from __future__ import annotations
 
 import ctypes
 import hashlib
-import os
-import shutil
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from collections.abc import Mapping, Sequence
@@ -41,8 +38,8 @@ from ..core.section import Crossings
 from ..core.simulate import DEFAULTS, EventRecord, Trajectory, check_stop, start_discretes
 from ..core.status import C_CODES, Status, status
 from . import codegen
-from .build import C_DIR, SHARED, compile_shared
-from .codegen import generate_header, generate_jacobian_source, generate_source, smooth_flow
+from .build import C_DIR, CAPI_SOURCES, SHARED, build_library
+from .codegen import generate_header, generate_source, smooth_flow
 
 _dbl = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
 _int = np.ctypeslib.ndpointer(dtype=np.int32, flags="C_CONTIGUOUS")
@@ -52,8 +49,6 @@ _int = np.ctypeslib.ndpointer(dtype=np.int32, flags="C_CONTIGUOUS")
 CHUNK = 4096
 
 
-#: the C API library's sources beyond the FMUs' shared layer (build.SHARED)
-CAPI_SOURCES = ("gl_jacobian.h", "gl_batch.c")
 #: the batch calls' status codes: gl_simulate's, plus no event (3) and a failed run (-1)
 BATCH_CODES = {**C_CODES, 3: Status.NO_EVENT, -1: Status.SOLVER_FAILED}
 
@@ -66,24 +61,6 @@ def library_path(model: HybridModel, root: Path = Path("build/fmi/lib"), sanitiz
     for name in (*SHARED, *CAPI_SOURCES):
         h.update((C_DIR / name).read_bytes())
     return root / f"libgl_{model.name}_{h.hexdigest()[:12]}{'_asan' if sanitize else ''}.so"
-
-
-def build_library(model: HybridModel, out: Path, sanitize: bool = False) -> Path:
-    """The C API of ``model`` (gl_simulate, the batches, the variational equations) as a shared library."""
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory() as tmp:
-        src = Path(tmp)
-        (src / "gl_model.h").write_text(generate_header(model))
-        (src / "gl_model.c").write_text(generate_source(model))
-        (src / "gl_jacobian.c").write_text(generate_jacobian_source(model))
-        for name in (*SHARED, *CAPI_SOURCES):
-            shutil.copyfile(C_DIR / name, src / name)
-        tmp_out = out.with_name(f".{out.name}.{os.getpid()}.tmp")  # atomic: parallel builders
-        compile_shared([src / n for n in ("gl_model.c", "gl_solver.c", "gl_simulate.c", "gl_batch.c", "gl_jacobian.c")],
-                       [src], tmp_out, sanitize)
-        tmp_out.replace(out)
-    return out
 
 
 def _rows(a, width: int, what: str) -> np.ndarray:
