@@ -47,6 +47,19 @@ robustness:
     half_width: [0.01, 0.1]    # d theta+ (rad), d dtheta+ (rad/s) either side of the fixed point
     n_collisions: 20
     upright_limit_deg: 45.0    # the convention of the simulated Fig. 6 (config/rod.yaml fig6)
+  hopper_basin:                # the hopper's four gaits (Lee & Oh 2015): slices of the full model's lift-off section
+    plane: [th1, dth1]         # leg angle (rad) and its rate (rad/s) just before lift-off
+    half_width:                # either side of each gait's fixed point, in the plane's units
+      hold: [0.5, 4.0]
+      mirror: [0.5, 2.5]
+      double: [0.3, 1.0]
+      upright: [0.5, 4.0]
+    n: 200
+    max_hops: 50
+    q: 0.1                     # converged: Lyapunov level <= q x its start value
+    narrow: 0.1                # scaled smallest radius below which a basin is narrow (config/hopper.yaml basin.narrow)
+    rtol: 1.0e-8
+    atol: 1.0e-10
   choices:
     - id: robustness.engine
       text: "Every sweep runs the generated C of the FMUs (gaitlab.fmi.capi.CModel, rtol = atol = 1e-10; the continuation and the flips 1e-12); the Python reference simulator cross-checks it on a shared set (tests/test_robust_engine.py)."
@@ -64,3 +77,5 @@ robustness:
       text: "Rod: starts are the closed-form fixed point of the running bar plus a grid of (d theta+, d dtheta+); a collision counts while the posture stays within 45 deg of vertical (as for the simulated Fig. 6); the run ends at a fall, a rest, or N = 20 collisions.  Reported: the fraction of the grid that survives all N, and the largest box (in units of the half widths) that does."
     - id: robustness.push
       text: "A push is a horizontal impulse on the hip just after a heel strike (positive in the walking direction); a slope step changes the slope from one heel strike on.  Survives: 50 further steps without a fall or a stall.  Surviving magnitudes do not form an interval, so the value reported is the largest M with every magnitude in [0, M] surviving: a scan in steps of 0.05 N s (0.02 deg) to the first failure, then 8 bisections."
+    - id: robustness.hopper_basin
+      text: "Hopper (Lee & Oh 2015): for each of the four gaits, a slice of the full closed-loop model's lift-off section z = [th1, dth1, th2, dd] through the gait's fixed point (from the hopper pipeline's gait run), varying the leg angle th1 and its rate dth1 at lift-off (th2 and dd at the fixed point's values), with a half width per gait that frames its basin.  Each start hops on the compiled engine (rtol = 1e-8, atol = 1e-10) for at most 50 hops.  Converges: the Lyapunov level e^T P e of the error (P from J^T P J - P = -I, J the return map's Jacobian at the fixed point, in scaled coordinates) falls to 0.1 of its start value -- relative, because the gaits contract at rates from 0.2 to 0.95 per hop and an absolute tolerance after 50 hops would class the slow gaits' nearby starts as other; other: still hopping after 50 hops without it; falls: |th1| past 60 deg; stalls: the hopping stops (no lift-off or touch-down within 2 s, a lift-off without upward speed, an irregular hop, an invalid start).  Area and smallest radius as for the biped's slice, also in fractions of the section's scales (60 deg, dd0 / r_c); narrow: a smallest radius below 0.1 of the scale, the threshold of config/hopper.yaml's basin_narrow."

@@ -75,21 +75,103 @@ rule robust_cascade:
         ROB_CLI + " cascade --config {input.config} --schema {input.schema} --out {output} > {log} 2>&1"
 
 
+# The hopper's four basins (issue 12 item 2): one sharded sweep over the slices of its four gaits,
+# through the fixed points of the hopper pipeline's gait runs (workflow/rules/hopper.smk).  When this
+# file is included alone (tests/test_slurm.py) there is no hopper pipeline, and no hopper sweep.
+ROB_HOPPER = "HOPPER_FIG" in globals()
+ROB_HOPPER_CLI = "python -m gaitlab.hopper.robustness"
+ROB_HOPPER_GAITS = [f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()] if ROB_HOPPER else []
+ROB_HOPPER_CODE = (_rob_sources("core", "models", "biped", "hopper", "fmi") + sorted(glob.glob("src/gaitlab/fmi/c/*"))
+                   if os.path.isdir("src/gaitlab") else [])
+ROB_HOPPER_SUMMARY = [ROB_OUT + "/hopper_summary.json"] if ROB_HOPPER else []
+
+
+rule robust_hopper_shard:
+    input:
+        config=ROB_CONFIG,
+        schema=ROB_SCHEMA,
+        gaits=ROB_HOPPER_GAITS,
+        code=ROB_HOPPER_CODE,
+    output:
+        ROB_OUT + "/shards/hopper_basin/{i}_of_{n}.json",
+    wildcard_constraints:
+        i=r"\d+",
+        n=r"\d+",
+    resources:
+        runtime=120,
+        mem_mb=1000,
+    log:
+        "logs/robustness/hopper_basin_{i}_of_{n}.log",
+    shell:
+        ROB_HOPPER_CLI + " shard --config {input.config} --schema {input.schema} --gaits {input.gaits} "
+        "--shard {wildcards.i} --of {wildcards.n} --out {output} > {log} 2>&1"
+
+
+rule robust_hopper_merge:
+    input:
+        expand(ROB_OUT + "/shards/hopper_basin/{i}_of_{n}.json", i=range(ROB_SHARDS), n=ROB_SHARDS),
+    output:
+        ROB_OUT + "/hopper_basin.json",
+    localrule: True
+    log:
+        "logs/robustness/hopper_basin_merge.log",
+    shell:
+        ROB_HOPPER_CLI + " merge --out {output} {input} > {log} 2>&1"
+
+
+rule robust_hopper_summary:
+    input:
+        config=ROB_CONFIG,
+        schema=ROB_SCHEMA,
+        basin=ROB_OUT + "/hopper_basin.json",
+        gaits=ROB_HOPPER_GAITS,
+        code=ROB_HOPPER_CODE,
+    output:
+        ROB_OUT + "/hopper_summary.json",
+    localrule: True
+    log:
+        "logs/robustness/hopper_summary.log",
+    shell:
+        ROB_HOPPER_CLI + " summary --config {input.config} --schema {input.schema} --basin {input.basin} "
+        "--gaits {input.gaits} --out {output} > {log} 2>&1"
+
+
+rule robust_hopper_figure:
+    input:
+        summary=ROB_OUT + "/hopper_summary.json",
+        basin=ROB_OUT + "/hopper_basin.json",
+        code=ROB_HOPPER_CODE,
+    output:
+        png="figures/robustness/hopper_basin.png",
+        svg="figures/robustness/hopper_basin.svg",
+    log:
+        "logs/robustness/hopper_figure.log",
+    shell:
+        "python -m gaitlab.hopper.robustness_figures --summary {input.summary} --basin {input.basin} "
+        "--out figures/robustness/hopper_basin > {log} 2>&1"
+
+
+# the claims values of claims/robustness.yaml: the biped's and the rod's, then the hopper's entry added
 rule robust_summary:
     input:
         config=ROB_CONFIG,
         schema=ROB_SCHEMA,
         sweeps=expand(ROB_OUT + "/{task}.json", task=ROB_TASKS),
         cascade=ROB_OUT + "/cascade.json",
-        code=ROB_CODE,
+        hopper=ROB_HOPPER_SUMMARY,
+        code=list(dict.fromkeys(ROB_CODE + ROB_HOPPER_CODE)),
     output:
         ROB_OUT + "/summary.json",
         ROB_OUT + "/claims_values.json",
     localrule: True
     log:
         "logs/robustness/summary.log",
+    params:
+        hopper=lambda w, input: (f" && {ROB_HOPPER_CLI} claims --summary {input.hopper} "
+                                 f"--claims-values {ROB_OUT}/claims_values.json") if ROB_HOPPER else "",
     shell:
-        ROB_CLI + " summary --config {input.config} --schema {input.schema} --dir " + ROB_OUT + " > {log} 2>&1"
+        "(" + ROB_CLI + " summary --config {input.config} --schema {input.schema} --dir " + ROB_OUT
+        + "{params.hopper}) > {log} 2>&1"
 
 
 rule robust_figures:
@@ -110,6 +192,7 @@ rule robustness_all:
     input:
         ROB_OUT + "/summary.json",
         rules.robust_figures.output,
+        rules.robust_hopper_figure.output if ROB_HOPPER else [],
 
 
 # the robustness notebook computes its own small examples with the compiled engine; it joins the

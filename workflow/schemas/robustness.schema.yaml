@@ -1,9 +1,14 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-title: robustness sweeps of the biped (issue 12)
+title: robustness sweeps of the biped, the hopper and the rod (issue 12)
 type: object
 $defs:
   slope: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 60}
   count: {type: integer, minimum: 1}
+  widths:
+    type: array
+    items: {type: number, exclusiveMinimum: 0, maximum: 100}
+    minItems: 2
+    maxItems: 2
   axis:
     type: object
     required: [min, max, n]
@@ -13,7 +18,7 @@ $defs:
       max: {type: number, exclusiveMinimum: 0}
       n: {type: integer, minimum: 2, maximum: 1000}
       log: {type: boolean}
-required: [shards, bifurcation, attractor, chart, basin, push, rod_survival, choices]
+required: [shards, bifurcation, attractor, chart, basin, push, rod_survival, hopper_basin, choices]
 additionalProperties: false
 properties:
   shards: {type: integer, minimum: 1, maximum: 10000, description: "jobs per sweep"}
@@ -98,6 +103,34 @@ properties:
         maxItems: 2
       n_collisions: {type: integer, minimum: 1, maximum: 100000}
       upright_limit_deg: {type: number, exclusiveMinimum: 0, maximum: 90}
+  hopper_basin:
+    type: object
+    required: [plane, half_width, n, max_hops, q, narrow, rtol, atol]
+    additionalProperties: false
+    properties:
+      plane:
+        type: array
+        items: {enum: [th1, dth1, th2, dd]}
+        minItems: 2
+        maxItems: 2
+        uniqueItems: true
+        description: "the two lift-off section coordinates the slice varies (rad, rad/s, rad, m/s)"
+      half_width:
+        type: object
+        required: [hold, mirror, double, upright]
+        additionalProperties: false
+        description: "per gait, the slice's extent either side of the fixed point, in the plane's units"
+        properties:
+          hold: {$ref: "#/$defs/widths"}
+          mirror: {$ref: "#/$defs/widths"}
+          double: {$ref: "#/$defs/widths"}
+          upright: {$ref: "#/$defs/widths"}
+      n: {type: integer, minimum: 2, maximum: 4000, description: "starts along each axis of each slice"}
+      max_hops: {type: integer, minimum: 1, maximum: 10000}
+      q: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "converged: Lyapunov level <= q x its start value"}
+      narrow: {type: number, exclusiveMinimum: 0, maximum: 1, description: "scaled smallest radius below which a basin is narrow"}
+      rtol: {type: number, exclusiveMinimum: 0, maximum: 0.001}
+      atol: {type: number, exclusiveMinimum: 0, maximum: 0.001}
   choices:
     type: array
     items:
