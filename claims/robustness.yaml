@@ -1,10 +1,11 @@
-# Statements of Anstensrud (2013) that the robustness sweeps test -- comparison targets only
+# Statements of Anstensrud (2013) and of Lee & Oh (2015) that the robustness sweeps test -- comparison targets only
 # (claims/README.md).  A report section of its own: the values come from the sweeps
-# (results/robustness/claims_values.json, gaitlab.biped.robustness summary).
+# (results/robustness/claims_values.json: gaitlab.biped.robustness summary, the hopper's entry added by
+# gaitlab.hopper.robustness claims).
 paper:
   key: robustness
-  title: "Robustness of the compass gait beyond the thesis: bifurcations, basin, pushes (Anstensrud 2013, Sec. 7.4 and problem description)"
-  authors: "Torleif Anstensrud (NTNU, MSc thesis 2013); sweeps of issue 12"
+  title: "Robustness beyond the papers: the compass gait's bifurcations, basin and pushes (Anstensrud 2013, Sec. 7.4 and problem description); the hopper's four basins (Lee & Oh 2015, Sec. 6)"
+  authors: "Torleif Anstensrud (NTNU, MSc thesis 2013); Hyangjun Lee and Junho Oh (KAIST, JMST 2015); sweeps of issue 12"
 claims:
   - id: robustness.flip_onset_deg
     statement: "period-doubling bifurcation of the symmetric gait starts at psi ~ 4.4 deg"
@@ -38,5 +39,10 @@ claims:
   - id: robustness.region_of_attraction
     statement: "the stable gait has a region of attraction (problem description: 'its region of attraction'); the thesis computes none"
     source: "Problem description"
+    kind: bool
+    value: true
+  - id: robustness.hopper_narrow_convergence
+    statement: "the hopper's gaits, fed back through the linear Poincare map by approximation of dynamics, have a narrow range of convergence (Lee & Oh 2015: 'the linear Poincare map by approximation of dynamics has narrow range of convergence'); tested on a 2-D basin slice of each of the four gaits of the full model"
+    source: "Lee & Oh 2015, Sec. 6"
     kind: bool
     value: true
