@@ -1,4 +1,6 @@
-"""Sharding: partitions, merge checks, and byte-identical merged output for 1 and 3 shards."""
+"""Sharding: partitions, merge checks, and byte-identical merged output for 1 and 3 shards
+(the biped's sweeps and the hopper's basins)."""
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -8,6 +10,8 @@ import pytest
 from gaitlab.biped import robustness
 from gaitlab.core.io import write_json
 from gaitlab.core.sweep import merge, run_shard, shard_range
+from gaitlab.hopper.gaits import GAITS
+from test_robust_hopper_basin import hand_checked_run
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = ROOT / "config" / "robustness_small.yaml"
@@ -59,6 +63,33 @@ def test_one_and_three_shards_byte_identical(tmp_path, task):
         assert r.returncode == 0, r.stderr
         outs[n] = out.read_bytes()
     assert outs[1] == outs[3]
+
+
+def test_hopper_basin_one_and_three_shards_byte_identical(tmp_path):
+    """The hopper's four slices (the hand-checked hold gait under each gait's name and half width),
+    through the hopper CLI's shard and merge, as the rules run them."""
+    run = hand_checked_run()
+    gaits = []
+    for g in GAITS:
+        gaits.append(tmp_path / f"{g}.json")
+        write_json(gaits[-1], dict(run, gait=g))
+    outs = {}
+    for n in (1, 3):
+        files = [tmp_path / f"hb_{i}_of_{n}.json" for i in range(n)]
+        for i, f in enumerate(files):
+            r = subprocess.run([sys.executable, "-m", "gaitlab.hopper.robustness", "shard", "--config", SMALL,
+                                "--schema", SCHEMA, "--gaits", *gaits, "--shard", str(i), "--of", str(n),
+                                "--out", f], check=False, capture_output=True, text=True, cwd=ROOT)
+            assert r.returncode == 0, r.stderr
+        out = tmp_path / f"hb_{n}.json"
+        r = subprocess.run([sys.executable, "-m", "gaitlab.hopper.robustness", "merge", "--out", out, *files[::-1]],
+                           check=False, capture_output=True, text=True, cwd=ROOT)
+        assert r.returncode == 0, r.stderr
+        outs[n] = out.read_bytes()
+    assert outs[1] == outs[3]
+    rows = json.loads(outs[1])
+    n = robustness.load_config(SMALL, SCHEMA)["hopper_basin"]["n"]
+    assert [(r["gait"], r["i"], r["j"]) for r in rows] == [(g, i, j) for g in GAITS for i in range(n) for j in range(n)]
 
 
 def test_cli_refuses_bad_input_before_work(tmp_path):

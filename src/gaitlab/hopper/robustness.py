@@ -93,13 +93,13 @@ def scales(run: dict) -> np.ndarray:
 class Gait:
     """One gait's fixed point, its Lyapunov level and its return map on the compiled engine."""
 
-    def __init__(self, run: dict, s: dict):
+    def __init__(self, run: dict, s: dict, engine: str = "c"):
         self.z_star = np.array(run["z_star"], float)
         self.scale = scales(run)
         self.lyap = hopper_basin.Lyapunov.of(np.array(run["jacobian"], float), self.scale)
         if self.lyap is None:
             raise ValueError(f"gait {run['gait']}: its fixed point is unstable (rho(J) >= 1), it has no basin")
-        self.map = hopper_basin.FullReturnMap(FullHopper(run["params"], engine="c"), float(s["rtol"]), float(s["atol"]))
+        self.map = hopper_basin.FullReturnMap(FullHopper(run["params"], engine=engine), float(s["rtol"]), float(s["atol"]))
 
 
 def classify(g: Gait, z0, s: dict) -> dict:
