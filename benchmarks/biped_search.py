@@ -3,6 +3,7 @@
     python benchmarks/biped_search.py
 
     python benchmarks/biped_search.py --grid-only   # only the parameter grid
+    python benchmarks/biped_search.py --quick       # only the first 6 sets of the grid (a shared machine)
 
 Target (issue 3): our default search (Newton-Broyden on Problem 1's residuals)
 reaches the stable gait at psi = 3 deg to residual <= 1e-10 with at most a fifth
@@ -29,14 +30,18 @@ from gaitlab.core.simulate import Simulator
 from gaitlab.models import spec
 
 
-def grid() -> None:
-    """The default search against Nelder-Mead over the grid."""
+#: parameter sets of the grid that --quick runs
+QUICK = 6
+
+
+def grid(rows=GRID) -> None:
+    """The default search against Nelder-Mead over the grid (``rows``: a part of it)."""
     start = [0.20, -1.0]
     Problem1(grid_params({}), 2).residual(start)  # compile once, outside the timings
     print(f"{'parameter set':24s} {'default path':20s} {'residual':>9s} {'RHS':>7s} {'wall s':>7s}   "
           f"{'NM residual':>11s} {'NM RHS':>7s} {'NM wall':>7s}")
     tot = dict(rhs=0, wall=0.0, nm_rhs=0, nm_wall=0.0, found=0, nm_found=0)
-    for row in GRID:
+    for row in rows:
         p = grid_params(row)
         t0 = time.perf_counter()
         d = default_search(p, *start)
@@ -51,7 +56,7 @@ def grid() -> None:
         tot["rhs"] += d.n_rhs; tot["wall"] += wall; tot["nm_rhs"] += nm.n_rhs; tot["nm_wall"] += nm_wall
         tot["found"] += d.success and d.residual <= 1e-10
         tot["nm_found"] += nm.residual <= 1e-10
-    print(f"\ngrid of {len(GRID)}: default search found {tot['found']} gaits to residual <= 1e-10, "
+    print(f"\ngrid of {len(rows)}{'' if len(rows) == len(GRID) else f' (of {len(GRID)})'}: default search found {tot['found']} gaits to residual <= 1e-10, "
           f"Nelder-Mead (TolFun 1e-10, TolX 1e-4) {tot['nm_found']}")
     print(f"RHS evaluations default / Nelder-Mead = {tot['rhs']} / {tot['nm_rhs']} = {tot['rhs'] / tot['nm_rhs']:.3f}; "
           f"wall {tot['wall']:.1f} s / {tot['nm_wall']:.1f} s = {tot['wall'] / tot['nm_wall']:.3f}")
@@ -59,10 +64,10 @@ def grid() -> None:
 
 def main(argv: list[str] | None = None) -> None:
     args = sys.argv[1:] if argv is None else argv
-    if args not in ([], ["--grid-only"]):
-        raise SystemExit(f"usage: python benchmarks/biped_search.py [--grid-only]; got {args}")
+    if args not in ([], ["--grid-only"], ["--quick"]):
+        raise SystemExit(f"usage: python benchmarks/biped_search.py [--grid-only | --quick]; got {args}")
     if args:
-        grid()
+        grid(GRID if args == ["--grid-only"] else GRID[:QUICK])
         return
     p3 = spec("biped").parameter_values(PARAM_NAMES)  # Table 1, psi = 3 deg (biped/parameters.yaml)
     start = [0.20, -1.0]

@@ -4,16 +4,23 @@
 
 * the 1000-slope x 400-step attractor diagram (target <= 60 s wall);
 * one 200 x 200 x 50-step basin slice (target <= 60 s wall);
+* the hopper's four basin slices (200 x 200 starts each, <= 50 hops; the issue sets no target:
+  printed against the biped's 60 s), from the hopper pipeline's gait runs (results/hopper/) if
+  they exist, else from each gait's fixed point found here (inverse problem of Table 2, then
+  Newton on the compiled return map), outside the timing;
 
 each run as ``workers`` shards in parallel processes, exactly as the Snakemake rule
 runs them (gaitlab.core.sweep.run_shard), with the load average before and after so
 that a busy machine is visible, and the shards' CPU time (process time), which the
-load does not inflate: CPU time / workers is the wall time on an idle machine.  ``--quick`` runs a tenth of each sweep.
+load does not inflate: CPU time / workers is the wall time on an idle machine.  ``--quick`` runs a tenth of
+each biped sweep and a hundredth of the hopper's (20 x 20 starts per gait), and prints the full size's
+extrapolated wall time.
 """
 from __future__ import annotations
 
 import argparse
 import os
+import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -21,22 +28,57 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _shard(args):
-    task, overrides, i, n = args
+def _config():
     from gaitlab.biped import robustness
-    cfg = robustness.load_config(ROOT / "config" / "robustness.yaml", ROOT / "workflow" / "schemas" / "robustness.schema.yaml")
+    return robustness.load_config(ROOT / "config" / "robustness.yaml", ROOT / "workflow" / "schemas" / "robustness.schema.yaml")
+
+
+def _shard(args):
+    task, overrides, i, n, gaits = args
+    cfg = _config()
     cfg[task].update(overrides)
     t = time.process_time()
-    rows = robustness.shard(cfg, task, i, n)["rows"]
+    if task == "hopper_basin":
+        from gaitlab.hopper import robustness as hopper_robustness
+        rows = hopper_robustness.shard(cfg, hopper_robustness.read_gaits(gaits), i, n)["rows"]
+    else:
+        from gaitlab.biped import robustness
+        rows = robustness.shard(cfg, task, i, n)["rows"]
     return len(rows), time.process_time() - t
 
 
-def run(task: str, overrides: dict, workers: int) -> tuple[int, float, float]:
+def run(task: str, overrides: dict, workers: int, gaits=()) -> tuple[int, float, float]:
     with ProcessPoolExecutor(workers) as ex:
-        list(ex.map(_shard, [(task, {"n": 2}, 0, 1)] * workers))  # warm-up: load the model and the library
+        # warm-up: load the model and the library
+        list(ex.map(_shard, [(task, {"n": 2}, 0, 1, gaits)] * workers))
         t = time.perf_counter()
-        res = list(ex.map(_shard, [(task, overrides, i, workers) for i in range(workers)]))
+        res = list(ex.map(_shard, [(task, overrides, i, workers, gaits) for i in range(workers)]))
     return sum(r[0] for r in res), time.perf_counter() - t, sum(r[1] for r in res)
+
+
+def hopper_gaits(tmp: Path) -> list[str]:
+    """The four gait runs: the pipeline's, else computed here as the pipeline defines the gaits."""
+    from gaitlab.hopper.figures import FIG_OF_GAIT
+    saved = [ROOT / "results" / "hopper" / f"{fig}_{g}.json" for g, fig in FIG_OF_GAIT.items()]
+    if all(p.is_file() for p in saved):
+        return [str(p) for p in saved]
+    import numpy as np
+
+    from gaitlab.core.config import load
+    from gaitlab.core.io import write_json
+    from gaitlab.hopper import analysis
+    from gaitlab.hopper.poincare import FullHopper
+    cfg = load(ROOT / "config" / "hopper.yaml", ROOT / "workflow" / "schemas" / "hopper.schema.yaml", "hopper")
+    pl, published = analysis.plant(cfg), analysis.published_fixed_points(ROOT / "claims" / "hopper.yaml")
+    out = []
+    for g in FIG_OF_GAIT:
+        Ks, Kf, _, cs = analysis.published_gait(cfg, g)
+        inv = analysis.inverse_problem(pl, Ks, Kf, cs, published[g])
+        params = analysis.full_params(cfg, Ks, Kf, analysis.cf_for_offset(Kf, inv["u0"]), cs, inv["dd0"])
+        z, J = FullHopper(params, engine="c").fixed_point(analysis.section_z(inv["lin"]["x"], inv["dy"]))
+        out.append(str(tmp / f"{g}.json"))
+        write_json(out[-1], {"gait": g, "params": params, "z_star": np.asarray(z), "jacobian": np.asarray(J)})
+    return out
 
 
 def main() -> None:
@@ -47,13 +89,21 @@ def main() -> None:
     f = 10 if a.quick else 1
     print(f"cores: {os.cpu_count()}, workers: {a.workers}, load average before: {os.getloadavg()}")
     nb = 200 if f == 1 else 63  # 63^2 ~ 200^2 / 10
-    cases = [("attractor", {"n": 1000 // f, "n_transient": 300, "n_keep": 100}, f"{1000 // f} slopes x 400 steps"),
-             ("basin", {"n": nb, "max_steps": 50}, f"{nb} x {nb} starts x <= 50 steps")]
-    for task, ov, what in cases:
-        n, wall, cpu = run(task, ov, a.workers)
-        print(f"{task:10s} {what:32s} points {n:6d}  wall {wall:7.1f} s  (target <= 60 s: "
-              f"{'met' if wall <= 60 else 'NOT met'}; {wall / 60:.2f} x target)  shards' CPU time {cpu:7.1f} s "
-              f"(wall on an idle machine ~ {cpu / a.workers:.1f} s)")
+    nh = 200 if f == 1 else 20  # 20^2 = 200^2 / 100
+    with tempfile.TemporaryDirectory() as tmp:
+        gaits = hopper_gaits(Path(tmp))
+        # (sweep, overrides, what, full size / this size): the targets are judged at the full size
+        cases = [("attractor", {"n": 1000 // f, "n_transient": 300, "n_keep": 100}, f"{1000 // f} slopes x 400 steps", f),
+                 ("basin", {"n": nb, "max_steps": 50}, f"{nb} x {nb} starts x <= 50 steps", (200 / nb) ** 2),
+                 ("hopper_basin", {"n": nh, "max_hops": 50}, f"4 gaits x {nh} x {nh} starts x <= 50 hops",
+                  (200 / nh) ** 2)]
+        for task, ov, what, scale in cases:
+            n, wall, cpu = run(task, ov, a.workers, tuple(gaits))
+            est = wall * scale
+            full = f"full size ({scale:.1f} x these points) ~ {est:.0f} s, " if scale != 1 else ""
+            print(f"{task:12s} {what:42s} points {n:6d}  wall {wall:7.1f} s  ({full}target <= 60 s: "
+                  f"{'met' if est <= 60 else 'NOT met'}; {est / 60:.2f} x target)  shards' CPU time "
+                  f"{cpu:7.1f} s (wall on an idle machine ~ {cpu / a.workers:.1f} s)")
     print(f"load average after: {os.getloadavg()}")
 
 
