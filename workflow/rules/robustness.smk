@@ -1,4 +1,4 @@
-# Robustness sweeps of the biped (issue 12): every sweep sharded into independent jobs,
+# Robustness sweeps of the biped, the rod and the hopper (issue 12): every sweep sharded into independent jobs,
 # merged by point index (byte-identical whatever the shard count), then summarised.
 # Runs locally or unchanged on SLURM: snakemake --profile profiles/slurm ...
 # Config file and output folder may be overridden: --config robustness_config=... robustness_out=...
@@ -74,14 +74,10 @@ rule robust_cascade:
 
 
 # The hopper's four basins (issue 12 item 2): one sharded sweep over the slices of its four gaits,
-# through the fixed points of the hopper pipeline's gait runs (workflow/rules/hopper.smk).  When this
-# file is included alone (tests/test_slurm.py) there is no hopper pipeline, and no hopper sweep.
-ROB_HOPPER = "HOPPER_FIG" in globals()
+# through the fixed points of the hopper pipeline's gait runs (workflow/rules/hopper.smk)
 ROB_HOPPER_CLI = "python -m gaitlab.hopper.robustness"
-ROB_HOPPER_GAITS = [f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()] if ROB_HOPPER else []
-ROB_HOPPER_CODE = (_rob_sources("core", "models", "biped", "hopper", "fmi") + sorted(glob.glob("src/gaitlab/fmi/c/*"))
-                   if os.path.isdir("src/gaitlab") else [])
-ROB_HOPPER_SUMMARY = [ROB_OUT + "/hopper_summary.json"] if ROB_HOPPER else []
+ROB_HOPPER_GAITS = [f"results/hopper/{fig}_{gait}.json" for gait, fig in HOPPER_FIG.items()]
+ROB_HOPPER_CODE = _rob_sources("core", "models", "biped", "hopper", "fmi") + sorted(glob.glob("src/gaitlab/fmi/c/*"))
 
 
 rule robust_hopper_shard:
@@ -156,7 +152,7 @@ rule robust_summary:
         schema=ROB_SCHEMA,
         sweeps=expand(ROB_OUT + "/{task}.json", task=ROB_TASKS),
         cascade=ROB_OUT + "/cascade.json",
-        hopper=ROB_HOPPER_SUMMARY,
+        hopper=ROB_OUT + "/hopper_summary.json",
         code=list(dict.fromkeys(ROB_CODE + ROB_HOPPER_CODE)),
     output:
         ROB_OUT + "/summary.json",
@@ -164,12 +160,10 @@ rule robust_summary:
     localrule: True
     log:
         "logs/robustness/summary.log",
-    params:
-        hopper=lambda w, input: (f" && {ROB_HOPPER_CLI} claims --summary {input.hopper} "
-                                 f"--claims-values {ROB_OUT}/claims_values.json") if ROB_HOPPER else "",
     shell:
-        "(" + ROB_CLI + " summary --config {input.config} --schema {input.schema} --dir " + ROB_OUT
-        + "{params.hopper}) > {log} 2>&1"
+        "(" + ROB_CLI + " summary --config {input.config} --schema {input.schema} --dir " + ROB_OUT + " && "
+        + ROB_HOPPER_CLI + " claims --summary {input.hopper} --claims-values " + ROB_OUT + "/claims_values.json"
+        ") > {log} 2>&1"
 
 
 rule robust_figures:
@@ -190,7 +184,7 @@ rule robustness_all:
     input:
         ROB_OUT + "/summary.json",
         rules.robust_figures.output,
-        rules.robust_hopper_figure.output if ROB_HOPPER else [],
+        rules.robust_hopper_figure.output,
 
 
 # the robustness notebook computes its own small examples with the compiled engine; it joins the
