@@ -168,7 +168,7 @@ def claims_values(summ: dict) -> dict:
     per = "; ".join(
         f"{g}: {v['counts']['converges']} of {summ['n'] ** 2} converge, area {v['scaled_area']:.4f}, smallest radius "
         + (f"{v['scaled_smallest_radius']:.3f}" if v["boundary_in_slice"] else "beyond the slice")
-        + f" (rho(J) = {v['rho']:.3f})" for g, v in summ["gaits"].items())
+        + f" (rho(J) = {v['rho']:.3f})" for g, v in ((g, summ["gaits"][g]) for g in GAITS))
     return {"robustness.hopper_narrow_convergence": {
         "value": summ["narrow_all"],
         "how": f"full closed-loop model, slice ({', '.join(summ['plane'])}) of the lift-off section through each "
