@@ -8,6 +8,7 @@ import json
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -156,3 +157,22 @@ def test_figure_draws_every_gait(tmp_path, runs, small):
              module="gaitlab.hopper.robustness_figures")
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "fig.png").stat().st_size > 0 and (tmp_path / "fig.svg").stat().st_size > 0
+
+
+def test_an_integrator_failure_of_the_c_engine_is_a_status():
+    """The C engine raises where the reference returns solver_failed: the hop reports the status
+    (a start that stalls); any other error still propagates."""
+    class Engine:
+        def __init__(self, exc):
+            self.exc = exc
+
+        def simulate(self, *a, **k):
+            raise self.exc
+
+    def step(exc):
+        fh = SimpleNamespace(engine=Engine(exc), p=np.zeros(1), names=[])
+        return hopper_basin.FullReturnMap(fh, 1e-8, 1e-10).step((np.zeros(1), np.zeros(1), 0, 0.0, np.zeros(4)))
+    assert step(RuntimeError("gl_simulate failed: step size underflow at t=0.5"))[0] == "solver_failed"
+    assert robustness.OUTCOME.get("solver_failed", "stalls") == "stalls"
+    with pytest.raises(RuntimeError, match="something else"):
+        step(RuntimeError("something else"))

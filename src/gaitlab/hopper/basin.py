@@ -212,7 +212,13 @@ class FullReturnMap:
             return Status.INVALID_START, s
         x, d, mode, t, _ = s
         fh = self.fh
-        tr = fh.engine.simulate(x, fh.p, d0=d, mode0=mode, t0=t, max_events=4, max_interval=2.0, **self.tol)
+        try:
+            tr = fh.engine.simulate(x, fh.p, d0=d, mode0=mode, t0=t, max_events=4, max_interval=2.0, **self.tol)
+        except RuntimeError as exc:
+            # the C engine raises where the reference returns SOLVER_FAILED (a step size underflow)
+            if not str(exc).startswith("gl_simulate failed"):
+                raise
+            return Status.SOLVER_FAILED, s
         if tr.status != Status.MAX_EVENTS:
             return tr.status, s
         if tr.events[-1].name != "liftoff":
