@@ -63,10 +63,10 @@ robustness:
   hopper_basin:                # the hopper's four gaits (Lee & Oh 2015): slices of the full model's lift-off section
     plane: [th1, dth1]         # leg angle (rad) and its rate (rad/s) just before lift-off
     half_width:                # either side of each gait's fixed point, in the plane's units
-      hold: [0.5, 4.0]
-      mirror: [0.5, 2.5]
+      hold: [0.7, 5.0]
+      mirror: [0.6, 3.0]
       double: [0.3, 1.0]
-      upright: [0.5, 4.0]
+      upright: [0.7, 5.0]
     n: 6
     max_hops: 20
     q: 0.1                     # converged: Lyapunov level <= q x its start value

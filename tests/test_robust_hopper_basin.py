@@ -113,6 +113,9 @@ def test_summary_against_a_hand_count(runs, small):
         assert v["scaled_area"] == pytest.approx(5 * hu * hv / (sc[0] * sc[1]), rel=1e-12)
         assert v["scaled_smallest_radius"] == pytest.approx(np.hypot(hu / sc[0], hv / sc[1]), rel=1e-12)
         assert v["statuses"] == {"contracted": 5, "terminal": 4}
+        assert v["converges_on_edge"]  # the cross's arms reach the slice's edge: the area is a lower bound
+    centre_only = [dict(r, cls="converges" if (r["i"], r["j"]) == (1, 1) else "falls") for r in rows]
+    assert not any(v["converges_on_edge"] for v in robustness.summary(cfg, centre_only, runs)["gaits"].values())
     # the verdict: narrow iff every gait's scaled radius is below the threshold
     radii = [np.hypot(hw[g][0] / sc[0], hw[g][1] / sc[1]) for g in GAITS]
     for narrow, expect in ((max(radii) * 1.01, True), ((min(radii) + max(radii)) / 2, False)):

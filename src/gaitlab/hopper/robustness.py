@@ -149,12 +149,14 @@ def summary(cfg: dict, rows: list[dict], runs: dict) -> dict:
         scaled = dict(sp, half_width=[h / k for h, k in zip(sp["half_width"], sc)])
         raw, frac = slice_summary(sp, mine), slice_summary(scaled, mine)
         rho = float(np.max(np.abs(np.linalg.eigvals(np.array(runs[gait]["jacobian"], float)))))
-        n_total = len(mine)
+        n_total, last = len(mine), int(s["n"]) - 1
+        # a converging start on the slice's edge: the basin goes on beyond it, the area is a lower bound
+        on_edge = any(r["cls"] == "converges" and (r["i"] in (0, last) or r["j"] in (0, last)) for r in mine)
         out[gait] = {**raw, "area_unit": f"({plane[0]} unit) x ({plane[1]} unit)",
                      "scaled_area": frac["area"], "scaled_smallest_radius": frac["smallest_radius"],
                      "scaled_slice_area": frac["slice_area"], "scale": [float(k) for k in sc],
                      "converging_fraction": raw["counts"]["converges"] / n_total,
-                     "boundary_in_slice": raw["smallest_radius"] is not None,
+                     "boundary_in_slice": raw["smallest_radius"] is not None, "converges_on_edge": on_edge,
                      "z_star": list(map(float, runs[gait]["z_star"])), "rho": rho,
                      "narrow": bool(frac["smallest_radius"] is not None and frac["smallest_radius"] < float(s["narrow"])),
                      "statuses": {st: sum(1 for r in mine if r["status"] == st) for st in sorted({r["status"] for r in mine})}}
@@ -166,7 +168,8 @@ def summary(cfg: dict, rows: list[dict], runs: dict) -> dict:
 def claims_values(summ: dict) -> dict:
     """Our value for robustness.hopper_narrow_convergence (claims/robustness.yaml), with how."""
     per = "; ".join(
-        f"{g}: {v['counts']['converges']} of {summ['n'] ** 2} converge, area {v['scaled_area']:.4f}, smallest radius "
+        f"{g}: {v['counts']['converges']} of {summ['n'] ** 2} converge, area {v['scaled_area']:.4f}"
+        + (" (the basin reaches the slice's edge: a lower bound)" if v["converges_on_edge"] else "") + ", smallest radius "
         + (f"{v['scaled_smallest_radius']:.3f}" if v["boundary_in_slice"] else "beyond the slice")
         + f" (rho(J) = {v['rho']:.3f})" for g, v in ((g, summ["gaits"][g]) for g in GAITS))
     return {"robustness.hopper_narrow_convergence": {

@@ -44,7 +44,8 @@ def panel(ax, gait: str, summ: dict, rows: list[dict]) -> None:
     g = summ["gaits"][gait]
     radius = (f"{g['scaled_smallest_radius']:.3f}" if g["boundary_in_slice"] else "beyond the slice")
     ax.set_title(f"{gait} ({TITLE[gait]}), $\\rho(J)$ = {g['rho']:.3f}\n"
-                 f"area {g['scaled_area']:.4f}, smallest radius {radius} (scaled)", fontsize=8)
+                 f"area {'>= ' if g['converges_on_edge'] else ''}{g['scaled_area']:.4f}, smallest radius {radius} (scaled)",
+                 fontsize=8)
     ax.set_xlabel(LABEL[summ["plane"][0]])
     ax.set_ylabel(LABEL[summ["plane"][1]])
 
