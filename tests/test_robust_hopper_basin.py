@@ -31,7 +31,7 @@ def hand_checked_run(gait: str = "hold") -> dict:
     Kf = cfg["published_inputs"]["gaits"]["hold"]["K_f"]
     params = {**{f"Kf{i + 1}": float(k) for i, k in enumerate(Kf)}, "cf3": -0.36, "dd0": 1.0}
     fh = FullHopper(params, engine="c")
-    p = dict(zip([s.name for s in fh.model.p], map(float, fh.p)))  # every parameter, as the run saves them
+    p = dict(zip([q.name for q in fh.model.parameters], map(float, fh.p)))  # every parameter, as the run saves them
     J = hopper_basin.jacobian(hopper_basin.FullReturnMap(fh, 1e-11, 1e-12), np.array(Z_STAR))
     return {"gait": gait, "params": p, "z_star": Z_STAR, "jacobian": J.tolist()}
 
