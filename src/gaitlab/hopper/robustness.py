@@ -43,7 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..biped.basin import CLASSES, grid, summary as slice_summary
+from ..biped.basin import grid, summary as slice_summary
 from ..core.config import ConfigError, load
 from ..core.io import read_json, write_json
 from ..core.status import Status
