@@ -21,7 +21,7 @@ from IPython.display import display
 from gaitlab.biped import impact
 from gaitlab.biped import derivation as biped_derivation
 from gaitlab.biped import dynamics as biped_dynamics
-from gaitlab.biped.equations import labelled
+from gaitlab.core.equations import labelled
 from gaitlab.biped.fast import PARAM_NAMES
 from gaitlab.models import spec
 

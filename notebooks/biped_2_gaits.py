@@ -18,7 +18,7 @@ from IPython.display import display
 from gaitlab.biped import reduced
 from gaitlab.biped import derivation as biped_derivation
 from gaitlab.biped import dynamics as biped_dynamics
-from gaitlab.biped.equations import labelled
+from gaitlab.core.equations import labelled
 from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.gaitrel import Relations
 from gaitlab.biped.search import Problem1, Problem2, nelder_mead, newton

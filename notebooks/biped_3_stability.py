@@ -18,7 +18,7 @@ from IPython.display import display
 from gaitlab.biped import impact, reduced, transverse
 from gaitlab.biped import derivation as biped_derivation
 from gaitlab.biped import returnmap as biped_returnmap
-from gaitlab.biped.equations import labelled
+from gaitlab.core.equations import labelled
 from gaitlab.biped.fast import PARAM_NAMES, Biped
 from gaitlab.biped.gaitrel import Relations
 from gaitlab.biped.search import Problem1, newton

@@ -23,10 +23,11 @@ import json
 import numpy as np
 import sympy as sp
 import yaml
-from IPython.display import Math, display
+from IPython.display import display
 
 from gaitlab.core import cache
 from gaitlab.core.config import load
+from gaitlab.core.equations import labelled
 from gaitlab.core.notebook import repository_root
 from gaitlab.hopper import analysis as hopper_analysis
 from gaitlab.hopper import controller
@@ -46,7 +47,7 @@ for c in cfg["choices"]:
 
 def show(tag, lhs, rhs):
     """Display lhs = rhs as an equation labelled with the paper's number."""
-    display(Math(sp.latex(sp.Eq(lhs, rhs, evaluate=False)) + rf"\tag{{{tag}}}"))
+    display(labelled(tag, lhs, rhs))
 
 
 # %% [markdown]
@@ -134,7 +135,7 @@ show("3", sp.Matrix([sp.Symbol(r"\dot{x}_{lo}"), sp.Symbol(r"\dot{y}_{lo}")]), h
 model = hopper_model.build_model()
 print(model.modes)
 for ev in model.events:
-    display(Math(rf"\text{{{ev.name}, modes {ev.modes}}} \to {ev.next_mode}:\quad \text{{indicator }} {sp.latex(ev.indicator)}"))
+    display(labelled("", rf"\text{{{ev.name}, modes {ev.modes}}} \to {ev.next_mode}:\quad \text{{indicator }} {sp.latex(ev.indicator)}"))
 show("7", sp.Symbol(r"\theta_{2,ref}"), controller.th2_reference(sp.Symbol("t"))[0])
 
 # %% [markdown]

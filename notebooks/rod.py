@@ -29,9 +29,10 @@
 # %%
 import numpy as np
 import sympy as sp
-from IPython.display import Math, display
+from IPython.display import display
 
 from gaitlab.core.claims import formulas_equal
+from gaitlab.core.equations import labelled
 from gaitlab.core.params import defaults as declared_defaults
 from gaitlab.rod import analysis as rod_analysis
 from gaitlab.rod import derivation as rod_derivation
@@ -63,8 +64,7 @@ def in_l(expr):
 def show(tag, lhs, rhs=None):
     """Display ``lhs = rhs`` (or the relation ``lhs``) as math, numbered as the paper numbers it."""
     relation, (lhs, rhs) = (sp.Eq, (lhs, rhs)) if rhs is not None else (lhs.func, lhs.args)
-    text = sp.latex(relation(in_l(lhs), in_l(rhs), evaluate=False))
-    display(Math(text + (rf"\tag{{{tag}}}" if tag else "")))
+    display(labelled(tag, relation(in_l(lhs), in_l(rhs), evaluate=False)))
 
 
 def same(derived, paper) -> bool:
