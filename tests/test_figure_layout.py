@@ -168,11 +168,11 @@ def test_biped_periods_near_a_fixed_point(tmp_path):
 
 
 def test_biped_periods_show_no_offset_and_a_log_deviation(monkeypatch, tmp_path):
-    from gaitlab.biped import figures
+    from gaitlab.biped import figures as biped_figures
     figs = []
-    monkeypatch.setattr(figures, "save_as", lambda fig, paths: figs.append(fig))
+    monkeypatch.setattr(biped_figures, "save_as", lambda fig, paths: figs.append(fig))
     T_star = 0.73
-    figures.fig_periods(T_star + 1e-11 * np.cos(np.arange(10)), T_star, "t", [tmp_path / "x.png"], tolerance=1e-12)
+    biped_figures.fig_periods(T_star + 1e-11 * np.cos(np.arange(10)), T_star, "t", [tmp_path / "x.png"], tolerance=1e-12)
     top, dev = figs[0].axes
     figs[0].canvas.draw()
     assert top.yaxis.get_offset_text().get_text() == ""  # seconds, not an offset scale
@@ -183,21 +183,21 @@ def test_biped_periods_show_no_offset_and_a_log_deviation(monkeypatch, tmp_path)
 
 
 def test_biped_multipliers_overlay_the_printed_eigenvalues(monkeypatch, tmp_path):
-    from gaitlab.biped import figures
+    from gaitlab.biped import figures as biped_figures
     from gaitlab.core.claims import load
     claims = load("claims/biped.yaml")
-    printed = figures.printed_eigenvalues(claims, "fig7_1")
+    printed = biped_figures.printed_eigenvalues(claims, "fig7_1")
     # (7.6): one real eigenvalue and a complex pair, read from claims/biped.yaml
     ids = {c["id"]: c["value"] for c in claims["claims"] if c["id"].startswith("biped.eq7_6_lambda")}
     assert printed == [[ids["biped.eq7_6_lambda1"], 0.0],
                        [ids["biped.eq7_6_lambda2_re"], ids["biped.eq7_6_lambda2_im"]],
                        [ids["biped.eq7_6_lambda2_re"], -ids["biped.eq7_6_lambda2_im"]]]
-    assert len(figures.printed_eigenvalues(claims, "fig7_8")) == 3
+    assert len(biped_figures.printed_eigenvalues(claims, "fig7_8")) == 3
     figs = []
-    real_save = figures.save_as
-    monkeypatch.setattr(figures, "save_as", lambda fig, paths: figs.append(fig) or real_save(fig, paths))
+    real_save = biped_figures.save_as
+    monkeypatch.setattr(biped_figures, "save_as", lambda fig, paths: figs.append(fig) or real_save(fig, paths))
     ours = [[0.13, 0.0], [-0.2, 0.54], [-0.2, -0.54]]
-    figures.fig_multipliers([("a", ours), ("b", ours), ("c", ours)], "m", [tmp_path / "m.png"], printed)
+    biped_figures.fig_multipliers([("a", ours), ("b", ours), ("c", ours)], "m", [tmp_path / "m.png"], printed)
     labels = [ln.get_label() for ln in figs[0].axes[0].get_lines()]
     assert "printed in the thesis" in labels
 
@@ -244,20 +244,20 @@ def _rod_cfg():
 
 
 def test_rod_fig4_and_fig9(tmp_path):
-    from gaitlab.rod import figures
+    from gaitlab.rod import figures as rod_figures
     cfg = _rod_cfg()
     th = np.radians(np.linspace(-80, 80, 33))
     fig4 = {"theta_minus": th.tolist(), "S_opposite": np.sin(th).tolist(), "S_same": (0.4 * np.cos(2 * th)).tolist(),
             "H_max": np.cos(th).tolist(), "vertical_speed": -1.0}
-    figures.draw("fig4", cfg, {"fig4": fig4}, [tmp_path / "f4.png"])
+    rod_figures.draw("fig4", cfg, {"fig4": fig4}, [tmp_path / "f4.png"])
     J = [[-3.69, 0.247, 1.3], [-23.5, 2.58, 8.26], [0.01, -0.001, -0.005]]
     for A0, B0 in ((-3.69, 0.247), (0.2, -0.1), (5.0, -3.0)):  # outside far left, inside, outside far right
         J[0][:2] = [A0, B0]
-        figures.draw("fig9", cfg, {"fig9": {"a_f": 6.38, "J_fd": J}}, [tmp_path / "f9.png"])
+        rod_figures.draw("fig9", cfg, {"fig9": {"a_f": 6.38, "J_fd": J}}, [tmp_path / "f9.png"])
 
 
 def test_robustness_figures(tmp_path):
-    from gaitlab.biped import robustness_figures
+    from gaitlab.biped import robustness_figures as biped_robustness_figures
     from gaitlab.core.io import write_json
     d = tmp_path / "rob"
     psi = np.linspace(1, 5, 9)
@@ -276,6 +276,6 @@ def test_robustness_figures(tmp_path):
     rod_spec = {"n": 4, "half_width": [0.01, 0.1], "n_collisions": 20}
     write_json(d / "rod_survival.json", [{"i": i, "j": j, "survived": i + j} for i in range(4) for j in range(4)])
     write_json(d / "summary.json", {"basin_spec": spec, "rod_survival_spec": rod_spec})
-    assert robustness_figures.main(["--dir", str(d), "--out", str(tmp_path / "out")]) == 0
+    assert biped_robustness_figures.main(["--dir", str(d), "--out", str(tmp_path / "out")]) == 0
     assert sorted(p.name for p in (tmp_path / "out").glob("*.png")) == [
         "basin.png", "bifurcation.png", "chart.png", "push.png", "rod_survival.png"]
