@@ -13,7 +13,6 @@ import json
 import math
 import os
 import re
-import time
 from pathlib import Path
 
 import numpy as np
@@ -169,14 +168,16 @@ def test_a_bad_override_is_refused_with_its_key(built, tmp_path):
 
 
 def test_the_fmu_build_depends_on_its_config(built):
+    """A changed config/biped.yaml replans the biped's FMU builds.  (Changed in content: Snakemake 9
+    compares a small input's checksum with the one it recorded, so a newer mtime alone replans nothing.)"""
     path = built / "config/biped.yaml"
-    st = path.stat()
-    try:  # newer than every output (the copy keeps the checkout's older mtimes: +1 h of those would not do)
-        later = max(time.time(), st.st_mtime) + 3600
-        os.utime(path, (later, later))
+    text, st = path.read_text(), path.stat()
+    try:
+        path.write_text(text + "\n# a comment the test adds: new bytes, same config\n")
         jobs = planned_jobs(built, "all")
         assert jobs.get("fmu_build_fmi2", 0) >= 1 and jobs.get("fmu_build_fmi3", 0) >= 1, jobs
     finally:
+        path.write_text(text)
         os.utime(path, (st.st_atime, st.st_mtime))
     assert planned_jobs(built, "all") == {}
 
