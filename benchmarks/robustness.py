@@ -29,8 +29,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _config():
-    from gaitlab.biped import robustness
-    return robustness.load_config(ROOT / "config" / "robustness.yaml", ROOT / "workflow" / "schemas" / "robustness.schema.yaml")
+    from gaitlab.biped import robustness as biped_robustness
+    return biped_robustness.load_config(ROOT / "config" / "robustness.yaml", ROOT / "workflow" / "schemas" / "robustness.schema.yaml")
 
 
 def _shard(args):
@@ -42,8 +42,8 @@ def _shard(args):
         from gaitlab.hopper import robustness as hopper_robustness
         rows = hopper_robustness.shard(cfg, hopper_robustness.read_gaits(gaits), i, n)["rows"]
     else:
-        from gaitlab.biped import robustness
-        rows = robustness.shard(cfg, task, i, n)["rows"]
+        from gaitlab.biped import robustness as biped_robustness
+        rows = biped_robustness.shard(cfg, task, i, n)["rows"]
     return len(rows), time.process_time() - t
 
 
@@ -66,16 +66,16 @@ def hopper_gaits(tmp: Path) -> list[str]:
 
     from gaitlab.core.config import load
     from gaitlab.core.io import write_json
-    from gaitlab.hopper import analysis
+    from gaitlab.hopper import analysis as hopper_analysis
     from gaitlab.hopper.poincare import FullHopper
     cfg = load(ROOT / "config" / "hopper.yaml", ROOT / "workflow" / "schemas" / "hopper.schema.yaml", "hopper")
-    pl, published = analysis.plant(cfg), analysis.published_fixed_points(ROOT / "claims" / "hopper.yaml")
+    pl, published = hopper_analysis.plant(cfg), hopper_analysis.published_fixed_points(ROOT / "claims" / "hopper.yaml")
     out = []
     for g in FIG_OF_GAIT:
-        Ks, Kf, _, cs = analysis.published_gait(cfg, g)
-        inv = analysis.inverse_problem(pl, Ks, Kf, cs, published[g])
-        params = analysis.full_params(cfg, Ks, Kf, analysis.cf_for_offset(Kf, inv["u0"]), cs, inv["dd0"])
-        z, J = FullHopper(params, engine="c").fixed_point(analysis.section_z(inv["lin"]["x"], inv["dy"]))
+        Ks, Kf, _, cs = hopper_analysis.published_gait(cfg, g)
+        inv = hopper_analysis.inverse_problem(pl, Ks, Kf, cs, published[g])
+        params = hopper_analysis.full_params(cfg, Ks, Kf, hopper_analysis.cf_for_offset(Kf, inv["u0"]), cs, inv["dd0"])
+        z, J = FullHopper(params, engine="c").fixed_point(hopper_analysis.section_z(inv["lin"]["x"], inv["dy"]))
         out.append(str(tmp / f"{g}.json"))
         write_json(out[-1], {"gait": g, "params": params, "z_star": np.asarray(z), "jacobian": np.asarray(J)})
     return out

@@ -15,7 +15,8 @@ import pytest
 
 from gaitlab.core.config import load
 from gaitlab.core.io import write_json
-from gaitlab.hopper import basin as hopper_basin, robustness
+from gaitlab.hopper import basin as hopper_basin
+from gaitlab.hopper import robustness as hopper_robustness
 from gaitlab.hopper.gaits import GAITS
 from gaitlab.hopper.poincare import FullHopper
 
@@ -44,7 +45,7 @@ def runs():
 
 @pytest.fixture(scope="module")
 def small():
-    return robustness.load_config(SMALL, SCHEMA)
+    return hopper_robustness.load_config(SMALL, SCHEMA)
 
 
 def test_hand_checked_gait_is_a_fixed_point(runs):
@@ -57,36 +58,36 @@ def test_classes_agree_with_independent_long_simulations(runs, small):
     """converges: a 40-hop run (no Lyapunov level, tighter tolerances) ends on the gait; falls: the
     Python reference reports the fall; stalls: the start is no valid lift-off (downward leg speed)."""
     s = small["hopper_basin"]
-    g = robustness.Gait(runs["hold"], s)
+    g = hopper_robustness.Gait(runs["hold"], s)
     fh = FullHopper(runs["hold"]["params"])
     near = np.array(Z_STAR) + [0.05, 0.2, 0.0, 0.0]
-    got = robustness.classify(g, near, s)
+    got = hopper_robustness.classify(g, near, s)
     assert got["cls"] == "converges" and 0 < got["hops"] <= s["max_hops"]
     pts = fh.section_points(fh.simulate_hops(near, 40, rtol=1e-10, atol=1e-12))
     assert len(pts) == 40 and np.max(np.abs(pts[-1] - Z_STAR)) < 1e-7
     far = np.array(Z_STAR) + [0.0, 3.0, 0.0, 0.0]  # +3 rad/s of leg rate: it tips over
-    assert robustness.classify(g, far, s)["cls"] == "falls"
+    assert hopper_robustness.classify(g, far, s)["cls"] == "falls"
     assert fh.simulate_hops(far, 5, rtol=1e-10, atol=1e-12).status == "terminal"
     # leg 52 deg from vertical at lift-off: the reference finds the toe below the ground at the apex
     tilted = np.array(Z_STAR) + [0.9, 0.0, 0.0, 0.0]
-    assert robustness.classify(g, tilted, s)["cls"] == "stalls"
+    assert hopper_robustness.classify(g, tilted, s)["cls"] == "stalls"
     assert fh.simulate_hops(tilted, 5, rtol=1e-10, atol=1e-12).status == "invalid_reset"
     down = np.array(Z_STAR) + [0.0, 0.0, 0.0, -1.5]  # dd = -0.5 m/s at "lift-off": no lift-off follows
-    assert robustness.classify(g, down, s)["cls"] == "stalls"
+    assert hopper_robustness.classify(g, down, s)["cls"] == "stalls"
     assert fh.simulate_hops(down, 5, rtol=1e-10, atol=1e-12).status == "no_event"
-    assert robustness.classify(g, np.array(Z_STAR), s) == {"cls": "converges", "status": "contracted", "hops": 0}
+    assert hopper_robustness.classify(g, np.array(Z_STAR), s) == {"cls": "converges", "status": "contracted", "hops": 0}
 
 
 def test_both_engines_classify_alike(runs, small):
     s = small["hopper_basin"]
-    py, c = (robustness.Gait(runs["hold"], s, engine=e) for e in ("python", "c"))
+    py, c = (hopper_robustness.Gait(runs["hold"], s, engine=e) for e in ("python", "c"))
     for dz in ([0.05, 0.2, 0.0, 0.0], [-0.3, -2.0, 0.0, 0.0], [0.0, 3.0, 0.0, 0.0]):
         z0 = np.array(Z_STAR) + dz
-        assert robustness.classify(py, z0, s) == robustness.classify(c, z0, s), dz
+        assert hopper_robustness.classify(py, z0, s) == hopper_robustness.classify(c, z0, s), dz
     # the same class, by a different status: the C engine does not check the reset (toe below the
     # ground at the apex) and sees no touch-down instead of the reference's invalid reset
     tilted = np.array(Z_STAR) + [0.9, 0.0, 0.0, 0.0]
-    assert robustness.classify(py, tilted, s)["cls"] == robustness.classify(c, tilted, s)["cls"] == "stalls"
+    assert hopper_robustness.classify(py, tilted, s)["cls"] == hopper_robustness.classify(c, tilted, s)["cls"] == "stalls"
 
 
 def test_summary_against_a_hand_count(runs, small):
@@ -102,8 +103,8 @@ def test_summary_against_a_hand_count(runs, small):
                 corner = i != 1 and j != 1
                 rows.append({"gait": g, "i": i, "j": j, "cls": "falls" if corner else "converges",
                              "status": "terminal" if corner else "contracted", "hops": 1})
-    summ = robustness.summary(cfg, rows, runs)
-    sc = robustness.scales(runs["hold"])[:2]  # plane [th1, dth1]
+    summ = hopper_robustness.summary(cfg, rows, runs)
+    sc = hopper_robustness.scales(runs["hold"])[:2]  # plane [th1, dth1]
     for g in GAITS:
         hu, hv = hw[g]
         v = summ["gaits"][g]
@@ -115,14 +116,14 @@ def test_summary_against_a_hand_count(runs, small):
         assert v["statuses"] == {"contracted": 5, "terminal": 4}
         assert v["converges_on_edge"]  # the cross's arms reach the slice's edge: the area is a lower bound
     centre_only = [dict(r, cls="converges" if (r["i"], r["j"]) == (1, 1) else "falls") for r in rows]
-    assert not any(v["converges_on_edge"] for v in robustness.summary(cfg, centre_only, runs)["gaits"].values())
+    assert not any(v["converges_on_edge"] for v in hopper_robustness.summary(cfg, centre_only, runs)["gaits"].values())
     # the verdict: narrow iff every gait's scaled radius is below the threshold
     radii = [np.hypot(hw[g][0] / sc[0], hw[g][1] / sc[1]) for g in GAITS]
     for narrow, expect in ((max(radii) * 1.01, True), ((min(radii) + max(radii)) / 2, False)):
         cfg["hopper_basin"]["narrow"] = float(narrow)
-        summ = robustness.summary(cfg, rows, runs)
+        summ = hopper_robustness.summary(cfg, rows, runs)
         assert summ["narrow_all"] is expect
-        cv = robustness.claims_values(summ)["robustness.hopper_narrow_convergence"]
+        cv = hopper_robustness.claims_values(summ)["robustness.hopper_narrow_convergence"]
         assert cv["value"] is expect and "5 of 9 converge" in cv["how"]
 
 
@@ -152,8 +153,8 @@ def test_cli_refuses_bad_input_before_work(tmp_path, runs):
 def test_figure_draws_every_gait(tmp_path, runs, small):
     cfg = json.loads(json.dumps(small))
     cfg["hopper_basin"]["n"] = 3
-    shard = robustness.shard(cfg, runs, 0, 1)
-    summ = robustness.summary(cfg, shard["rows"], runs)
+    shard = hopper_robustness.shard(cfg, runs, 0, 1)
+    summ = hopper_robustness.summary(cfg, shard["rows"], runs)
     write_json(tmp_path / "s.json", summ)
     write_json(tmp_path / "b.json", shard["rows"])
     r = _cli("--summary", tmp_path / "s.json", "--basin", tmp_path / "b.json", "--out", tmp_path / "fig",
@@ -176,6 +177,6 @@ def test_an_integrator_failure_of_the_c_engine_is_a_status():
         fh = SimpleNamespace(engine=Engine(exc), p=np.zeros(1), names=[])
         return hopper_basin.FullReturnMap(fh, 1e-8, 1e-10).step((np.zeros(1), np.zeros(1), 0, 0.0, np.zeros(4)))
     assert step(RuntimeError("gl_simulate failed: step size underflow at t=0.5"))[0] == "solver_failed"
-    assert robustness.OUTCOME.get("solver_failed", "stalls") == "stalls"
+    assert hopper_robustness.OUTCOME.get("solver_failed", "stalls") == "stalls"
     with pytest.raises(RuntimeError, match="something else"):
         step(RuntimeError("something else"))

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from gaitlab.biped import robustness
+from gaitlab.biped import robustness as biped_robustness
 from gaitlab.core.io import write_json
 from gaitlab.core.sweep import merge, run_shard, shard_range
 from gaitlab.hopper.gaits import GAITS
@@ -50,13 +50,13 @@ def _cli(*args):
 
 @pytest.mark.parametrize("task", ["attractor", "basin"])
 def test_one_and_three_shards_byte_identical(tmp_path, task):
-    cfg = robustness.load_config(SMALL, SCHEMA)
+    cfg = biped_robustness.load_config(SMALL, SCHEMA)
     outs = {}
     for n in (1, 3):
         files = []
         for i in range(n):
             f = tmp_path / f"{task}_{i}_of_{n}.json"
-            write_json(f, robustness.shard(cfg, task, i, n))
+            write_json(f, biped_robustness.shard(cfg, task, i, n))
             files.append(str(f))
         out = tmp_path / f"{task}_{n}.json"
         r = _cli("merge", "--out", out, *files)
@@ -88,7 +88,7 @@ def test_hopper_basin_one_and_three_shards_byte_identical(tmp_path):
         outs[n] = out.read_bytes()
     assert outs[1] == outs[3]
     rows = json.loads(outs[1])
-    n = robustness.load_config(SMALL, SCHEMA)["hopper_basin"]["n"]
+    n = biped_robustness.load_config(SMALL, SCHEMA)["hopper_basin"]["n"]
     assert [(r["gait"], r["i"], r["j"]) for r in rows] == [(g, i, j) for g in GAITS for i in range(n) for j in range(n)]
 
 

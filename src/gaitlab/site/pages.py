@@ -136,6 +136,8 @@ def figure_page(p: Paper, stem: str, file: str, cap: dict) -> str:
            "::::{container} fig-side\n", f"**The paper's caption.** {cap['caption']}\n"]
     if cap.get("text"):
         out.append(f"**What the paper says it shows.** {cap['text']}\n")
+    if cap.get("ours"):
+        out.append(f"**Reading our figure.** {cap['ours']}\n")
     if related:
         out.append("**Claims read from this figure:**\n")
         out += [f'- <a href="../claims.html#{_e(c.verdict.id)}">{_e(c.verdict.id)}</a> {verdict_badge(c.verdict.verdict)}\n'
