@@ -7,6 +7,7 @@ import yaml
 
 from gaitlab.core import params, units as core_units
 from gaitlab.core.config import schema, schema_text
+from gaitlab.fmi.variables import c_name
 from gaitlab.models import REGISTRY, ModelSpec, spec
 
 SRC = Path("src/gaitlab")
@@ -24,7 +25,11 @@ def test_parameter_lists_are_the_declarations(models):
         for par, d in zip(model.parameters, decls):
             assert (par.unit, par.description, par.default, par.min, par.max, par.min_open, par.max_open) == \
                    (d.unit, d.description, d.default, d.min, d.max, d.min_open, d.max_open)
-            assert str(par.symbol) == par.name, par  # the symbol is the name (C and FMI share it)
+        # the symbol carries the LaTeX name the notebooks show (m_H, \\sigma_s); the FMU's variable is the
+        # declared name, and the C names derived from the symbols stay distinct identifiers
+        assert all(p.name.isidentifier() for p in model.parameters), name
+        c_names = [c_name(str(p.symbol)) for p in model.parameters]
+        assert all(n.isidentifier() for n in c_names) and len(set(c_names)) == len(c_names), (name, c_names)
 
 
 def test_every_unit_is_pint_parsable_and_every_entry_has_a_source():
