@@ -130,6 +130,27 @@ claims:
     kind: overlay
     gamma_deg: 18.5
     speed_kmh: 14.5
+printed_forms:
+  # The other closed forms the paper prints, typed in as the paper writes them: comparison targets
+  # only (gaitlab.rod.printed parses them; the notebook and tests/test_rod_derivation.py compare each
+  # with the step of gaitlab.rod.derivation that derives it).  The fixed point (19)-(22) and a_f are
+  # the `printed:` fields of their claims above.  Where the OCR is garbled, a form was read from its
+  # neighbours.  Names: xdot, ydot, theta, thetadot (the state at a collision), xdot_k, ydot_k,
+  # theta_k, thetadot_k (just after collision k), theta_k1 (after k+1), x (along the flight).
+  - {id: eq3, source: "Eq. (3)", form: "(M*l*(xdot*cos(theta + gamma) - ydot*sin(theta + gamma)) + I*thetadot)/(M*l**2 + I)", note: "thetadot after an end-A collision"}
+  - {id: eq6, source: "Eq. (6)", form: "ydot_k/xdot_k*x - g*x**2/(2*xdot_k**2)", note: "the flight's path"}
+  - {id: eq8, source: "Eq. (8)", form: "2*xdot_k*(ydot_k + xdot_k*tan(gamma))/g", note: "where the flight lands"}
+  - {id: eq9, source: "Eq. (9)", form: "2*(ydot_k + xdot_k*tan(gamma))/g", note: "the flight time"}
+  - {id: eq11, source: "Eq. (11)", form: "-ydot_k - 2*xdot_k*tan(gamma)", note: "ydot before collision k+1"}
+  - {id: eq15, source: "Eq. (15)", form: "-ydot_k/e", note: "ydot-_{k+1} = -ydot+_k / e"}
+  - {id: eq16, source: "Eq. (16)", form: "ydot_k", note: "Ldot+_k = ydot+_k"}
+  - {id: eq17, source: "Eq. (17)", form: "2*e*tan(gamma)/(1 - e)*xdot_k", note: "ydot+ at the fixed point"}
+  - {id: eq18, source: "Eq. (18)", form: "2*thetadot_k*(ydot_k + xdot_k*tan(gamma))/g", note: "its second line: pi = this (the half-turn condition)"}
+  - {id: eq33, source: "Eq. (33)", form: "(theta_k1 - theta_k + pi)/thetadot_k", note: "the time to the next collision"}
+  - {id: eq38, source: "Eq. (38)", form: "(M*l**2*thetadot_k*cos(theta_k + gamma)*cos(theta_k1 + gamma) + M*l**2*thetadot_k*sin(theta_k + gamma)*sin(theta_k1 + gamma) + M*l*g*(theta_k1 - theta_k + pi)*sin(theta_k1 + gamma)/thetadot_k + I*thetadot_k)/(M*l**2 + I)", note: "thetadot+_{k+1} of the simplified map"}
+  - {id: eq30, source: "Eq. (30)", form: "A < 1", note: "A = d theta_{k+1}/d theta_k (see erratum rod.eq30)"}
+  - {id: eq31, source: "Eq. (31)", form: "a_f*B < 0", note: "B = d theta_{k+1}/d thetadot_k"}
+  - {id: eq32, source: "Eq. (32)", form: "-a_f*B - 2*A < 2"}
 errata:
   - id: rod.eq34_35
     equation: "(34)-(35)"

@@ -18,7 +18,7 @@
 # step per cell, from the one model declaration in `gaitlab.rod.model`: each step is a function of
 # `gaitlab.rod.derivation` (the library's fixed point, appendix map and FMU are built from the same
 # functions), and each result is shown as an equation with the paper's number.  The closed forms
-# the paper prints (`gaitlab.rod.printed`, typed in) are only compared with these results.  Every
+# the paper prints (typed in, in `claims/rod.yaml` with every published value; `gaitlab.rod.printed` parses them) are only compared with these results.  Every
 # `assert` is a real check: a failing identity fails the pipeline.
 #
 # **Conventions.** The slope descends in $+x$ at angle $\gamma$.  $\theta$ is the
@@ -33,7 +33,9 @@ from IPython.display import display
 
 from gaitlab.core.claims import formulas_equal
 from gaitlab.core.equations import labelled
+from gaitlab.core.notebook import repository_root
 from gaitlab.core.params import defaults as declared_defaults
+from gaitlab.models import spec
 from gaitlab.rod import analysis as rod_analysis
 from gaitlab.rod import derivation as rod_derivation
 from gaitlab.rod import fixed_point, printed, simplified
@@ -46,6 +48,8 @@ from gaitlab.rod.model import e, gamma, l
 sp.init_printing()
 
 
+#: the paper's printed closed forms (claims/rod.yaml, the one place published values live), by id
+PRINTED = printed.forms(spec("rod").claims_file(repository_root()))
 #: the left-hand side of a closed form as the paper prints it
 as_printed = sp.Symbol(r"\text{printed}")
 #: the paper writes the half-length l; the model declares the length L (l = L/2); shown in l
@@ -108,8 +112,8 @@ assert imp == rod_model.impact_map(-1)  # the model's (and the FMU's) impact map
 show(3, unknowns[2], sp.simplify(imp[rod_model.dtheta]))
 
 # %%
-assert sp.simplify(imp[rod_model.dtheta] - printed.EQ3) == 0
-show(3, unknowns[2], printed.EQ3)  # as printed: the same
+assert sp.simplify(imp[rod_model.dtheta] - PRINTED["eq3"]) == 0
+show(3, unknowns[2], PRINTED["eq3"])  # as printed: the same
 
 # %% [markdown]
 # ## 2. The flight between collisions (4)–(12)
@@ -130,7 +134,7 @@ show(5, sp.Matrix(sp.symbols("x_t y_t")), sp.Matrix(position))
 path = rod_derivation.trajectory(position)
 y_t = sp.Symbol("y_t")
 show(6, y_t, path)
-assert sp.simplify(path - printed.EQ6) == 0
+assert sp.simplify(path - PRINTED["eq6"]) == 0
 
 # %% [markdown]
 # The next collision is in the same posture, so the centre is back on the slope's line (7);
@@ -142,7 +146,7 @@ x_f = rod_derivation.landing_position(path)
 t_f = rod_derivation.flight_time(position, x_f)
 show(8, sp.Symbol("x_f"), x_f)
 show(9, sp.Symbol("t_f"), t_f)
-assert sp.simplify(x_f - printed.EQ8) == 0 and sp.simplify(t_f - printed.EQ9) == 0
+assert sp.simplify(x_f - PRINTED["eq8"]) == 0 and sp.simplify(t_f - PRINTED["eq9"]) == 0
 
 # %% [markdown]
 # Only $\dot y$ changes in flight (1):
@@ -151,7 +155,7 @@ assert sp.simplify(x_f - printed.EQ8) == 0 and sp.simplify(t_f - printed.EQ9) ==
 before_next = rod_derivation.velocities_before_next(xdot_k, ydot_k, dtheta_k, t_f)
 for tag, lhs, rhs in zip((10, 11, 12), (xdot_minus, ydot_minus, dtheta_minus), before_next):
     show(tag, lhs, rhs)
-assert sp.simplify(before_next[1] - printed.EQ11) == 0
+assert sp.simplify(before_next[1] - PRINTED["eq11"]) == 0
 
 # %% [markdown]
 # ## 3. The necessary condition (13) and the vertical posture (14)
@@ -204,7 +208,7 @@ show("", restitution)
 show(15, ydot_minus, ydot_before)
 axial_speed = rod_derivation.axial_speed_at_vertical()
 show(16, sp.Symbol(r"\dot{L}^{+}_{k}"), axial_speed)
-assert sp.simplify(ydot_before - printed.EQ15) == 0 and sp.simplify(axial_speed - printed.EQ16) == 0
+assert sp.simplify(ydot_before - PRINTED["eq15"]) == 0 and sp.simplify(axial_speed - PRINTED["eq16"]) == 0
 
 # %% [markdown]
 # At the fixed point $\dot y^-_{k+1}=\dot y^-_k$: (15) equals (11); `solve` for $\dot y^+_k$:
@@ -212,7 +216,7 @@ assert sp.simplify(ydot_before - printed.EQ15) == 0 and sp.simplify(axial_speed 
 # %%
 ydot_f = rod_derivation.vertical_speed(restitution, before_next[1])
 show(17, ydot_k, ydot_f)
-assert sp.simplify(ydot_f - printed.EQ17) == 0
+assert sp.simplify(ydot_f - PRINTED["eq17"]) == 0
 
 # %% [markdown]
 # ## 5. The half-turn condition (18) and the fixed point (19)–(22)
@@ -222,7 +226,7 @@ assert sp.simplify(ydot_f - printed.EQ17) == 0
 # %%
 half_turn = rod_derivation.half_turn_condition(dtheta_k, t_f)
 show(18, half_turn)
-assert sp.simplify(half_turn.rhs - printed.EQ18) == 0
+assert sp.simplify(half_turn.rhs - PRINTED["eq18"]) == 0
 
 # %% [markdown]
 # `subs` (17) and (14) into (18), and `solve` for the spin (the root positive for $0<e<1$):
@@ -256,8 +260,8 @@ show(22, sp.Symbol(r"\bar{v}_f"), speed_f)
 # library's `fixed_point.derive()` composes exactly these steps:
 
 # %%
-for tag, ours, theirs in ((19, phi_f - gamma, printed.EQ19), (20, dtheta_f, printed.EQ20), (21, Ldot_f, printed.EQ21),
-                          (22, speed_f, printed.EQ22)):
+for tag, ours, theirs in ((19, phi_f - gamma, PRINTED["rod.eq19_theta_f"]), (20, dtheta_f, PRINTED["rod.eq20_dtheta_f"]), (21, Ldot_f, PRINTED["rod.eq21_Ldot_f"]),
+                          (22, speed_f, PRINTED["rod.eq22_mean_speed"])):
     assert same(ours, theirs), tag
     show(tag, as_printed, theirs)
 cf = fixed_point.derive()
@@ -337,7 +341,7 @@ show(37, ydot_minus, vy_next)
 spin_map = rod_derivation.next_spin(imp, vx_next, vy_next)
 dtheta_next = sp.Symbol(r"\dot{\theta}^{+}_{k+1}")
 show(38, dtheta_next, sp.simplify(spin_map))
-assert sp.simplify(spin_map - printed.EQ38) == 0 and spin_map == simplified.approximate_next_dtheta()
+assert sp.simplify(spin_map - PRINTED["eq38"]) == 0 and spin_map == simplified.approximate_next_dtheta()
 
 # %% [markdown]
 # ## 9. (27), (28) and $a_f$
@@ -363,8 +367,8 @@ show(27, sp.Symbol(r"\left.\frac{\partial\dot{\theta}^{+}_{k+1}}{\partial\theta^
 show(28, sp.Symbol(r"\left.\frac{\partial\dot{\theta}^{+}_{k+1}}{\partial\dot{\theta}^{+}_{k}}\right|_{f}"),
      parts[dtheta_k] + a_f * B)
 show("below 28", a_f, parts[theta_k1])
-assert same(parts[theta_k1], printed.A_F)
-show("below 28", as_printed, printed.A_F)
+assert same(parts[theta_k1], PRINTED["rod.a_f"])
+show("below 28", as_printed, PRINTED["rod.a_f"])
 
 # %% [markdown]
 # Because (34)–(35) drop $\dot L^+$, (27)–(28) hold for the exact map only to
@@ -396,7 +400,7 @@ for condition in jury:
 # only $A<1$ — the lower bound $A>-1$ follows from (31)+(32) (erratum `rod.eq30`, harmless):
 
 # %%
-paper_conditions = printed.stability_conditions(A, B, a_f)
+paper_conditions = printed.stability_conditions(PRINTED, A, B, a_f)
 for tag, condition in zip((30, 31, 32), paper_conditions):
     show(tag, condition)
 for ours, theirs in zip(jury[1:], paper_conditions[1:]):  # the same half-plane

@@ -1,5 +1,5 @@
 """Each step of gaitlab.rod.derivation against something independent: the printed form
-(gaitlab.rod.printed), an invariant (energy, angular momentum, a fixed point of the flight), or
+(claims/rod.yaml, parsed by gaitlab.rod.printed), an invariant (energy, angular momentum, a fixed point of the flight), or
 finite differences."""
 from functools import lru_cache
 from pathlib import Path
@@ -8,17 +8,18 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from gaitlab.core.claims import formulas_equal, load, printed_formula
+from gaitlab.core.claims import formulas_equal
 from gaitlab.rod import derivation as rod_derivation
 from gaitlab.rod import fixed_point
 from gaitlab.rod import model as rod_model
 from gaitlab.rod import printed
-from gaitlab.rod.claims import SAMPLE_RANGES, SYMBOLS
+from gaitlab.rod.claims import SAMPLE_RANGES
 from gaitlab.rod.derivation import dtheta_k, phi, theta_k, theta_k1, x_t, xdot_k, xdot_minus, ydot_k, ydot_minus
 from gaitlab.rod.model import I, L, M, e, g, gamma, l
 
 RNG = np.random.default_rng(11)
 ROOT = Path(__file__).resolve().parents[1]
+PRINTED = printed.forms(ROOT / "claims" / "rod.yaml")  # the paper's printed forms: comparison targets
 
 
 def random_point(n=5):
@@ -70,7 +71,7 @@ def test_impact_restitutes_sticks_conserves_momentum_and_dissipates(point):
 
 
 def test_eq3_printed():
-    assert is_zero(rod_model.impact_map(-1)[rod_model.dtheta] - printed.EQ3)
+    assert is_zero(rod_model.impact_map(-1)[rod_model.dtheta] - PRINTED["eq3"])
 
 
 def test_impact_of_end_B_mirrors_end_A():
@@ -110,11 +111,11 @@ def test_14_leaves_xdot_and_thetadot_unchanged(point):
 # --- the flight (5)-(12) -----------------------------------------------------------------------
 def test_flight_steps_equal_the_printed_6_8_9_11():
     position, path, x_f, t_f = flight()
-    assert is_zero(path - printed.EQ6)
-    assert is_zero(x_f - printed.EQ8)
-    assert is_zero(t_f - printed.EQ9)
+    assert is_zero(path - PRINTED["eq6"])
+    assert is_zero(x_f - PRINTED["eq8"])
+    assert is_zero(t_f - PRINTED["eq9"])
     _, ydot_next, _ = rod_derivation.velocities_before_next(xdot_k, ydot_k, dtheta_k, t_f)
-    assert is_zero(ydot_next - printed.EQ11)
+    assert is_zero(ydot_next - PRINTED["eq11"])
 
 
 def test_flight_lands_on_the_slope_line():
@@ -128,39 +129,39 @@ def test_flight_lands_on_the_slope_line():
 def test_15_16_17_equal_the_print():
     rest = rod_derivation.restitution_at_vertical(rod_model.impact_map(-1))
     (pre,) = sp.solve(rest, ydot_minus)
-    assert is_zero(pre - printed.EQ15)
-    assert is_zero(rod_derivation.axial_speed_at_vertical() - printed.EQ16)
+    assert is_zero(pre - PRINTED["eq15"])
+    assert is_zero(rod_derivation.axial_speed_at_vertical() - PRINTED["eq16"])
     _, _, _, t_f = flight()
     _, ydot_next, _ = rod_derivation.velocities_before_next(xdot_k, ydot_k, dtheta_k, t_f)
-    assert is_zero(rod_derivation.vertical_speed(rest, ydot_next) - printed.EQ17)
+    assert is_zero(rod_derivation.vertical_speed(rest, ydot_next) - PRINTED["eq17"])
 
 
 def test_18_half_turn_and_the_fixed_point_19_to_22():
     _, _, _, t_f = flight()
     cond = rod_derivation.half_turn_condition(dtheta_k, t_f)
-    assert cond.lhs == sp.pi and is_zero(cond.rhs - printed.EQ18)
+    assert cond.lhs == sp.pi and is_zero(cond.rhs - PRINTED["eq18"])
     cf = fixed_point.derive()
-    assert cf.theta == printed.EQ19
-    for ours, theirs in ((cf.dtheta, printed.EQ20), (cf.Ldot, printed.EQ21), (cf.mean_speed, printed.EQ22)):
+    assert cf.theta == PRINTED["rod.eq19_theta_f"]
+    for ours, theirs in ((cf.dtheta, PRINTED["rod.eq20_dtheta_f"]), (cf.Ldot, PRINTED["rod.eq21_Ldot_f"]), (cf.mean_speed, PRINTED["rod.eq22_mean_speed"])):
         assert formulas_equal(ours, theirs, SAMPLE_RANGES)
     # the invariant behind (18): the rod turns by exactly pi in the flight
     assert formulas_equal(cf.dtheta * cf.flight_time, sp.pi, SAMPLE_RANGES)
 
 
-def test_printed_forms_agree_with_the_claims_file():
-    claims = {c["id"]: c for c in load(ROOT / "claims" / "rod.yaml")["claims"]}
-    for claim_id, form in (("rod.eq19_theta_f", printed.EQ19), ("rod.eq20_dtheta_f", printed.EQ20),
-                           ("rod.eq21_Ldot_f", printed.EQ21), ("rod.eq22_mean_speed", printed.EQ22),
-                           ("rod.a_f", printed.A_F)):
-        assert is_zero(printed_formula(claims[claim_id]["printed"], SYMBOLS) - form), claim_id
+def test_every_printed_form_parses_with_declared_names_only():
+    """A misspelt name in claims/rod.yaml would parse as a new free symbol and compare as 'different'."""
+    declared = set(printed.NAMES.values()) | {printed.A, printed.B, printed.A_F_SYMBOL}
+    assert {"eq3", "eq38", "eq30", "rod.eq20_dtheta_f", "rod.a_f"} <= set(PRINTED)
+    for key, form in PRINTED.items():
+        assert form.free_symbols <= declared, (key, form.free_symbols - declared)
 
 
 # --- the appendix (33)-(38) and (27)-(28) ------------------------------------------------------
 def test_33_and_38_equal_the_print():
     from gaitlab.rod import simplified
 
-    assert is_zero(rod_derivation.next_collision_time() - printed.EQ33)
-    assert is_zero(simplified.approximate_next_dtheta() - printed.EQ38)
+    assert is_zero(rod_derivation.next_collision_time() - PRINTED["eq33"])
+    assert is_zero(simplified.approximate_next_dtheta() - PRINTED["eq38"])
 
 
 def test_partials_of_38_against_finite_differences():
@@ -180,7 +181,7 @@ def test_partials_of_38_against_finite_differences():
         fd = (F_num(*up) - F_num(*down)) / (2 * h)
         assert float(parts[var].subs(pars)) == pytest.approx(fd, rel=1e-7, abs=1e-7), var
     assert parts[theta_k] == 0 and parts[dtheta_k] == 1  # (27), (28)
-    assert formulas_equal(parts[theta_k1], printed.A_F, SAMPLE_RANGES)  # a_f
+    assert formulas_equal(parts[theta_k1], PRINTED["rod.a_f"], SAMPLE_RANGES)  # a_f
 
 
 # --- (29)-(32) ---------------------------------------------------------------------------------
@@ -190,7 +191,7 @@ def test_jury_conditions_of_29_are_30_to_32():
     assert is_zero(J.det() - A)  # so |det| < 1 is |A| < 1, of which (30) prints A < 1 (erratum rod.eq30)
     det_cond, low, high = rod_derivation.jury_conditions(J)
     assert det_cond == (sp.Abs(A) < 1)
-    p30, p31, p32 = printed.stability_conditions(A, B, a)
+    p30, p31, p32 = printed.stability_conditions(PRINTED, A, B, a)
     for ours, theirs in ((low, p31), (high, p32)):  # the same half-plane: ours.lhs - ours.rhs > 0 <=> theirs
         assert is_zero((ours.lhs - ours.rhs) - (theirs.rhs - theirs.lhs))
     rng = np.random.default_rng(3)

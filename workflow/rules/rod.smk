@@ -112,7 +112,8 @@ rule rod_claims_values:
 
 
 for _nb in REGISTRY["rod"].notebooks:
-    NOTEBOOKS[_nb] = dict(notebook=f"notebooks/{_nb}.py", code=ROD_CODE)  # the paper's defaults, from the package
+    # the paper's defaults, from the package; its printed forms, from the claims file
+    NOTEBOOKS[_nb] = dict(notebook=f"notebooks/{_nb}.py", claims="claims/rod.yaml", code=ROD_CODE)
 
 TARGETS["rod"] = [
     "results/rod/config.yaml",

@@ -7,9 +7,9 @@ import sympy as sp
 from ..core.claims import formulas_equal, printed_formula
 from . import fixed_point
 from . import model as rod_model
+from .printed import NAMES
 from .simplified import partials_at_fixed_point
 
-SYMBOLS = {"M": rod_model.M, "I": rod_model.I, "l": rod_model.l, "L": rod_model.L, "e": rod_model.e, "gamma": rod_model.gamma, "g": rod_model.g, "pi": sp.pi}
 
 
 #: where the printed formulas are compared with the derivation (physical ranges)
@@ -25,7 +25,7 @@ def _derived(claim_id: str) -> sp.Expr:
 
 
 def _formula(c, params, ours, how):
-    printed = printed_formula(c["printed"], SYMBOLS)
+    printed = printed_formula(c["printed"], NAMES)
     match = formulas_equal(printed, _derived(c["id"]), SAMPLE_RANGES)
     paper_value = fixed_point.evaluate(printed, params)
     return {"value": float(ours), "paper_value": paper_value, "symbolic_match": bool(match),
