@@ -85,3 +85,17 @@ def fmisim_installed():
             pytest.fail(f"{message} ({REQUIRE_ALL}=1 requires every importer)")
         pytest.skip(message)
     return status
+
+
+@pytest.fixture(scope="session")
+def chromium():
+    """Debian's headless Chromium for the browser checks: they skip without it, unless
+    $GAITLAB_REQUIRE_BROWSER=1 (set by .ci/run) makes its absence a failure."""
+    from gaitlab.site import browser
+
+    if not browser.available():
+        reason = f"no Chromium at {browser.CHROMIUM} (scripts/install_browser.sh installs it)"
+        if os.environ.get("GAITLAB_REQUIRE_BROWSER") == "1":
+            pytest.fail(reason + "; GAITLAB_REQUIRE_BROWSER=1 requires it")
+        pytest.skip(reason)
+    return browser.CHROMIUM

@@ -1,7 +1,6 @@
 """Executed notebooks are byte-reproducible (split stdout/stderr streams are merged), and their HTML
 is one self-contained file that renders offline (MathJax and images inlined, nothing fetched)."""
 import multiprocessing
-import os
 import shutil
 import time
 
@@ -150,9 +149,7 @@ def test_image_paths_are_the_local_ones():
     assert image_paths(md) == ["x/y.png", "w.svg"]
 
 
-@pytest.mark.skipif(not browser.available() and os.environ.get("GAITLAB_REQUIRE_BROWSER") != "1",
-                    reason=f"no Chromium at {browser.CHROMIUM} (scripts/install_browser.sh installs it)")
-def test_html_renders_its_math_offline_after_a_move(tmp_path):
+def test_html_renders_its_math_offline_after_a_move(tmp_path, chromium):
     """Moved away from its images, opened offline: no request, no error, no raw LaTeX, every image shown,
     and one typeset formula per $...$ (two in markdown, one sympy output)."""
     src = _math_notebook(tmp_path)

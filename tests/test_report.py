@@ -145,13 +145,16 @@ def test_qualifier_defaults(tmp_path):
     assert core_claims.qualifier({"kind": "bool", "qualifier": "inverse problem"}) == "inverse problem"
 
 
-def test_report_html_wraps_tables_and_fits_1280px(tmp_path, report_text):
+def test_report_html_wraps_every_table(report_text):
+    html = report.to_html(report_text)
+    assert html.count('<div class="table-wrap"><table>') == html.count("<table>") > 10
+
+
+def test_report_html_fits_1280px(tmp_path, report_text, chromium):
     from gaitlab.site import browser
 
     html = report.to_html(report_text + "\n| a | b |\n|---|---|\n| " + "x" * 400 + " | " + "word " * 300 + " |\n")
     assert html.count('<div class="table-wrap"><table>') == html.count("<table>") > 10
-    if not browser.available():
-        pytest.skip(f"no Chromium at {browser.CHROMIUM}: the width is checked in a browser only (scripts/install_browser.sh)")
     page = tmp_path / "report.html"
     page.write_text(html)
     with browser.offline_page() as p:

@@ -149,7 +149,12 @@ def test_installer_builds_once_for_two_callers(tmp_path):
     """With cargo (here a stand-in) and libclang present, two installers at once build once;
     the version is read back from the binary (fmi-sim prints it on stderr)."""
     if not subprocess.run(["bash", str(INSTALLER), "--find-libclang"], check=False, capture_output=True).stdout:
-        pytest.skip("no libclang on this machine: the installer would stop before cargo")
+        from gaitlab.fmi.fmisim import REQUIRE_ALL, required
+
+        message = "no libclang on this machine: the installer would stop before cargo"
+        if required():  # CI: fmi-sim, and so libclang, is required
+            pytest.fail(f"{message} ({REQUIRE_ALL}=1 requires every importer)")
+        pytest.skip(message)
     bindir = tmp_path / "bin"
     bindir.mkdir()
     (bindir / "cargo").write_text(FAKE_CARGO.format(log=tmp_path / "cargo.log"))

@@ -8,7 +8,6 @@ GAITLAB_REQUIRE_BROWSER=1 (CI), which turns its absence into a failure.
 """
 from __future__ import annotations
 
-import os
 import shutil
 import subprocess
 import sys
@@ -190,16 +189,6 @@ def test_build_is_byte_reproducible_and_atomic(site, tmp_path):
 
 
 # --- in the browser ------------------------------------------------------------------------------------------
-
-@pytest.fixture(scope="session")
-def chromium():
-    if not browser.available():
-        reason = f"no Chromium at {browser.CHROMIUM} (scripts/install_browser.sh installs it)"
-        if os.environ.get("GAITLAB_REQUIRE_BROWSER") == "1":
-            pytest.fail(reason + "; GAITLAB_REQUIRE_BROWSER=1 requires it")
-        pytest.skip(reason)
-    return browser.CHROMIUM
-
 
 def _site_pages(site: Path) -> list[Path]:
     return sorted(p for p in site.rglob("*.html") if "_static" not in p.parts and "_images" not in p.parts)
