@@ -29,6 +29,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from gaitlab.biped import basin as biped_basin
+from gaitlab.core.basin import grid, summary as slice_summary
 from gaitlab.biped import bifurcation
 from gaitlab.biped import engine as biped_engine
 from gaitlab.biped import push
@@ -125,9 +126,9 @@ assert at5["period"] == 4  # 5 deg lies between the period-2 and period-4 flips
 spec = {"psi_deg": 3.0, "plane": ["dq1", "dq2"], "half_width": [0.5, 2.5], "n": 61, "max_steps": 50, "tol": 1e-4}
 ystar = biped_basin.fixed_point(3.0)
 rows = [biped_basin.point(spec, i, j, ystar) for i in range(spec["n"]) for j in range(spec["n"])]
-summ = biped_basin.summary(spec, rows)
+summ = slice_summary(spec, rows)
 print(summ)
-u, v = biped_basin.grid(spec)
+u, v = grid(spec)
 conv = np.zeros((len(u), len(v)))
 for r in rows:
     conv[r["i"], r["j"]] = r["cls"] == "converges"

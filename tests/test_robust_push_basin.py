@@ -6,6 +6,7 @@ import numpy as np
 import sympy as sp
 
 from gaitlab.biped import basin as biped_basin
+from gaitlab.core.basin import summary as slice_summary
 from gaitlab.biped import dynamics as biped_dynamics
 from gaitlab.biped import engine as biped_engine
 from gaitlab.biped import push
@@ -62,7 +63,7 @@ def test_basin_classes_and_summary_hand_case():
     assert biped_basin.point(spec, 1, 1, y)["cls"] == "converges"  # the centre is the fixed point
     assert biped_basin.point(spec, 0, 0, y)["cls"] in ("falls", "stalls")  # 0.4, 1.2 rad/s slower: does not walk on
     rows = [{"i": i, "j": j, "cls": "converges" if (i, j) == (1, 1) else "falls"} for i in range(3) for j in range(3)]
-    s = biped_basin.summary(spec, rows)
+    s = slice_summary(spec, rows)
     assert s["counts"] == {"converges": 1, "other": 0, "falls": 8, "stalls": 0}
     assert abs(s["area"] - 0.4 * 1.2) < 1e-12  # one cell of 0.4 x 1.2
     assert abs(s["smallest_radius"] - 0.4) < 1e-12  # the nearest non-converging start: (+-0.4, 0)

@@ -15,12 +15,12 @@ import math
 
 import numpy as np
 
+from ..core.basin import grid  # the slice, its classes (CLASSES) and its summary: shared with the hopper
 from . import engine as biped_engine
 from .model import stable_gait_start
 from .returnmap import read
 
 COORDS = ("q1", "dq1", "dq2")
-CLASSES = ("converges", "other", "falls", "stalls")
 
 
 #: slope (deg) of the config's gait, and the largest continuation step from it to another slope
@@ -37,11 +37,6 @@ def fixed_point(psi_deg: float) -> np.ndarray:
         if res > 1e-9:
             raise RuntimeError(f"no period-1 gait at psi = {psi} deg (residual {res:.2e})")
     return y
-
-
-def grid(spec: dict) -> tuple[np.ndarray, np.ndarray]:
-    """The offsets of the slice along its two coordinates (``n`` points each on [-half, half])."""
-    return tuple(np.linspace(-h, h, int(spec["n"])) for h in spec["half_width"])  # type: ignore[return-value]
 
 
 def classify(p, y_star, y0, max_steps: int, tol: float) -> str:
@@ -63,21 +58,3 @@ def point(spec: dict, i: int, j: int, y_star) -> dict:
     y0[ib] += v[j]
     p = biped_engine.parameters(math.radians(float(spec["psi_deg"])))
     return {"i": i, "j": j, "cls": classify(p, y_star, y0, int(spec["max_steps"]), float(spec["tol"]))}
-
-
-def summary(spec: dict, rows: list[dict]) -> dict:
-    """Counts, area of the converging set and the smallest distance from y* to a non-converging start."""
-    u, v = grid(spec)
-    cls = np.full((len(u), len(v)), "", dtype=object)
-    for r in rows:
-        cls[r["i"], r["j"]] = r["cls"]
-    du, dv = u[1] - u[0], v[1] - v[0]
-    conv = cls == "converges"
-    U, V = np.meshgrid(u, v, indexing="ij")
-    dist = np.hypot(U, V)
-    outside = ~conv
-    radius = float(dist[outside].min()) if outside.any() else None
-    return {"counts": {c: int(np.sum(cls == c)) for c in CLASSES}, "area": float(conv.sum() * du * dv),
-                "area_unit": f"({spec['plane'][0]} unit) x ({spec['plane'][1]} unit)",
-                "smallest_radius": radius, "grid_spacing": [float(du), float(dv)],
-                "slice_area": float((u[-1] - u[0] + du) * (v[-1] - v[0] + dv))}

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.basin import summary as slice_summary
 from ..core.config import ConfigError, load
 from ..core.io import read_json, write_json
 from ..core.sweep import merge_files, run_shard
@@ -112,7 +113,7 @@ def summary(cfg: dict, d: Path) -> dict:
     att = read_json(d / "attractor.json")
     flips = [{"period": f["period"], "psi_deg": f["psi_deg"], "width_deg": f["width_deg"], "verified": f["verified"]}
              for f in casc["flips"]]
-    b = biped_basin.summary(cfg["basin"], read_json(d / "basin.json"))
+    b = slice_summary(cfg["basin"], read_json(d / "basin.json"))
     pushes = read_json(d / "push.json")
     steps = read_json(d / "slope_step.json")
     chart = read_json(d / "chart.json")

@@ -17,7 +17,7 @@ from matplotlib.colors import ListedColormap
 
 from ..core.io import read_json
 from ..core.plotting import legend, plt, save
-from .basin import CLASSES, grid
+from ..core.basin import CLASSES, grid
 
 #: colours of the basin classes converges, other, falls, stalls
 BASIN_COLORS = ["tab:blue", "tab:orange", "lightgray", "tab:red"]

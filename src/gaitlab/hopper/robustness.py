@@ -15,7 +15,7 @@ from the hopper pipeline's gait run (results/hopper/<fig>_<gait>.json), computed
 there.  The slice varies two coordinates of z (config ``plane``) about z*, the others stay
 at z*.  Each start hops on the compiled engine (one continuous simulation, read at every
 lift-off: :class:`.basin.FullReturnMap`) for at most ``max_hops`` hops and is classified
-in the biped basin's four classes (:data:`gaitlab.biped.basin.CLASSES`):
+in the four classes of a basin slice (:data:`gaitlab.core.basin.CLASSES`):
 
 * ``converges``: the Lyapunov level of the error (:class:`.basin.Lyapunov`, P from J)
   fell to ``q`` times its start value: the start is attracted by the gait.  The gaits
@@ -29,7 +29,7 @@ in the biped basin's four classes (:data:`gaitlab.biped.basin.CLASSES`):
   upward speed, an irregular hop, an integrator failure, or a start that is no valid
   lift-off state.
 
-The summary (area, smallest radius) is the biped basin's (:func:`gaitlab.biped.basin.summary`),
+The summary (area, smallest radius) is the one of every basin slice (:func:`gaitlab.core.basin.summary`),
 in the plane's own units and again in fractions of the section's scales
 (:func:`.basin.section_scales`: 60 deg for th1, dd0 / r_c for dth1, ...), where the radius
 meets the hopper's "narrow" threshold (choice basin_narrow of config/hopper.yaml).
@@ -43,7 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..biped.basin import grid, summary as slice_summary
+from ..core.basin import grid, summary as slice_summary
 from ..core.config import ConfigError, load
 from ..core.io import read_json, write_json
 from ..core.status import Status

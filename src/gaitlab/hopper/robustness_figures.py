@@ -18,7 +18,7 @@ import numpy as np
 from matplotlib.colors import ListedColormap
 from matplotlib.patches import Patch
 
-from ..biped.basin import CLASSES, grid
+from ..core.basin import CLASSES, grid
 from ..biped.robustness_figures import BASIN_COLORS
 from ..core.io import read_json
 from ..core.plotting import save
